@@ -1,0 +1,53 @@
+"""Entry point of the ``gutree`` command.
+
+Each command lives in its own module under ``gutree.cli`` and exposes
+``register(app: typer.Typer) -> None``. User errors (``ValueError`` and gutree's own
+errors) are printed as one line on stderr with a non-zero exit status, never as a
+traceback.
+"""
+
+from __future__ import annotations
+
+import sys
+
+import typer
+
+from gutree.cli import solve
+from gutree.errors import GutreeError
+
+app = typer.Typer(
+    name="gutree",
+    help="Game-theoretic Utility Tree: solve games, decide, simulate and reproduce the paper.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+
+for _module in (solve,):
+    _module.register(app)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the CLI; return the process exit status."""
+    try:
+        app(args=argv, standalone_mode=False)
+    except (ValueError, GutreeError, FileNotFoundError, OSError) as exc:
+        typer.echo(f"error: {exc}", err=True)
+        return 2
+    except typer.Exit as exc:
+        return int(exc.exit_code or 0)
+    except typer.Abort:
+        typer.echo("aborted", err=True)
+        return 1
+    except Exception as exc:  # click usage errors arrive here in standalone_mode=False
+        import click
+
+        if isinstance(exc, click.exceptions.ClickException):
+            typer.echo(f"error: {exc.format_message()}", err=True)
+            return exc.exit_code
+        raise
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
