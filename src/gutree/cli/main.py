@@ -12,7 +12,7 @@ import sys
 
 import typer
 
-from gutree.cli import solve
+from gutree.cli import decide, landscape, reproduce, simulate, solve, sweep
 from gutree.errors import GutreeError
 
 app = typer.Typer(
@@ -23,7 +23,7 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
 )
 
-for _module in (solve,):
+for _module in (solve, decide, landscape, simulate, sweep, reproduce):
     _module.register(app)
 
 

@@ -1,0 +1,122 @@
+"""``gutree solve``: solve one zero-sum game given inline or in a CSV file."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import typer
+
+from gutree.games import ZeroSumGame, solve
+from gutree.games.equilibrium import Equilibrium
+
+_METHODS = ("auto", "pure", "2x2", "support", "lp", "gambit")
+
+
+def parse_matrix(text: str) -> list[list[float]]:
+    """Parse ``'[[3,-1],[-2,4]]'`` (JSON) into rows of numbers; ValueError naming the problem."""
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise ValueError(f"payoffs: not a JSON matrix like [[3,-1],[-2,4]] ({exc.msg})") from None
+    if not isinstance(data, list) or not all(isinstance(row, list) for row in data):
+        raise ValueError("payoffs: must be a list of rows, like [[3,-1],[-2,4]]")
+    lengths = {len(row) for row in data}
+    if len(lengths) > 1:
+        raise ValueError(f"payoffs: rows have different lengths {sorted(lengths)}")
+    for row in data:
+        for v in row:
+            if isinstance(v, bool) or not isinstance(v, int | float):
+                raise ValueError(f"payoffs: entries must be numbers, got {v!r}")
+    return [[float(v) for v in row] for row in data]
+
+
+def read_csv(path: Path) -> list[list[float]]:
+    """Read a payoff matrix from a CSV file (comma-separated numbers, one row per line)."""
+    if not path.is_file():
+        raise ValueError(f"--file: no such file {str(path)!r}")
+    rows: list[list[float]] = []
+    for n, line in enumerate(path.read_text().splitlines(), start=1):
+        if not line.strip():
+            continue
+        try:
+            rows.append([float(cell) for cell in line.split(",")])
+        except ValueError:
+            raise ValueError(f"--file: line {n} is not comma-separated numbers: {line!r}") from None
+    if not rows:
+        raise ValueError(f"--file: {str(path)!r} holds no numbers")
+    lengths = {len(r) for r in rows}
+    if len(lengths) > 1:
+        raise ValueError(f"--file: rows have different lengths {sorted(lengths)}")
+    return rows
+
+
+def _labels(text: str | None) -> list[str] | None:
+    return None if text is None else [s.strip() for s in text.split(",")]
+
+
+def format_text(game: ZeroSumGame, eq: Equilibrium) -> str:
+    """Human-readable report of an equilibrium."""
+    r, c = game.shape
+    rl = game.row_labels or tuple(f"r{i}" for i in range(r))
+    cl = game.col_labels or tuple(f"c{j}" for j in range(c))
+    lines = [f"row strategy ({'pure' if eq.is_pure else 'mixed'}, method {eq.method}):"]
+    lines += [f"  {name}: {p:.10g}" for name, p in zip(rl, eq.row_strategy, strict=True)]
+    lines.append("col strategy:")
+    lines += [f"  {name}: {p:.10g}" for name, p in zip(cl, eq.col_strategy, strict=True)]
+    lines.append(f"value: {eq.value:.10g}")
+    return "\n".join(lines)
+
+
+def to_json(game: ZeroSumGame, eq: Equilibrium) -> str:
+    """JSON report of an equilibrium."""
+    out: dict[str, object] = {
+        "row_strategy": [float(p) for p in eq.row_strategy],
+        "col_strategy": [float(p) for p in eq.col_strategy],
+        "value": float(eq.value),
+        "is_pure": bool(eq.is_pure),
+        "method": eq.method,
+    }
+    if game.row_labels is not None:
+        out["row_labels"] = list(game.row_labels)
+    if game.col_labels is not None:
+        out["col_labels"] = list(game.col_labels)
+    return json.dumps(out)
+
+
+def run_solve(
+    matrix: str | None,
+    file: Path | None,
+    row_labels: str | None,
+    col_labels: str | None,
+    method: str,
+    as_json: bool,
+) -> str:
+    """Parse, solve and format; the testable body of the command."""
+    if (matrix is None) == (file is None):
+        raise ValueError("payoffs: give exactly one of MATRIX or --file")
+    if method not in _METHODS:
+        raise ValueError(f"--method: must be one of {', '.join(_METHODS)}, got {method!r}")
+    rows = parse_matrix(matrix) if matrix is not None else read_csv(file)  # type: ignore[arg-type]
+    game = ZeroSumGame(np.array(rows, dtype=np.float64), _labels(row_labels), _labels(col_labels))
+    eq = solve(game, method=method)  # type: ignore[arg-type]
+    return to_json(game, eq) if as_json else format_text(game, eq)
+
+
+def register(app: typer.Typer) -> None:
+    """Add the ``solve`` command to ``app``."""
+
+    @app.command("solve")
+    def solve_command(
+        matrix: str | None = typer.Argument(
+            None, help="Row player's payoffs as JSON, e.g. '[[3,-1],[-2,4]]'."
+        ),
+        file: Path | None = typer.Option(None, "--file", help="CSV file of the payoff matrix."),
+        row_labels: str | None = typer.Option(None, "--row-labels", help="e.g. A,B"),
+        col_labels: str | None = typer.Option(None, "--col-labels", help="e.g. X,Y"),
+        method: str = typer.Option("auto", "--method", help="auto|pure|2x2|support|lp|gambit"),
+        as_json: bool = typer.Option(False, "--json", help="Print JSON."),
+    ) -> None:
+        """Solve a zero-sum game: both optimal strategies and the value."""
+        typer.echo(run_solve(matrix, file, row_labels, col_labels, method, as_json))

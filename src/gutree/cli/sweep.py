@@ -1,0 +1,106 @@
+"""``gutree sweep``: any grid of cells, with records, tables with intervals, and resume."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+from gutree.cli.config_file import SWEEP, load_config, pick
+from gutree.errors import ConfigError
+from gutree.experiments.backends import make_backend
+from gutree.experiments.grids import sweep_cells
+from gutree.experiments.names import check_names
+from gutree.experiments.reproduce import DEFAULT_SEED, DEFAULT_TRIALS, default_out_dir
+from gutree.experiments.sweep import sweep
+
+
+def parse_ints(name: str, text: str, low: int) -> list[int]:
+    """``"15,20,25"`` -> ``[15, 20, 25]``; one-line error naming the option otherwise."""
+    try:
+        values = [int(x) for x in text.split(",") if x.strip() != ""]
+    except ValueError:
+        raise ConfigError(
+            f"--{name}: must be comma-separated integers >= {low}, got {text!r}"
+        ) from None
+    if not values or any(v < low for v in values):
+        raise ConfigError(f"--{name}: must be comma-separated integers >= {low}, got {text!r}")
+    return values
+
+
+def parse_names(text: str) -> list[str]:
+    """``"gut-fc,gut-nc"`` -> ``["gut-fc", "gut-nc"]``."""
+    return [x.strip() for x in text.split(",") if x.strip()]
+
+
+def register(app: typer.Typer) -> None:
+    """Add the ``sweep`` command to ``app``."""
+
+    @app.command("sweep")
+    def sweep_command(
+        explorers: str | None = typer.Option(None, "--explorers", help="e.g. 15,20,25"),
+        aliens: str | None = typer.Option(None, "--aliens", help="e.g. 30"),
+        policies: str | None = typer.Option(None, "--policies", help="e.g. gut-fc,gut-nc"),
+        alien_policy: str | None = typer.Option(None, "--alien-policy", help="e.g. self"),
+        info: str | None = typer.Option(None, "--info", help="e.g. complete,linear"),
+        mountains: str | None = typer.Option(None, "--mountains", help="e.g. 0,2"),
+        trials: int | None = typer.Option(None, "--trials", min=1, help="Trials per cell."),
+        out: Path | None = typer.Option(None, "--out", help="Output directory."),
+        seed: int | None = typer.Option(None, "--seed", help="Root seed."),
+        workers: int | None = typer.Option(None, "--workers", min=1, help="Worker processes."),
+        backend: str | None = typer.Option(None, "--backend", help="local or ray."),
+        address: str | None = typer.Option(None, "--address", help="Ray cluster address."),
+        config: Path | None = typer.Option(None, "--config", help="YAML or TOML config file."),
+        quiet: bool | None = typer.Option(None, "--quiet/--no-quiet", help="No progress bar."),
+    ) -> None:
+        """Run the cross product of the given values (not only the paper's cells)."""
+        cfg = load_config(config, SWEEP)
+
+        def ints(cli: str | None, name: str, low: int, default: list[int] | None) -> list[int]:
+            if cli is not None:
+                return parse_ints(name.replace("_", "-"), cli, low)
+            if name in cfg:
+                return list(cfg[name])
+            if default is None:
+                raise ConfigError(f"--{name}: required (comma-separated integers >= {low})")
+            return default
+
+        def names(cli: str | None, name: str, default: list[str] | None) -> list[str]:
+            if cli is not None:
+                return parse_names(cli)
+            if name in cfg:
+                return list(cfg[name])
+            if default is None:
+                raise ConfigError(f"--{name}: required (comma-separated names)")
+            return default
+
+        pols = names(policies, "policies", None)
+        aps = names(alien_policy, "alien_policy", ["self"])
+        infos = names(info, "info", ["complete"])
+        check_names("policy", pols)
+        check_names("alien_policy", aps)
+        check_names("info", infos)
+        cells = sweep_cells(
+            ints(explorers, "explorers", 1, None),
+            ints(aliens, "aliens", 1, None),
+            pols,
+            aps,
+            infos,
+            ints(mountains, "mountains", 0, [0]),
+            overrides=cfg.get("explore"),
+        )
+        runner = make_backend(
+            pick(backend, cfg, "backend", "local"),
+            workers=pick(workers, cfg, "workers", None),
+            address=pick(address, cfg, "address", None),
+        )
+        result = sweep(
+            cells,
+            Path(pick(out, cfg, "out", None) or default_out_dir()),
+            trials=pick(trials, cfg, "trials", DEFAULT_TRIALS),
+            seed=pick(seed, cfg, "seed", DEFAULT_SEED),
+            backend=runner,
+            progress=not pick(quiet, cfg, "quiet", False),
+        )
+        typer.echo(result.stats.line())
+        typer.echo(f"outputs in {result.out_dir}")

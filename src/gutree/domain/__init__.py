@@ -1,0 +1,1 @@
+"""Domains in which GUT is tested (the Explore domain: :mod:`gutree.domain.explore`)."""

@@ -1,0 +1,237 @@
+"""`ExploreConfig`: every constant of the Explore domain simulator, in one frozen record.
+
+Defaults come from the paper (Experiments section, appendix "Experiment Setting" and
+"The Definitions in Experiments") and from ``shared/reference/parameters.md`` (the
+authors' code and Unity prototype). Every field, its source and every choice made where
+the paper is silent are listed in ``docs/explore-domain.md``; the free time scales
+(``step_length``, ``attack_period``) are set by ``docs/calibration.md``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from gutree.errors import ConfigError
+
+#: Fields that must be integers >= 1.
+_POSITIVE_INT = ("n_explorers", "n_aliens", "attack_period", "step_limit", "mountain_sides")
+#: Fields that must be integers >= 0.
+_NONNEGATIVE_INT = ("n_mountains", "redecision_period", "trace_every", "edge_tie_wait")
+#: Fields that must be finite floats > 0.
+_POSITIVE = (
+    "map_width",
+    "map_height",
+    "initial_hp",
+    "initial_energy",
+    "step_length",
+    "explorer_sensing_range",
+    "alien_sensing_range",
+    "communication_range",
+    "explorer_attack_range",
+    "alien_attack_range",
+    "explorer_body_radius",
+    "alien_body_radius",
+    "explorer_gamma",
+    "explorer_delta",
+    "alien_gamma",
+    "alien_delta",
+    "strong_modifier",
+    "weak_modifier",
+    "formation_spacing",
+    "circling_radius",
+    "mountain_radius",
+)
+#: Fields that must be finite floats >= 0.
+_NONNEGATIVE = (
+    "explorer_move_cost",
+    "alien_move_cost",
+    "communication_cost",
+    "explorer_attack_cost",
+    "alien_attack_cost",
+    "explorer_hp_per_hit",
+    "alien_hp_per_hit",
+    "mountain_gap",
+)
+
+
+@dataclass(frozen=True)
+class ExploreConfig:
+    """Constants of one Explore-domain trial (frozen; build with :meth:`from_dict`).
+
+    Lengths are map units, durations are ticks (one tick = one world step), HP and
+    energy are percentages starting at ``initial_hp`` / ``initial_energy``. Every field
+    is documented, with its source, in ``docs/explore-domain.md``.
+    """
+
+    # teams
+    n_explorers: int = 25
+    n_aliens: int = 25
+    # map and layout
+    map_width: float = 168.0
+    map_height: float = 112.0
+    start_x: float = 14.0
+    start_y: float = 56.0
+    treasure_x: float = 154.0
+    treasure_y: float = 56.0
+    alien_zone_x_min: float = 42.0
+    alien_zone_x_max: float = 133.0
+    alien_zone_margin: float = 10.5
+    # agents
+    initial_hp: float = 100.0
+    initial_energy: float = 100.0
+    step_length: float = 0.065
+    explorer_sensing_range: float = 15.0
+    alien_sensing_range: float = 30.0
+    communication_range: float = 40.0
+    explorer_attack_range: float = 12.0
+    alien_attack_range: float = 10.0
+    explorer_body_radius: float = 3.0
+    alien_body_radius: float = 5.0
+    # costs (paper, Experiments section)
+    explorer_move_cost: float = 0.015
+    alien_move_cost: float = 0.015
+    communication_cost: float = 0.006
+    explorer_attack_cost: float = 0.01
+    alien_attack_cost: float = 0.03
+    explorer_hp_per_hit: float = 0.15
+    alien_hp_per_hit: float = 0.05
+    # abilities t = gamma * e, r = delta * e (authors' code)
+    explorer_gamma: float = 0.0111
+    explorer_delta: float = 0.0222
+    alien_gamma: float = 0.0107
+    alien_delta: float = 0.0143
+    min_defence_fraction: float = 0.1
+    # combat and formations
+    attack_period: int = 8
+    strong_modifier: float = 4.0 / 3.0
+    weak_modifier: float = 2.0 / 3.0
+    formation_spacing: float = 4.0
+    circling_radius: float = 18.0
+    # mountains (convex regular polygons)
+    n_mountains: int = 0
+    mountain_radius: float = 22.0
+    mountain_sides: int = 6
+    mountain_gap: float = 24.0
+    edge_tie_wait: int = 20
+    # timing
+    step_limit: int = 60_000
+    redecision_period: int = 0
+    trace_every: int = 0
+
+    def __post_init__(self) -> None:
+        _validate(self)
+
+    @classmethod
+    def from_dict(cls, mapping: Mapping[str, Any]) -> ExploreConfig:
+        """Build a config from a mapping; an unknown key or a bad value is a ConfigError.
+
+        Parameters
+        ----------
+        mapping
+            Field names to values; missing fields keep their defaults.
+
+        Raises
+        ------
+        ConfigError
+            Naming the field and the allowed range, e.g.
+            ``ExploreConfig.explorer_sensing_range: must be > 0, got -1``.
+        """
+        names = {f.name for f in dataclasses.fields(cls)}
+        unknown = sorted(set(mapping) - names)
+        if unknown:
+            raise ConfigError(
+                f"ExploreConfig: unknown key(s) {unknown}; allowed keys are {sorted(names)}"
+            )
+        return cls(**dict(mapping))
+
+    def to_dict(self) -> dict[str, Any]:
+        """Return the fields as a plain dict (round-trips through :meth:`from_dict`)."""
+        return dataclasses.asdict(self)
+
+    def replace(self, **changes: Any) -> ExploreConfig:
+        """Return a copy with ``changes`` applied (validated like :meth:`from_dict`)."""
+        return ExploreConfig.from_dict({**self.to_dict(), **changes})
+
+    @property
+    def n_agents(self) -> int:
+        """Explorers plus aliens (explorers are indices ``0 .. n_explorers - 1``)."""
+        return self.n_explorers + self.n_aliens
+
+
+def _fail(name: str, rule: str, value: object) -> ConfigError:
+    return ConfigError(f"ExploreConfig.{name}: must be {rule}, got {value!r}")
+
+
+def _validate(cfg: ExploreConfig) -> None:
+    for name in _POSITIVE_INT + _NONNEGATIVE_INT:
+        value = getattr(cfg, name)
+        low = 1 if name in _POSITIVE_INT else 0
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise _fail(name, f"an integer >= {low}", value)
+        if value < low:
+            raise _fail(name, f">= {low}", value)
+    floats = _POSITIVE + _NONNEGATIVE + (
+        "start_x", "start_y", "treasure_x", "treasure_y",
+        "alien_zone_x_min", "alien_zone_x_max", "alien_zone_margin", "min_defence_fraction",
+    )  # fmt: skip
+    for name in floats:
+        value = getattr(cfg, name)
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise _fail(name, "a finite number", value)
+        if not math.isfinite(value):
+            raise _fail(name, "finite", value)
+        if name in _POSITIVE and value <= 0:
+            raise _fail(name, "> 0", value)
+        if name in _NONNEGATIVE and value < 0:
+            raise _fail(name, ">= 0", value)
+    _validate_relations(cfg)
+
+
+def _validate_relations(cfg: ExploreConfig) -> None:
+    if cfg.communication_range <= cfg.explorer_sensing_range:
+        raise _fail(
+            "communication_range",
+            f"> explorer_sensing_range = {cfg.explorer_sensing_range} (paper, appendix A)",
+            cfg.communication_range,
+        )
+    for name, upper in (
+        ("start_x", cfg.map_width),
+        ("treasure_x", cfg.map_width),
+        ("alien_zone_x_min", cfg.map_width),
+        ("alien_zone_x_max", cfg.map_width),
+    ):
+        value = getattr(cfg, name)
+        if not 0 <= value <= upper:
+            raise _fail(name, f"in [0, map_width = {upper}]", value)
+    for name in ("start_y", "treasure_y"):
+        value = getattr(cfg, name)
+        if not 0 <= value <= cfg.map_height:
+            raise _fail(name, f"in [0, map_height = {cfg.map_height}]", value)
+    if cfg.alien_zone_x_max < cfg.alien_zone_x_min:
+        raise _fail(
+            "alien_zone_x_max", f">= alien_zone_x_min = {cfg.alien_zone_x_min}",
+            cfg.alien_zone_x_max,
+        )  # fmt: skip
+    if not 0 <= cfg.alien_zone_margin < cfg.map_height / 2:
+        raise _fail("alien_zone_margin", f"in [0, map_height / 2 = {cfg.map_height / 2})",
+                    cfg.alien_zone_margin)  # fmt: skip
+    if not 0 < cfg.min_defence_fraction <= 1:
+        raise _fail("min_defence_fraction", "in (0, 1]", cfg.min_defence_fraction)
+    if cfg.weak_modifier > cfg.strong_modifier:
+        raise _fail("weak_modifier", f"<= strong_modifier = {cfg.strong_modifier}",
+                    cfg.weak_modifier)  # fmt: skip
+    if cfg.mountain_sides < 3:
+        raise _fail("mountain_sides", ">= 3", cfg.mountain_sides)
+    if cfg.n_mountains > 2:
+        raise _fail("n_mountains", "0, 1 or 2 (the paper's scenarios)", cfg.n_mountains)
+    dist = math.hypot(cfg.treasure_x - cfg.start_x, cfg.treasure_y - cfg.start_y)
+    if dist <= cfg.circling_radius:
+        raise _fail(
+            "circling_radius",
+            f"< start-to-treasure distance = {dist:.6g} (else the trial is won at tick 0)",
+            cfg.circling_radius,
+        )

@@ -1,0 +1,312 @@
+"""The Explore domain as a PettingZoo ``ParallelEnv`` (``explore_v0``).
+
+A thin layer over :class:`~gutree.domain.explore.sim.Simulator`: an env step turns each
+agent's discrete macro-action into orders (:mod:`env_obs`), hands them to the simulator
+(``apply_explorer_orders`` / ``apply_alien_orders``), runs ``ticks_per_step`` ticks and
+reads observations, rewards and terminations off the simulator's arrays. No rule of the
+game is coded here. Spaces, the action table, the observation layout and the reward are
+in :mod:`env_spaces` and ``docs/env.md``.
+
+>>> from gutree.domain.explore.env import parallel_env
+>>> env = parallel_env(learnable="both", config={"n_explorers": 5, "n_aliens": 5})
+>>> obs, infos = env.reset(seed=0)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, ClassVar
+
+import numpy as np
+from gymnasium import spaces
+from pettingzoo import AECEnv, ParallelEnv
+from pettingzoo.utils.conversions import parallel_to_aec, parallel_to_aec_wrapper
+
+from gutree.domain.explore.config import ExploreConfig
+from gutree.domain.explore.env_obs import (
+    N_Q,
+    Q_A_SENSE,
+    Q_E0,
+    Q_E_SENSE,
+    Q_H,
+    Q_HP0,
+    Q_TX,
+    Q_TY,
+    Q_W,
+    alien_orders,
+    build_obs,
+    build_state,
+    explorer_orders,
+    step_report,
+)
+from gutree.domain.explore.env_spaces import (
+    N_ALIEN_ACTIONS,
+    N_EXPLORER_ACTIONS,
+    EnvConfig,
+    make_spaces,
+)
+from gutree.domain.explore.policy import (
+    AlienOrders,
+    ExplorerOrders,
+    NearestExplorers,
+    SelfInterestedAliens,
+)
+from gutree.domain.explore.sim import Simulator
+from gutree.domain.explore.state import C_TIMED_OUT
+
+ObsDict = dict[str, np.ndarray]
+
+
+def _world(config: ExploreConfig | Mapping[str, Any] | None) -> ExploreConfig:
+    if config is None:
+        return ExploreConfig()
+    if isinstance(config, ExploreConfig):
+        return config
+    return ExploreConfig.from_dict(config)
+
+
+class ExploreParallelEnv(ParallelEnv[str, np.ndarray, int]):  # type: ignore[misc]
+    """Explorers vs aliens with discrete macro-actions (see the module docstring).
+
+    Parameters
+    ----------
+    config
+        The world: an :class:`ExploreConfig`, a mapping for ``ExploreConfig.from_dict``,
+        or ``None`` for the paper's defaults (25 vs 25).
+    render_mode
+        ``None`` or ``"rgb_array"``.
+    trace_every
+        Record a simulator trace every ``k`` ticks (0 = off), for
+        :func:`gutree.render.render_replay` via :meth:`trace`.
+    **options
+        Fields of :class:`~gutree.domain.explore.env_spaces.EnvConfig`.
+    """
+
+    metadata: ClassVar[dict[str, Any]] = {
+        "render_modes": ["rgb_array"],
+        "name": "explore_v0",
+        "is_parallelizable": True,
+        "render_fps": 10,
+    }
+
+    def __init__(
+        self,
+        config: ExploreConfig | Mapping[str, Any] | None = None,
+        render_mode: str | None = None,
+        trace_every: int = 0,
+        **options: Any,
+    ) -> None:
+        if render_mode not in (None, "rgb_array"):
+            raise ValueError(f"render_mode: must be None or 'rgb_array', got {render_mode!r}")
+        self.world = _world(config)
+        self.options = EnvConfig.from_dict(options)
+        self.render_mode = render_mode
+        self.trace_every = int(trace_every)
+        w, o = self.world, self.options
+        self._n_e, n = w.n_explorers, w.n_agents
+        names_e = [f"explorer_{i}" for i in range(w.n_explorers)]
+        names_a = [f"alien_{j}" for j in range(w.n_aliens)]
+        self._learn_e = o.learnable in ("explorers", "both")
+        self._learn_a = o.learnable in ("aliens", "both")
+        self.possible_agents = (names_e if self._learn_e else []) + (
+            names_a if self._learn_a else []
+        )
+        self._slot = {a: i for i, a in enumerate(names_e + names_a)}
+        self._global_all = np.array([self._slot[a] for a in self.possible_agents], np.int64)
+        obs_box, act_e, act_a, self.state_space = make_spaces(o, w)
+        self.observation_spaces = {
+            a: spaces.Box(obs_box.low, obs_box.high, dtype=np.float32) for a in self.possible_agents
+        }
+        self.action_spaces = {
+            a: spaces.Discrete(act_e.n if a.startswith("explorer") else act_a.n)
+            for a in self.possible_agents
+        }
+        self._q = np.zeros(N_Q)
+        self._q[[Q_W, Q_H, Q_TX, Q_TY]] = w.map_width, w.map_height, w.treasure_x, w.treasure_y
+        self._q[[Q_E_SENSE, Q_A_SENSE]] = w.explorer_sensing_range, w.alien_sensing_range
+        self._q[[Q_HP0, Q_E0]] = w.initial_hp, w.initial_energy
+        self._actions = np.zeros(n, dtype=np.int64)
+        self._ord = np.zeros((4, w.n_explorers), dtype=np.int64)
+        self._ord_a = np.zeros((2, w.n_aliens), dtype=np.int64)
+        self._comm = np.zeros(w.n_explorers, dtype=np.int64)
+        self._rew = np.zeros(n)
+        self._term = np.zeros(n, dtype=np.bool_)
+        self._trunc = np.zeros(n, dtype=np.bool_)
+        self._w = np.array([o.hp_cost / w.initial_hp, o.energy_cost / w.initial_energy,
+                            o.kill_reward, o.win_reward])  # fmt: skip
+        self._seedseq: np.random.SeedSequence | None = None
+        self._sim: Simulator | None = None
+        self.agents: list[str] = []
+        self._cycles = 0
+        #: Env steps before truncation (0 = only the step limit); settable.
+        self.max_cycles = o.max_cycles
+
+    # ------------------------------------------------------------------ spaces
+    def observation_space(self, agent: str) -> spaces.Space[Any]:
+        """The agent's observation Box (the same object on every call)."""
+        return self.observation_spaces[agent]
+
+    def action_space(self, agent: str) -> spaces.Space[Any]:
+        """The agent's Discrete action space (the same object on every call)."""
+        return self.action_spaces[agent]
+
+    @property
+    def simulator(self) -> Simulator:
+        """The simulator of the current episode (after :meth:`reset`)."""
+        if self._sim is None:
+            raise RuntimeError("explore_v0: call reset() before using the env")
+        return self._sim
+
+    # ------------------------------------------------------------------- reset
+    def reset(
+        self, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[ObsDict, dict[str, dict[str, Any]]]:
+        """Start an episode; ``seed`` fixes it (one Generator from a SeedSequence).
+
+        Without a seed the next episode draws from the last seed's SeedSequence (a new
+        child each reset), or from fresh OS entropy if no seed was ever given.
+        """
+        del options
+        if seed is not None:
+            self._seedseq = np.random.SeedSequence(int(seed))
+        elif self._seedseq is None:
+            self._seedseq = np.random.SeedSequence()
+        rng = np.random.default_rng(self._seedseq.spawn(1)[0])
+        e_pol = None if self._learn_e else NearestExplorers()
+        a_pol = None if self._learn_a else SelfInterestedAliens()
+        self._sim = Simulator(self.world, e_pol, a_pol, rng, trace_every=self.trace_every)
+        self._actions[:] = 0
+        self._cycles = 0
+        self.agents = self.possible_agents[:]
+        self._live = self._global_all.copy()
+        return self._observe(self._live), {a: {} for a in self.agents}
+
+    # -------------------------------------------------------------------- step
+    def step(
+        self, actions: Mapping[str, Any]
+    ) -> tuple[
+        ObsDict, dict[str, float], dict[str, bool], dict[str, bool], dict[str, dict[str, Any]]
+    ]:
+        """Apply the macro-actions, run ``ticks_per_step`` ticks, report per agent.
+
+        An agent without an action in ``actions`` keeps its previous one (initially 0).
+        """
+        sim = self.simulator
+        if not self.agents:
+            return {}, {}, {}, {}, {}
+        slot, act = self._slot, self._actions
+        for name, a in actions.items():
+            act[slot[name]] = a
+        s, w, o, n_e = sim.state, self.world, self.options, self._n_e
+        hp0, en0, alive0 = s.hp.copy(), s.energy.copy(), s.alive.copy()  # before comm costs
+        if self._learn_e:
+            team = o.perception == "team"
+            f, t, g, m = self._ord  # start from the orders in force: detect changes
+            f[:], t[:], g[:] = s.formation[:n_e], s.target[:n_e], s.group[:n_e]
+            m[:] = s.move[:n_e]
+            code = explorer_orders(act, s.pos, s.energy, s.hp, s.alive, n_e,
+                                   w.explorer_sensing_range**2, team, f, t, g, m)  # fmt: skip
+            if code < 0:
+                top = N_EXPLORER_ACTIONS - 1
+                raise ValueError(f"actions: explorer actions must be integers in [0, {top}], "
+                                 f"got {act[:n_e].tolist()}")  # fmt: skip
+            if code:
+                self._comm[:] = np.where(s.alive[:n_e], o.comm_rounds, 0) if team else 0
+                sim.apply_explorer_orders(ExplorerOrders(f, t, g, self._comm, m))
+        if self._learn_a:
+            ta, ma = self._ord_a
+            ta[:], ma[:] = s.target[n_e:], s.mode[n_e:]
+            code = alien_orders(act, s.pos, s.energy, s.hp, s.alive, n_e,
+                                w.alien_sensing_range**2, s.target, ta, ma)  # fmt: skip
+            if code < 0:
+                raise ValueError(f"actions: alien actions must be integers in [0, "
+                                 f"{N_ALIEN_ACTIONS - 1}], got {act[n_e:].tolist()}")  # fmt: skip
+            if code:
+                sim.apply_alien_orders(AlienOrders(ta, ma))
+        sim.step(o.ticks_per_step)
+        self._cycles += 1
+        return self._report(hp0, en0, alive0)
+
+    def _report(
+        self, hp0: np.ndarray, en0: np.ndarray, alive0: np.ndarray
+    ) -> tuple[
+        ObsDict, dict[str, float], dict[str, bool], dict[str, bool], dict[str, dict[str, Any]]
+    ]:
+        sim, n_e = self.simulator, self._n_e
+        s = sim.state
+        timed_out = bool(s.counters[C_TIMED_OUT] > 0)
+        outcome = 0 if not sim.done else (1 if sim.won else -1)
+        end = sim.done and not timed_out
+        cut = timed_out or (self.max_cycles > 0 and self._cycles >= self.max_cycles)
+        live = self._live
+        m = live.shape[0]
+        reward, term_arr, trunc_arr = self._rew[:m], self._term[:m], self._trunc[:m]
+        keep_n = step_report(live, hp0, en0, alive0, s.hp, s.energy, s.alive, n_e,
+                             self._w, outcome, end, cut, reward, term_arr, trunc_arr)  # fmt: skip
+        names = self.agents
+        obs = self._observe(live)
+        rewards = dict(zip(names, reward.tolist(), strict=True))
+        terms = dict(zip(names, term_arr.tolist(), strict=True))
+        truncs = dict(zip(names, trunc_arr.tolist(), strict=True))
+        infos: dict[str, dict[str, Any]] = {a: {} for a in names}
+        if keep_n < m:
+            keep = ~(term_arr | trunc_arr)
+            self.agents = [a for a, k in zip(names, keep.tolist(), strict=True) if k]
+            self._live = live[keep]
+        return obs, rewards, terms, truncs, infos
+
+    # ------------------------------------------------------------ observations
+    def _time(self) -> float:
+        return min(1.0, self.simulator.tick / self.world.step_limit)
+
+    def _observe(self, live: np.ndarray) -> ObsDict:
+        s, o = self.simulator.state, self.options
+        out = np.empty((live.shape[0], o.obs_dim), dtype=np.float32)
+        build_obs(out, live, s.pos, s.hp, s.energy, s.alive, s.formation, s.move, s.target,
+                  self._n_e, self._q, self._time(), o.k_allies, o.k_enemies,
+                  o.perception == "team")  # fmt: skip
+        return dict(zip(self.agents, out, strict=True))
+
+    def state(self) -> np.ndarray:
+        """The centralised state (``STATE_FIELDS`` for every agent, then the time)."""
+        s = self.simulator.state
+        out = np.empty(self.state_space.shape, dtype=np.float32)
+        build_state(out, s.pos, s.hp, s.energy, s.alive, s.formation, s.move, self._n_e,
+                    self._q, self._time())  # fmt: skip
+        return out
+
+    # ------------------------------------------------------------- rendering
+    def render(self) -> np.ndarray | None:
+        """An ``(H, W, 3)`` uint8 frame with ``render_mode="rgb_array"``; else ``None``."""
+        if self.render_mode != "rgb_array":
+            return None
+        from gutree.render.frame import render_state  # lazy: optional rendering layer
+
+        sim = self.simulator
+        return render_state(sim.state, self.world, caption="explore_v0")
+
+    def trace(self) -> Any:
+        """The simulator's trace of this episode (``trace_every > 0``), else ``None``."""
+        return self.simulator.trace()
+
+    def close(self) -> None:
+        """Release the episode."""
+        self._sim = None
+
+
+def parallel_env(**kwargs: Any) -> ExploreParallelEnv:
+    """The PettingZoo ``ParallelEnv`` (see :class:`ExploreParallelEnv` for ``kwargs``)."""
+    return ExploreParallelEnv(**kwargs)
+
+
+def raw_env(**kwargs: Any) -> AECEnv[str, np.ndarray, int | None]:
+    """The AEC version (``parallel_to_aec_wrapper`` over :func:`parallel_env`)."""
+    return parallel_to_aec_wrapper(parallel_env(**kwargs))
+
+
+def env(**kwargs: Any) -> AECEnv[str, np.ndarray, int | None]:
+    """The AEC version with PettingZoo's order-enforcing wrapper."""
+    return parallel_to_aec(parallel_env(**kwargs))
+
+
+__all__ = ["ExploreParallelEnv", "env", "parallel_env", "raw_env"]

@@ -1,0 +1,126 @@
+"""Per-state inputs of the Explore GUT's utilities, computed once per batch (vectorised).
+
+:func:`explore_features` turns a :class:`~gutree.domain.explore.summary.BatchedSummary`
+into the arrays the three level utilities index (docs/explore-gut.md maps every symbol):
+
+- level 1: ``w (B, 2, 2)``, the team's W per (explorers', aliens') Attack/Defend;
+- level 2: ``d (B, 3, 3)`` mean distance of the pairs a (explorers' rule, aliens' rule)
+  selects; ``q (B, 3)`` unit attack cost of the alien the explorers' rule selects;
+  ``f0 (B,)`` the explorers' mean unit attack cost (modulated per level-1 situation);
+- level 3: ``tr_m (B, 3)`` t+r of the alien the explorers' rule selects, ``tr_e (B, 3)``
+  mean t+r of the explorers the aliens' rule selects, ``k_eff (B, 3)`` groups x area
+  scale, ``g (B, 2)`` aliens attacking at once (m when Independent, 1 when Dependent).
+
+The arithmetic runs in one compiled pass (:mod:`gutree.domain.explore._kernel`); its
+level-1 matrix is tested against :func:`gutree.needs.winning.level1_matrix` and its
+level-2/3 inputs against a per-unit oracle.
+
+Rules: the explorers rank the aliens as a team (nearest = smallest mean distance to the
+known explorers; lowest / highest attack ability); the aliens, who do not cooperate,
+each take their own nearest explorer under "Nearest", and the explorer of lowest /
+highest attack ability under the other two rules.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from gutree.domain.explore._kernel import W_RULES, features_kernel
+from gutree.domain.explore.summary import BatchedSummary
+from gutree.needs.config import NeedsConfig
+
+#: The explorers' (and aliens') level-2 rules, in the order of the level's strategies.
+TARGET_RULES: tuple[str, str, str] = ("nearest", "lowest", "highest")
+
+FloatArray = npt.NDArray[np.float64]
+IntArray = npt.NDArray[np.int64]
+
+
+@dataclass(frozen=True, eq=False)
+class ExploreFeatures:
+    """Inputs of the three levels for B states (see the module docstring)."""
+
+    batch_size: int
+    n: FloatArray  # (B,)
+    m: FloatArray  # (B,)
+    w: FloatArray  # (B, 2, 2)
+    d: FloatArray  # (B, 3, 3)
+    q: FloatArray  # (B, 3)
+    f0: FloatArray  # (B,)
+    tr_m: FloatArray  # (B, 3)
+    tr_e: FloatArray  # (B, 3)
+    k_eff: FloatArray  # (B, 3)
+    g: FloatArray  # (B, 2)
+    alien_rank: IntArray  # (B, 3, M): aliens ranked by each explorers' rule
+
+
+def explore_features(batch: BatchedSummary, config: NeedsConfig) -> ExploreFeatures:
+    """Compute the features of B summaries, each with at least one explorer and alien."""
+    c = config
+    ex, al = batch.explorers, batch.aliens
+    b = batch.batch_size
+    out: dict[str, Any] = {
+        "w": np.empty((b, 2, 2)),
+        "d": np.empty((b, 3, 3)),
+        "q": np.empty((b, 3)),
+        "f0": np.empty(b),
+        "tr_m": np.empty((b, 3)),
+        "tr_e": np.empty((b, 3)),
+        "k_eff": np.empty((b, 3)),
+        "g": np.empty((b, 2)),
+        "n": np.empty(b),
+        "m": np.empty(b),
+        "alien_rank": np.empty((b, 3, al.mask.shape[1]), dtype=np.int64),
+    }
+    status = features_kernel(
+        ex.xy, ex.hp, ex.energy, ex.attack_cost, ex.mask,
+        al.xy, al.hp, al.energy, al.attack_cost, al.mask,
+        _coefficients(c), _bands(c.w_bands), _bands(c.area_bands), _scales(c),
+        W_RULES.index(c.w_rule), c.pooled, c.ability_model == "energy-hp",
+        out["w"], out["d"], out["q"], out["f0"], out["tr_m"], out["tr_e"],
+        out["k_eff"], out["g"], out["n"], out["m"], out["alien_rank"],
+    )  # fmt: skip
+    if status < 0:
+        if -status <= b:
+            raise ValueError(
+                f"explore_features: summary {-status - 1} of the batch has no alien "
+                "(Algorithm 1: patrol; decide_explore handles it without the tree)"
+            )
+        raise ValueError(
+            f"explore_features: summary {-status - b - 1}: the aliens' average abilities "
+            "are 0 (every known alien has zero energy), W is undefined"
+        )
+    return ExploreFeatures(
+        batch_size=b,
+        n=out["n"],
+        m=out["m"],
+        w=out["w"],
+        d=out["d"],
+        q=out["q"],
+        f0=out["f0"],
+        tr_m=out["tr_m"],
+        tr_e=out["tr_e"],
+        k_eff=out["k_eff"],
+        g=out["g"],
+        alien_rank=out["alien_rank"],
+    )
+
+
+@functools.lru_cache(maxsize=64)
+def _bands(bands: tuple[tuple[float, ...], ...]) -> FloatArray:
+    return np.asarray(bands, dtype=np.float64)
+
+
+def _coefficients(c: NeedsConfig) -> FloatArray:
+    return np.array(
+        [c.explorer_gamma, c.explorer_delta, c.alien_gamma, c.alien_delta, c.a1, c.distance_scale]
+    )
+
+
+def _scales(c: NeedsConfig) -> FloatArray:
+    return np.array([c.attack_scale, c.defend_scale], dtype=np.float64)

@@ -1,0 +1,115 @@
+"""Formation shapes, group splits and slot assignment.
+
+Shapes (paper figure 1; ``shared/reference/figures/*.png``), as slot offsets in the
+group's frame (x forward, y to the left), ``spacing`` apart:
+
+- **Patrol**: an arrow: a column ahead of a junction and two arms trailing back at 45
+  degrees (``patroling.png``). Slot 0 is the junction; slot ``s >= 1`` goes to depth
+  ``(s - 1) // 3 + 1`` on the column (arm 0) or the left / right arm (arms 1, 2).
+- **Attack**: a triangle with its apex towards the target; row ``r`` holds ``r + 1``
+  members (``attacking.png``).
+- **Defend**: a regular polygon, one member a vertex, edge length ``spacing``, the front
+  vertex towards the target (``defending.png``).
+- **Circle**: a ring of radius ``0.8 * circling_radius`` around the treasure
+  (``coverage.png``), see :func:`circle_slots`.
+
+The offsets are relative to the formation's *front point* (largest x); the kernels place
+that point at a stand-off from the target (see ``docs/explore-domain.md``).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from gutree.domain.explore.state import ATTACK, DEFEND, BoolArray, FloatArray, IntArray
+
+_SQRT3_2 = math.sqrt(3.0) / 2.0
+_COS45 = math.sqrt(0.5)
+
+
+@njit(cache=True)
+def slot_offset(formation: int, slot: int, n: int, spacing: float) -> tuple[float, float]:
+    """Offset ``(x, y)`` of ``slot`` in a formation of ``n`` members (front point at 0)."""
+    if n <= 1:
+        return 0.0, 0.0
+    if formation == ATTACK:
+        r = int((math.sqrt(8.0 * slot + 1.0) - 1.0) / 2.0)
+        while (r + 1) * (r + 2) // 2 <= slot:
+            r += 1
+        while r * (r + 1) // 2 > slot:
+            r -= 1
+        c = slot - r * (r + 1) // 2
+        return -r * spacing * _SQRT3_2, (c - r / 2.0) * spacing
+    if formation == DEFEND:
+        if n == 2:
+            return 0.0, (slot - 0.5) * spacing
+        radius = spacing / (2.0 * math.sin(math.pi / n))
+        theta = 2.0 * math.pi * slot / n
+        return -radius + radius * math.cos(theta), radius * math.sin(theta)
+    # PATROL (and anything else): the arrow; the column tip is the front point
+    depth_max = (n - 2) // 3 + 1
+    front = depth_max * spacing
+    if slot == 0:
+        return -front, 0.0
+    depth = (slot - 1) // 3 + 1
+    arm = (slot - 1) % 3
+    if arm == 0:
+        return depth * spacing - front, 0.0
+    side = 1.0 if arm == 1 else -1.0
+    return -depth * spacing * _COS45 - front, side * depth * spacing * _COS45
+
+
+def formation_offsets(formation: int, n: int, spacing: float) -> FloatArray:
+    """All ``n`` slot offsets of a formation as an ``(n, 2)`` array (for tests, renders)."""
+    out = np.zeros((n, 2))
+    for s in range(n):
+        out[s] = slot_offset(formation, s, n, spacing)
+    return out
+
+
+def circle_slots(n: int, centre: FloatArray, radius: float) -> FloatArray:
+    """``n`` evenly spaced points on a circle of ``radius`` around ``centre``: circling the
+    treasure once it is reached (the trial is won at that tick; renders use this)."""
+    theta = 2.0 * np.pi * np.arange(n) / max(n, 1)
+    return np.asarray(centre, dtype=np.float64) + radius * np.stack(
+        [np.cos(theta), np.sin(theta)], axis=1
+    )
+
+
+def assign_groups(positions: FloatArray, alive: BoolArray, targets: FloatArray) -> IntArray:
+    """Split living explorers into ``g = len(targets)`` groups, group i for target i.
+
+    Rule: group sizes differ by at most one, larger groups first (``ceil`` then
+    ``floor`` of ``n_alive / g``); for i = 0, 1, ... group i takes the still unassigned
+    living explorers nearest to target i (ties to the lower index). Dead explorers get
+    group 0.
+
+    Parameters
+    ----------
+    positions : (n_e, 2)
+    alive : (n_e,) bool
+    targets : (g, 2), g in {1, 2, 3}
+        Positions of the ranked targets (i-th ranked target first).
+
+    Returns
+    -------
+    (n_e,) int64 group index.
+    """
+    g = int(targets.shape[0])
+    if g < 1:
+        raise ValueError(f"assign_groups: targets must have 1 to 3 rows, got {g}")
+    group = np.zeros(positions.shape[0], dtype=np.int64)
+    free = np.flatnonzero(alive)
+    n = free.size
+    sizes = [n // g + (1 if i < n % g else 0) for i in range(g)]
+    for i in range(g):
+        if free.size == 0:
+            break
+        d = np.hypot(*(positions[free] - targets[i]).T)
+        take = np.argsort(d, kind="stable")[: sizes[i]]
+        group[free[take]] = i
+        free = np.delete(free, take)
+    return group

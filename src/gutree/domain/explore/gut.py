@@ -1,0 +1,177 @@
+"""The Explore GUT (paper: Tables 1-3 and Algorithm 1), built on :mod:`gutree.tree`.
+
+Three levels, explorers as rows (maximiser), aliens as columns; the paper's tables print
+the aliens as rows, gutree transposes them (docs/explore-gut.md):
+
+=====  ==========================================  =========================  ======
+level  explorers (rows)                            aliens (columns)           payoff
+=====  ==========================================  =========================  ======
+what   Attack, Defend                              Attack, Defend             W
+whom   Nearest, Lowest ability, Highest ability    the same, over explorers   -E
+how    One group, Two groups, Three groups         Independent, Dependent     -H
+=====  ==========================================  =========================  ======
+
+Every situation has its own child unit: 1 + 4 + 36 = 41 units. The payoff signs of levels
+2 and 3 follow ``NeedsConfig.utility_sign``.
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Sequence
+
+import numpy as np
+import numpy.typing as npt
+
+from gutree.domain.explore.decision import ExploreDecision, patrol_decision, to_explore_decision
+from gutree.domain.explore.features import ExploreFeatures, explore_features
+from gutree.domain.explore.summary import KnowledgeSummary, stack
+from gutree.needs.config import NeedsConfig
+from gutree.needs.energy import energy_cost
+from gutree.needs.hierarchy import needs_levels
+from gutree.needs.hp import hp_cost
+from gutree.tree import GUT, Level
+
+LEVEL1_LABELS = ("Attack", "Defend")
+LEVEL2_LABELS = ("Nearest", "Lowest ability", "Highest ability")
+LEVEL3_ROWS = ("One group", "Two groups", "Three groups")
+LEVEL3_COLS = ("Independent", "Dependent")
+
+FloatArray = npt.NDArray[np.float64]
+
+
+def _features(states: object) -> ExploreFeatures:
+    if not isinstance(states, ExploreFeatures):
+        raise ValueError(
+            f"Explore GUT: states must be ExploreFeatures, got {type(states).__name__}"
+        )
+    return states
+
+
+class _What:
+    """Level 1: W per (explorers', aliens') Attack/Defend."""
+
+    def __call__(self, states: object, batch_size: int, paths: npt.NDArray[np.int64]) -> FloatArray:
+        f = _features(states)
+        return np.broadcast_to(f.w[:, None], (batch_size, paths.shape[0], 2, 2))
+
+
+class _Whom:
+    """Level 2: -E (paper sign) per (explorers' rule, aliens' rule)."""
+
+    def __init__(self, config: NeedsConfig) -> None:
+        c = config
+        self._config = config
+        self._fmod = np.asarray(config.f_modulation, dtype=np.float64)
+        self._sign = -1.0 if config.utility_sign == "paper" else 1.0
+        self._closed = config.utility_form == "closed"
+        # closed form: E = b0 + (b1 b11 (n-m) + b3 b13 n / v) d
+        #                  + b2 n m (b12e phi_m f - b12a phi_e q)
+        self._fe = c.b12_explorer * c.phi_alien
+        self._qe = c.b12_alien * c.phi_explorer
+
+    def __call__(self, states: object, batch_size: int, paths: npt.NDArray[np.int64]) -> FloatArray:
+        f = _features(states)
+        c = self._config
+        fmod = self._fmod[paths[:, 0, 0], paths[:, 0, 1]]  # (U,)
+        unit_f = f.f0[:, None] * fmod[None, :]  # (B, U)
+        if not self._closed:
+            e = energy_cost(
+                f.d[:, None, :, :],
+                unit_f[:, :, None, None],
+                f.q[:, None, :, None],
+                f.n[:, None, None, None],
+                f.m[:, None, None, None],
+                c,
+            )
+            return self._sign * e
+        slope = c.b1 * c.b11 * (f.n - f.m) + c.b3 * c.b13 * f.n / c.speed  # (B,)
+        nm = c.b2 * f.n * f.m  # (B,)
+        attack = self._fe * unit_f[:, :, None] - self._qe * f.q[:, None, :]  # (B, U, 3)
+        e = (
+            c.b0
+            + slope[:, None, None, None] * f.d[:, None, :, :]
+            + (nm[:, None, None] * attack)[:, :, :, None]
+        )
+        return np.asarray(self._sign * e, dtype=np.float64)
+
+
+class _How:
+    """Level 3: -H (paper sign) per (groups, alien coordination)."""
+
+    def __init__(self, config: NeedsConfig) -> None:
+        c = config
+        self._config = config
+        self._sign = -1.0 if config.utility_sign == "paper" else 1.0
+        self._closed = config.utility_form == "closed"
+        # closed form: H = c0 + c1 rho_e phi_m k tr_e - c1 rho_a phi_e g tr_m
+        self._ke = self._sign * c.c1 * c.rho_explorer * c.phi_alien
+        self._ga = self._sign * c.c1 * c.rho_alien * c.phi_explorer
+
+    def __call__(self, states: object, batch_size: int, paths: npt.NDArray[np.int64]) -> FloatArray:
+        f = _features(states)
+        tr_m = f.tr_m[:, paths[:, 1, 0]]  # (B, U): the explorers' level-2 target alien
+        tr_e = f.tr_e[:, paths[:, 1, 1]]  # (B, U): the aliens' level-2 target explorers
+        if not self._closed:
+            h = hp_cost(
+                f.k_eff[:, None, :, None],
+                tr_e[:, :, None, None],
+                f.g[:, None, None, :],
+                tr_m[:, :, None, None],
+                self._config,
+            )
+            return self._sign * h
+        explorers = (self._ke * tr_e)[:, :, None] * f.k_eff[:, None, :]  # (B, U, 3)
+        aliens = (self._ga * tr_m)[:, :, None] * f.g[:, None, :]  # (B, U, 2)
+        out = explorers[:, :, :, None] - aliens[:, :, None, :]
+        if self._config.c0 != 0.0:
+            out += self._sign * self._config.c0
+        return np.asarray(out, dtype=np.float64)
+
+
+@functools.lru_cache(maxsize=32)
+def build_explore_gut(config: NeedsConfig | None = None) -> GUT:
+    """The three-level Explore GUT for ``config`` (cached per config: configs are frozen)."""
+    cfg = NeedsConfig() if config is None else config
+    return GUT(
+        [
+            Level("what", LEVEL1_LABELS, LEVEL1_LABELS, _What()),
+            Level("whom", LEVEL2_LABELS, LEVEL2_LABELS, _Whom(cfg)),
+            Level("how", LEVEL3_ROWS, LEVEL3_COLS, _How(cfg)),
+        ]
+    )
+
+
+def decide_explore(
+    summaries: KnowledgeSummary | Sequence[KnowledgeSummary],
+    config: NeedsConfig | None = None,
+    rule: str = "map",
+    rng: np.random.Generator | None = None,
+) -> list[ExploreDecision]:
+    """Decide for each summary, all summaries with a known alien in ONE batched tree call.
+
+    A summary without any known alien gives Patrol with one group and no tree call
+    (Algorithm 1, last lines).
+    """
+    cfg = NeedsConfig() if config is None else config
+    items = [summaries] if isinstance(summaries, KnowledgeSummary) else list(summaries)
+    for i, s in enumerate(items):
+        if not isinstance(s, KnowledgeSummary):
+            raise ValueError(f"summaries[{i}]: must be a KnowledgeSummary, got {type(s).__name__}")
+    if not items:
+        return []
+    everyone = stack(items)
+    ex = everyone.explorers
+    codes = needs_levels(ex.hp, ex.energy, cfg).tolist()  # (B, N) padded, sliced below
+    levels = [codes[i][: s.n] for i, s in enumerate(items)]
+    engaged = [i for i, s in enumerate(items) if s.m > 0]
+    out: list[ExploreDecision | None] = [None] * len(items)
+    if engaged:
+        batch = everyone if len(engaged) == len(items) else stack([items[i] for i in engaged])
+        feats = explore_features(batch, cfg)
+        tree = build_explore_gut(cfg).decide(feats, len(engaged), rule, rng)
+        for j, i in enumerate(engaged):
+            out[i] = to_explore_decision(items[i], tree[j], feats, j, cfg, levels[i])
+    return [
+        d if d is not None else patrol_decision(items[i], cfg, levels[i]) for i, d in enumerate(out)
+    ]

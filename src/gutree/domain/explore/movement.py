@@ -1,0 +1,232 @@
+"""Movement of both sides (compiled); see ``docs/explore-domain.md``.
+
+Explorers (per order ``move``):
+
+- ADVANCE with a living target: an explorer within attack range of its target holds its
+  position and fights; one out of range closes in on its slot. The group's formation is
+  laid out towards the target (forward axis from the group centroid to the target), its
+  front point at a stand-off of ``0.75 * explorer_attack_range`` from the target; a slot
+  farther than
+  ``0.9 * explorer_attack_range`` from the target is pulled radially into that disc
+  (everyone in the group can reach the target) and one nearer than the two body radii
+  is pushed out.
+- ADVANCE without a living target: shortest path to the treasure in formation: the
+  group's slots are laid around its centroid (mean offset removed), facing the treasure,
+  and shifted ``formation_spacing`` ahead, so the formation advances and re-forms.
+- RETREAT: straight back towards the start, no attacks. HOLD: stay.
+
+Every explorer moves at most ``step_length`` a tick towards its point; the route is
+checked against the mountains within its sensing range and *Adapting The Edge*
+(:mod:`edge`) steers it. Aliens move towards their target until within
+``0.9 * alien_attack_range`` and stay put otherwise; they slide along a mountain they
+run into (projection). Movement is resolved simultaneously for explorers. A move of
+length ``x`` costs ``move_cost * x / step_length`` energy (a full step costs the paper's
+0.015) and counts ``x / step_length`` movement steps. Agents with no energy do not move.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from gutree.domain.explore.edge import edge_side, push_out, ray_hit, tie_break
+from gutree.domain.explore.formations import slot_offset
+from gutree.domain.explore.state import (
+    C_A_ENERGY,
+    C_A_MOVES,
+    C_E_ENERGY,
+    C_E_MOVES,
+    HOLD,
+    RETREAT,
+)
+
+_STEP, _E_SENSE, _E_RANGE, _A_RANGE, _E_BODY, _A_BODY = 0, 1, 3, 4, 5, 6
+_E_MOVE, _A_MOVE, _SPACING = 7, 8, 18
+_TX, _TY, _SX, _SY, _TIE_WAIT, _W, _H = 20, 21, 22, 23, 24, 27, 28
+
+
+@njit(cache=True)
+def _unit(x: float, y: float) -> tuple[float, float, float]:
+    d = math.hypot(x, y)
+    if d < 1e-12:
+        return 0.0, 0.0, 0.0
+    return x / d, y / d, d
+
+
+@njit(cache=True)
+def _group_stats(pos, alive, group, slot, n_e):  # type: ignore[no-untyped-def]
+    cnt = np.zeros(3, dtype=np.int64)
+    cen = np.zeros((3, 2))
+    for i in range(n_e):
+        if alive[i]:
+            g = group[i]
+            slot[i] = cnt[g]
+            cnt[g] += 1
+            cen[g, 0] += pos[i, 0]
+            cen[g, 1] += pos[i, 1]
+    for g in range(3):
+        if cnt[g] > 0:
+            cen[g, 0] /= cnt[g]
+            cen[g, 1] /= cnt[g]
+    return cnt, cen
+
+
+@njit(cache=True)
+def _mean_offset(formation: int, n: int, spacing: float) -> tuple[float, float]:
+    mx = 0.0
+    my = 0.0
+    for s in range(n):
+        ox, oy = slot_offset(formation, s, n, spacing)
+        mx += ox
+        my += oy
+    return mx / max(n, 1), my / max(n, 1)
+
+
+@njit(cache=True)
+def _desired(i, pos, alive, group, target, formation, slot, move, cnt, cen, p, n_e):  # type: ignore[no-untyped-def]
+    """Point explorer i heads for and the route length checked for mountains."""
+    if move[i] == HOLD:
+        return pos[i, 0], pos[i, 1], 0.0
+    if move[i] == RETREAT:
+        return p[_SX], p[_SY], p[_E_SENSE]
+    g = group[i]
+    sp = p[_SPACING]
+    ox, oy = slot_offset(formation[i], slot[i], cnt[g], sp)
+    t = target[i]
+    if t >= 0 and alive[t + n_e]:
+        tx, ty = pos[t + n_e, 0], pos[t + n_e, 1]
+        if (tx - pos[i, 0]) ** 2 + (ty - pos[i, 1]) ** 2 <= p[_E_RANGE] ** 2:
+            return pos[i, 0], pos[i, 1], 0.0
+        fx, fy, d = _unit(tx - cen[g, 0], ty - cen[g, 1])
+        if d == 0.0:
+            fx, fy, d = _unit(tx - pos[i, 0], ty - pos[i, 1])
+        if d == 0.0:
+            fx, fy = 1.0, 0.0
+        stand = 0.75 * p[_E_RANGE]
+        dx = tx - fx * stand + ox * fx - oy * fy
+        dy = ty - fy * stand + ox * fy + oy * fx
+        vx, vy, r = _unit(dx - tx, dy - ty)
+        rmax = 0.9 * p[_E_RANGE]
+        rmin = p[_E_BODY] + p[_A_BODY]
+        if r == 0.0:
+            vx, vy = -fx, -fy
+        if r > rmax:
+            r = rmax
+        if r < rmin:
+            r = rmin
+        dx = tx + vx * r
+        dy = ty + vy * r
+        route = math.hypot(dx - pos[i, 0], dy - pos[i, 1])
+        return dx, dy, min(p[_E_SENSE], route)
+    fx, fy, d = _unit(p[_TX] - cen[g, 0], p[_TY] - cen[g, 1])
+    if d == 0.0:
+        fx, fy = 1.0, 0.0
+    mx, my = _mean_offset(formation[i], cnt[g], sp)
+    ox -= mx
+    oy -= my
+    dx = cen[g, 0] + ox * fx - oy * fy + fx * sp
+    dy = cen[g, 1] + ox * fy + oy * fx + fy * sp
+    return dx, dy, p[_E_SENSE]
+
+
+@njit(cache=True)
+def move_explorers(  # type: ignore[no-untyped-def]
+    pos, heading, energy, alive, group, target, formation, slot, move, edge_dir, edge_wait,
+    moves, counters, p, polys, n_e,
+):  # fmt: skip
+    """Move every living explorer with energy one tick (Adapting The Edge included)."""
+    cnt, cen = _group_stats(pos, alive, group, slot, n_e)
+    step = p[_STEP]
+    want = np.zeros(n_e, dtype=np.bool_)
+    clear = np.zeros(n_e, dtype=np.bool_)
+    u = np.zeros((n_e, 2))
+    dist = np.zeros(n_e)
+    hit = np.full((n_e, 3), np.inf)
+    for i in range(n_e):
+        if not alive[i]:
+            continue
+        clear[i] = True
+        if energy[i] <= 0.0:
+            continue
+        dx, dy, route = _desired(i, pos, alive, group, target, formation, slot, move, cnt,
+                                 cen, p, n_e)  # fmt: skip
+        ux, uy, d = _unit(dx - pos[i, 0], dy - pos[i, 1])
+        if d < 1e-9:
+            continue
+        want[i] = True
+        u[i, 0], u[i, 1], dist[i] = ux, uy, d
+        if polys.shape[0] > 0 and route > 0.0:
+            t, ex, ey = ray_hit(pos[i, 0], pos[i, 1], ux, uy, max(route, step), polys)
+            if t < np.inf:
+                clear[i] = False
+                hit[i, 0], hit[i, 1], hit[i, 2] = t, ex, ey
+    new = pos[:n_e].copy()
+    for i in range(n_e):
+        if not want[i]:
+            continue
+        if clear[i]:
+            edge_dir[i] = 0
+            edge_wait[i] = 0
+            mx, my, length = u[i, 0], u[i, 1], min(step, dist[i])
+        else:
+            ex, ey = hit[i, 1], hit[i, 2]
+            if edge_dir[i] == 0:
+                cx = pos[i, 0] + u[i, 0] * hit[i, 0]
+                cy = pos[i, 1] + u[i, 1] * hit[i, 0]
+                side = edge_side(cx, cy, ex, ey, pos[:n_e], clear, i)
+                if side == 0:
+                    edge_wait[i] += 1
+                    if edge_wait[i] <= p[_TIE_WAIT]:
+                        continue
+                    side = tie_break(ex, ey, u[i, 0], u[i, 1])
+                edge_dir[i] = side
+                edge_wait[i] = 0
+            mx, my, length = edge_dir[i] * ex, edge_dir[i] * ey, step
+        nx, ny = push_out(pos[i, 0] + mx * length, pos[i, 1] + my * length, polys)
+        new[i, 0] = min(max(nx, 0.0), p[_W])
+        new[i, 1] = min(max(ny, 0.0), p[_H])
+    for i in range(n_e):
+        if want[i]:
+            _commit(i, new[i, 0], new[i, 1], pos, heading, energy, moves, counters, step,
+                    p[_E_MOVE], C_E_ENERGY, C_E_MOVES)  # fmt: skip
+
+
+@njit(cache=True)
+def _commit(i, nx, ny, pos, heading, energy, moves, counters, step, cost, c_energy, c_moves):  # type: ignore[no-untyped-def]
+    dx = nx - pos[i, 0]
+    dy = ny - pos[i, 1]
+    length = math.hypot(dx, dy)
+    if length <= 1e-12:
+        return
+    frac = length / step
+    new_e = max(0.0, energy[i] - cost * frac)
+    counters[c_energy] += energy[i] - new_e
+    energy[i] = new_e
+    moves[i] += frac
+    counters[c_moves] += frac
+    heading[i] = math.atan2(dy, dx)
+    pos[i, 0] = nx
+    pos[i, 1] = ny
+
+
+@njit(cache=True)
+def move_aliens(pos, heading, energy, alive, target, moves, counters, p, polys, n_e):  # type: ignore[no-untyped-def]
+    """Aliens close in on their target to ``0.9 * alien_attack_range``; else stay."""
+    n = pos.shape[0]
+    step = p[_STEP]
+    stop = 0.9 * p[_A_RANGE]
+    for j in range(n_e, n):
+        t = target[j]
+        if not alive[j] or energy[j] <= 0.0 or t < 0 or not alive[t]:
+            continue
+        ux, uy, d = _unit(pos[t, 0] - pos[j, 0], pos[t, 1] - pos[j, 1])
+        if d <= stop:
+            continue
+        length = min(step, d - stop)
+        nx, ny = push_out(pos[j, 0] + ux * length, pos[j, 1] + uy * length, polys)
+        nx = min(max(nx, 0.0), p[_W])
+        ny = min(max(ny, 0.0), p[_H])
+        _commit(j, nx, ny, pos, heading, energy, moves, counters, step, p[_A_MOVE],
+                C_A_ENERGY, C_A_MOVES)  # fmt: skip

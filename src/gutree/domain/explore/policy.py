@@ -1,0 +1,403 @@
+"""Policy interfaces of the Explore domain, and the simple default policies.
+
+The simulator calls a side's policy only when Algorithm 1 says so (explorers: at least
+one new alien perceived, a current target died, or the optional re-decision period;
+aliens: an alien without a valid target perceives an explorer, or its target died or
+left its sensing range). It hands the policy a frozen *view* of what that side can know
+and receives *orders*. Arrays in views are read-only copies; orders are validated.
+
+Explorer indices are ``0 .. n_e - 1`` and alien indices ``0 .. n_a - 1`` (local to
+their side) everywhere in this module.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Protocol, runtime_checkable
+
+import numpy as np
+
+from gutree.domain.explore.formations import assign_groups
+from gutree.domain.explore.state import (
+    ADVANCE,
+    ATTACK,
+    DEPENDENT,
+    HOLD,
+    INDEPENDENT,
+    PATROL,
+    RETREAT,
+    BoolArray,
+    FloatArray,
+    IntArray,
+)
+from gutree.domain.explore.targeting import RULES, rank_targets_single
+
+if TYPE_CHECKING:
+    from gutree.domain.explore.config import ExploreConfig
+
+
+@dataclass(frozen=True)
+class ExplorerView:
+    """What the explorers can know when they decide (ground truth; information models
+    in ``gutree.policies`` decide what a policy may use).
+
+    Attributes
+    ----------
+    tick : int
+        Current tick.
+    positions : (n_e, 2); hp, energy, unit_attack_cost, attack_ability,
+    defence_ability : (n_e,); alive : (n_e,) bool
+        The explorers' own state (``unit_attack_cost`` = energy per attack;
+        abilities ``t = gamma * e``, ``r = delta * e``).
+    formation, group, target, move : (n_e,) int
+        The orders in force (target = alien index or -1).
+    perceived : (n_e, n_a) bool
+        ``perceived[i, j]``: living alien j is within explorer i's sensing range.
+    alien_perceived : (n_a,) bool
+        ``perceived.any(axis=0)``: perceived by at least one explorer (shared perception).
+    alien_positions : (n_a, 2); alien_hp, alien_energy, alien_unit_attack_cost,
+    alien_attack_ability, alien_defence_ability : (n_a,)
+        Truth for perceived aliens, 0 for the others.
+    alien_alive : (n_a,) bool
+        True for perceived living aliens (False = dead or not perceived).
+    new_aliens : (n_a,) bool
+        Aliens perceived for the first time since the previous decision.
+    died : (n_a,) bool
+        Aliens that died since the previous decision.
+    hp_uc : (n_e, n_a)
+        HP lost by explorer i on the last hit received from alien j (0 = never hit):
+        the indirect observable HP_uc of the paper's Information Prediction section.
+    hp_asc : float
+        Mean HP lost per explorer so far (HP_asc).
+    observation : (n_e, n_e) bool
+        Living explorers within sensing range of each other (no self loops).
+    communication : (n_e, n_e) bool
+        Living explorers within communication range of each other (no self loops).
+    treasure : (2,)
+        Treasure position.
+    """
+
+    tick: int
+    positions: FloatArray
+    hp: FloatArray
+    energy: FloatArray
+    alive: BoolArray
+    unit_attack_cost: FloatArray
+    attack_ability: FloatArray
+    defence_ability: FloatArray
+    formation: IntArray
+    group: IntArray
+    target: IntArray
+    move: IntArray
+    perceived: BoolArray
+    alien_perceived: BoolArray
+    alien_positions: FloatArray
+    alien_hp: FloatArray
+    alien_energy: FloatArray
+    alien_alive: BoolArray
+    alien_unit_attack_cost: FloatArray
+    alien_attack_ability: FloatArray
+    alien_defence_ability: FloatArray
+    new_aliens: BoolArray
+    died: BoolArray
+    hp_uc: FloatArray
+    hp_asc: float
+    observation: BoolArray
+    communication: BoolArray
+    treasure: FloatArray
+
+    @property
+    def n_explorers(self) -> int:
+        """Number of explorers (living or dead)."""
+        return int(self.hp.shape[0])
+
+    @property
+    def n_aliens(self) -> int:
+        """Number of aliens (living or dead)."""
+        return int(self.alien_hp.shape[0])
+
+
+@dataclass(frozen=True)
+class ExplorerOrders:
+    """Orders for every explorer (orders of dead explorers are ignored).
+
+    Attributes
+    ----------
+    formation : (n_e,) int
+        PATROL (0), ATTACK (1) or DEFEND (2).
+    target : (n_e,) int
+        Alien index to engage, or -1 (advance to the treasure).
+    group : (n_e,) int
+        Group 0, 1 or 2 (formations are laid out per group).
+    comm_rounds : (n_e,) int
+        Communication rounds this explorer spends on this decision (energy charged
+        ``communication_cost`` each).
+    move : (n_e,) int
+        ADVANCE (0; engage the target, else head for the treasure), RETREAT (1; back
+        towards the start, no attack) or HOLD (2; stay, attack in range).
+    """
+
+    formation: IntArray
+    target: IntArray
+    group: IntArray
+    comm_rounds: IntArray
+    move: IntArray
+
+    def validate(self, n_explorers: int, n_aliens: int) -> None:
+        """Raise ValueError naming the field if a shape or a value is out of range."""
+        limits = {
+            "formation": (0, 2),
+            "target": (-1, n_aliens - 1),
+            "group": (0, 2),
+            "comm_rounds": (0, 1_000_000),
+            "move": (0, 2),
+        }
+        for name, (low, high) in limits.items():
+            _check_int_array(f"ExplorerOrders.{name}", getattr(self, name), n_explorers,
+                             low, high)  # fmt: skip
+
+    @classmethod
+    def patrol(cls, n_explorers: int) -> ExplorerOrders:
+        """Everyone in one group, Patrol formation, no target, no communication."""
+        zeros = np.zeros(n_explorers, dtype=np.int64)
+        return cls(zeros.copy(), np.full(n_explorers, -1, dtype=np.int64), zeros.copy(),
+                   zeros.copy(), zeros.copy())  # fmt: skip
+
+
+@dataclass(frozen=True)
+class AlienView:
+    """What the aliens can know (each alien its own perception; they do not communicate).
+
+    Attributes
+    ----------
+    tick : int
+    positions : (n_a, 2); hp, energy, unit_attack_cost, attack_ability : (n_a,);
+    alive : (n_a,) bool
+        The aliens' own state.
+    target, mode : (n_a,) int
+        Orders in force (target = explorer index or -1).
+    perceived : (n_a, n_e) bool
+        Living explorer i within alien j's sensing range.
+    explorer_positions : (n_e, 2); explorer_hp, explorer_energy,
+    explorer_attack_ability : (n_e,); explorer_alive : (n_e,) bool
+        Truth (an alien may only use the rows it perceives).
+    neighbours : (n_a, n_a) bool
+        Living aliens within each other's sensing range (for Dependent aliens).
+    needs_target : (n_a,) bool
+        Living aliens whose target is missing, dead or out of their sensing range.
+    """
+
+    tick: int
+    positions: FloatArray
+    hp: FloatArray
+    energy: FloatArray
+    alive: BoolArray
+    unit_attack_cost: FloatArray
+    attack_ability: FloatArray
+    target: IntArray
+    mode: IntArray
+    perceived: BoolArray
+    explorer_positions: FloatArray
+    explorer_hp: FloatArray
+    explorer_energy: FloatArray
+    explorer_attack_ability: FloatArray
+    explorer_alive: BoolArray
+    neighbours: BoolArray
+    needs_target: BoolArray
+
+
+@dataclass(frozen=True)
+class AlienOrders:
+    """Orders for every alien: ``target`` (explorer index or -1) and ``mode``
+    (INDEPENDENT 0 / DEPENDENT 1, recorded for the statistics)."""
+
+    target: IntArray
+    mode: IntArray
+
+    def validate(self, n_aliens: int, n_explorers: int) -> None:
+        """Raise ValueError naming the field if a shape or a value is out of range."""
+        _check_int_array("AlienOrders.target", self.target, n_aliens, -1, n_explorers - 1)
+        _check_int_array("AlienOrders.mode", self.mode, n_aliens, 0, 1)
+
+
+@runtime_checkable
+class ExplorerPolicy(Protocol):
+    """The explorers' decision maker (GUT (NC/PC/FC), QMIX-greedy, defaults, ...)."""
+
+    @property
+    def name(self) -> str:
+        """Registry name, e.g. ``"gut-fc"``."""
+
+    def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
+        """Prepare for a new trial (called once before the first decision)."""
+
+    def decide(self, view: ExplorerView, rng: np.random.Generator) -> ExplorerOrders:
+        """Return orders for every explorer given ``view``."""
+
+
+@runtime_checkable
+class AlienPolicy(Protocol):
+    """The aliens' decision maker (self-interested, QMIX-style, ...)."""
+
+    @property
+    def name(self) -> str:
+        """Registry name, e.g. ``"self"``."""
+
+    def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
+        """Prepare for a new trial (called once before the first decision)."""
+
+    def decide(self, view: AlienView, rng: np.random.Generator) -> AlienOrders:
+        """Return orders for every alien given ``view``."""
+
+
+def _check_int_array(name: str, arr: object, n: int, low: int, high: int) -> None:
+    if not isinstance(arr, np.ndarray) or arr.shape != (n,):
+        shape = getattr(arr, "shape", None)
+        raise ValueError(f"{name}: must be an integer array of shape ({n},), got {shape}")
+    if not np.issubdtype(arr.dtype, np.integer):
+        raise ValueError(f"{name}: must have an integer dtype, got {arr.dtype}")
+    if n and (int(arr.min()) < low or int(arr.max()) > high):
+        raise ValueError(
+            f"{name}: values must be in [{low}, {high}], got [{arr.min()}, {arr.max()}]"
+        )
+
+
+@dataclass(frozen=True)
+class NearestExplorers:
+    """Default explorer policy: the whole team engages the perceived alien ranked first by
+    ``rule`` (default "nearest": smallest mean distance to the living explorers; also
+    "lowest", "highest" attack ability, "lowest-hp"; ranking by
+    :mod:`gutree.domain.explore.targeting`), one group, in one formation; Patrol when no
+    living alien is perceived (Algorithm 1's ``beta == 0`` branch).
+
+    With ``n_groups`` = 2 or 3 the ``n_groups`` first-ranked perceived aliens are engaged, one
+    a group, members assigned by :func:`gutree.domain.explore.formations.assign_groups`.
+    Every living explorer spends ``comm_rounds`` communication rounds a decision (one
+    round of full communication shares every perception, as GUT (FC) assumes).
+
+    This is the simulator's stand-in for a cooperative, fully communicating team and the
+    team used by the calibration (``docs/calibration.md``).
+    """
+
+    formation: int = ATTACK
+    n_groups: int = 1
+    comm_rounds: int = 1
+    rule: str = "nearest"
+
+    def __post_init__(self) -> None:
+        if self.formation not in (PATROL, ATTACK, 2):
+            raise ValueError(f"NearestExplorers.formation: must be 0, 1 or 2, got {self.formation}")
+        if self.n_groups not in (1, 2, 3):
+            raise ValueError(f"NearestExplorers.n_groups: must be 1, 2 or 3, got {self.n_groups}")
+        if self.rule not in RULES:
+            raise ValueError(f"NearestExplorers.rule: must be one of {RULES}, got {self.rule!r}")
+        if self.comm_rounds < 0:
+            raise ValueError(f"NearestExplorers.comm_rounds: must be >= 0, got {self.comm_rounds}")
+
+    @property
+    def name(self) -> str:
+        """The targeting rule (``"nearest"`` by default)."""
+        return self.rule
+
+    def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
+        """Stateless: nothing to prepare."""
+        del config, rng
+
+    def decide(self, view: ExplorerView, rng: np.random.Generator) -> ExplorerOrders:
+        """Nearest perceived alien(s) to the team centroid; Patrol if none."""
+        del rng
+        n_e = view.n_explorers
+        orders = ExplorerOrders.patrol(n_e)
+        comm = np.where(view.alive, self.comm_rounds, 0).astype(np.int64)
+        candidates = np.flatnonzero(view.alien_alive)
+        if candidates.size == 0 or not view.alive.any():
+            return ExplorerOrders(orders.formation, orders.target, orders.group, comm,
+                                  orders.move)  # fmt: skip
+        order = rank_targets_single(
+            self.rule,
+            view.positions[view.alive],
+            view.alien_positions[candidates],
+            view.alien_attack_ability[candidates],
+            view.alien_hp[candidates],
+        )
+        ranked = candidates[order][: self.n_groups]
+        group = assign_groups(view.positions, view.alive, view.alien_positions[ranked])
+        target = np.where(view.alive, ranked[np.minimum(group, ranked.size - 1)], -1)
+        formation = np.full(n_e, self.formation, dtype=np.int64)
+        return ExplorerOrders(formation, target.astype(np.int64), group, comm,
+                              np.full(n_e, ADVANCE, dtype=np.int64))  # fmt: skip
+
+
+@dataclass(frozen=True)
+class SelfInterestedAliens:
+    """Default alien policy ("self"): self-interested, no communication.
+
+    An alien keeps a valid target (alive and within its sensing range). An alien that
+    needs one draws its mode: DEPENDENT with probability ``dependent_prob`` (follow the
+    neighbours: the most common target among the aliens it perceives, ties to the lower
+    explorer index, provided it perceives that explorer), else INDEPENDENT (its own
+    nearest perceived explorer). A Dependent alien with no usable neighbour target falls
+    back to its nearest explorer. The draw is the random element (paper: aliens choose
+    Independent or Dependent; level 3 column strategies).
+    """
+
+    dependent_prob: float = 0.5
+
+    def __post_init__(self) -> None:
+        if not 0.0 <= self.dependent_prob <= 1.0:
+            raise ValueError(
+                f"SelfInterestedAliens.dependent_prob: must be in [0, 1], got {self.dependent_prob}"
+            )
+
+    @property
+    def name(self) -> str:
+        """``"self"``."""
+        return "self"
+
+    def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
+        """Stateless: nothing to prepare."""
+        del config, rng
+
+    def decide(self, view: AlienView, rng: np.random.Generator) -> AlienOrders:
+        """Keep valid targets; otherwise nearest (Independent) or neighbours' (Dependent)."""
+        target = view.target.copy()
+        mode = view.mode.copy()
+        needing = np.flatnonzero(view.needs_target)
+        draws = rng.random(needing.size)
+        n_e = view.explorer_hp.shape[0]
+        for k, j in enumerate(needing):
+            seen = np.flatnonzero(view.perceived[j])
+            if seen.size == 0:
+                target[j] = -1
+                continue
+            d = np.hypot(*(view.explorer_positions[seen] - view.positions[j]).T)
+            nearest = int(seen[int(np.argmin(d))])
+            choice = nearest
+            mode[j] = INDEPENDENT
+            if draws[k] < self.dependent_prob:
+                mode[j] = DEPENDENT
+                theirs = view.target[view.neighbours[j] & (view.target >= 0)]
+                theirs = theirs[view.perceived[j][theirs]] if theirs.size else theirs
+                if theirs.size:
+                    choice = int(np.argmax(np.bincount(theirs, minlength=n_e)))
+            target[j] = choice
+        return AlienOrders(target.astype(np.int64), mode.astype(np.int64))
+
+
+__all__ = [
+    "ADVANCE",
+    "ATTACK",
+    "DEPENDENT",
+    "HOLD",
+    "INDEPENDENT",
+    "PATROL",
+    "RETREAT",
+    "AlienOrders",
+    "AlienPolicy",
+    "AlienView",
+    "ExplorerOrders",
+    "ExplorerPolicy",
+    "ExplorerView",
+    "NearestExplorers",
+    "SelfInterestedAliens",
+]

@@ -1,0 +1,287 @@
+"""`Simulator` and `run_trial`: one Explore trial, deterministic from its seed.
+
+The compiled loop (:mod:`kernels`) runs ticks until a side must decide (Algorithm 1's
+triggers) or the trial ends; only then does Python build a view and call the policy.
+A simulator holds nothing but numpy arrays, a Generator and the policies, so it pickles
+mid-run and resumes with the same trajectory.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gutree.domain.explore.config import ExploreConfig
+from gutree.domain.explore.kernels import EV_ALIEN, EV_DONE, EV_EXPLORER, pack_params, run_state
+from gutree.domain.explore.mountains import mountain_polygons
+from gutree.domain.explore.policy import (
+    AlienOrders,
+    AlienPolicy,
+    AlienView,
+    ExplorerOrders,
+    ExplorerPolicy,
+    ExplorerView,
+)
+from gutree.domain.explore.result import TrialResult
+from gutree.domain.explore.sensing import alien_view, explorer_view
+from gutree.domain.explore.state import (
+    C_A_ATTACKS,
+    C_A_DECISIONS,
+    C_A_ENERGY,
+    C_A_EVENT,
+    C_A_HP,
+    C_A_MOVES,
+    C_COMM,
+    C_DECISIONS,
+    C_DONE,
+    C_E_ATTACKS,
+    C_E_ENERGY,
+    C_E_EVENT,
+    C_E_HP,
+    C_E_MOVES,
+    C_LAST_DEC,
+    C_TIMED_OUT,
+    C_WON,
+    ExploreState,
+)
+from gutree.domain.explore.trace import Trace, TraceRecorder
+from gutree.domain.explore.world import initial_state
+
+RngLike = int | np.random.SeedSequence | np.random.Generator
+
+
+def make_rng(rng_or_seed: RngLike) -> np.random.Generator:
+    """One Generator per trial: from an int or SeedSequence, or the Generator itself."""
+    if isinstance(rng_or_seed, np.random.Generator):
+        return rng_or_seed
+    if isinstance(rng_or_seed, np.random.SeedSequence):
+        return np.random.default_rng(rng_or_seed)
+    if isinstance(rng_or_seed, bool) or not isinstance(rng_or_seed, int | np.integer):
+        raise ValueError(f"rng_or_seed: must be an int, SeedSequence or Generator, "
+                         f"got {type(rng_or_seed).__name__}")  # fmt: skip
+    if rng_or_seed < 0:
+        raise ValueError(f"rng_or_seed: must be >= 0, got {rng_or_seed}")
+    return np.random.default_rng(np.random.SeedSequence(int(rng_or_seed)))
+
+
+class Simulator:
+    """One trial of the Explore domain.
+
+    Parameters
+    ----------
+    config
+        The trial's constants.
+    explorer_policy, alien_policy
+        Decision makers; ``None`` means orders come from outside
+        (:meth:`apply_explorer_orders` / :meth:`apply_alien_orders`, e.g. the PettingZoo
+        env) and a pending event only sets :attr:`needs_explorer_decision` /
+        :attr:`needs_alien_decision`.
+    rng_or_seed
+        The trial's randomness (an int seed, a SeedSequence or a Generator).
+    trace_every
+        Record a trace frame every ``k`` ticks (0 = no trace; ``None`` = the config's
+        ``trace_every``).
+    """
+
+    def __init__(
+        self,
+        config: ExploreConfig,
+        explorer_policy: ExplorerPolicy | None,
+        alien_policy: AlienPolicy | None,
+        rng_or_seed: RngLike,
+        trace_every: int | None = None,
+    ) -> None:
+        self.config = config
+        self.rng = make_rng(rng_or_seed)
+        self.state: ExploreState = initial_state(config, self.rng)
+        self.explorer_policy = explorer_policy
+        self.alien_policy = alien_policy
+        self._params = pack_params(config)
+        self._polys_e = mountain_polygons(config, config.explorer_body_radius)
+        self._polys_a = mountain_polygons(config, config.alien_body_radius)
+        self._skip_sense = False
+        self.needs_explorer_decision = False
+        self.needs_alien_decision = False
+        every = config.trace_every if trace_every is None else trace_every
+        if every < 0:
+            raise ValueError(f"trace_every: must be >= 0, got {every}")
+        self._trace = TraceRecorder(every) if every > 0 else None
+        if explorer_policy is not None:
+            explorer_policy.reset(config, self.rng)
+        if alien_policy is not None:
+            alien_policy.reset(config, self.rng)
+        if self._trace is not None:
+            self._trace.frame(self.state)
+
+    # ----------------------------------------------------------------- properties
+    @property
+    def done(self) -> bool:
+        """The trial has ended (won, all explorers dead, or step limit)."""
+        return bool(self.state.counters[C_DONE] > 0)
+
+    @property
+    def won(self) -> bool:
+        """A living explorer reached the treasure's circling radius."""
+        return bool(self.state.counters[C_WON] > 0)
+
+    @property
+    def tick(self) -> int:
+        """Ticks simulated so far."""
+        return self.state.tick
+
+    # -------------------------------------------------------------------- running
+    def step(self, n_ticks: int = 1) -> int:
+        """Advance up to ``n_ticks`` ticks (fewer if the trial ends); return ticks run."""
+        if n_ticks < 0:
+            raise ValueError(f"n_ticks: must be >= 0, got {n_ticks}")
+        done_ticks = 0
+        while done_ticks < n_ticks and not self.done:
+            chunk = n_ticks - done_ticks
+            if self._trace is not None:
+                every = self._trace.every
+                chunk = min(chunk, every - self.tick % every)
+            ev, ran = run_state(self.state, self._params, self._polys_e, self._polys_a,
+                                chunk, self._skip_sense, EV_EXPLORER | EV_ALIEN)  # fmt: skip
+            done_ticks += ran
+            self._skip_sense = False
+            if self._trace is not None and (self.tick % self._trace.every == 0 or self.done):
+                self._trace.frame(self.state)
+            if ev & EV_DONE or self.done:
+                break
+            if ev & (EV_EXPLORER | EV_ALIEN):
+                self._handle(ev)
+                self._skip_sense = True
+        return done_ticks
+
+    def run(self) -> TrialResult:
+        """Run to the end of the trial and return its result."""
+        while not self.done:
+            self.step(self.config.step_limit)
+        return self.result()
+
+    def _handle(self, ev: int) -> None:
+        s = self.state
+        if ev & EV_EXPLORER:
+            s.counters[C_E_EVENT] = 0.0
+            if self.explorer_policy is None:
+                self.needs_explorer_decision = True
+            else:
+                orders = self.explorer_policy.decide(self.explorer_view(), self.rng)
+                self.apply_explorer_orders(orders)
+        if ev & EV_ALIEN:
+            s.counters[C_A_EVENT] = 0.0
+            if self.alien_policy is None:
+                self.needs_alien_decision = True
+            else:
+                self.apply_alien_orders(self.alien_policy.decide(self.alien_view(), self.rng))
+
+    # -------------------------------------------------------------- views, orders
+    def explorer_view(self) -> ExplorerView:
+        """What the explorers can know now."""
+        return explorer_view(self.state, self.config)
+
+    def alien_view(self) -> AlienView:
+        """What the aliens can know now."""
+        return alien_view(self.state, self.config)
+
+    def apply_explorer_orders(self, orders: ExplorerOrders) -> None:
+        """Put explorer orders in force; charge their communication rounds (one decision)."""
+        s, c = self.state, self.config
+        n_e = s.n_explorers
+        orders.validate(n_e, s.n_aliens)
+        s.formation[:n_e] = orders.formation
+        s.target[:n_e] = orders.target
+        s.group[:n_e] = orders.group
+        s.move[:n_e] = orders.move
+        talk = s.alive[:n_e] & (s.energy[:n_e] > 0)
+        rounds = np.where(talk, orders.comm_rounds, 0)
+        new_e = np.maximum(0.0, s.energy[:n_e] - rounds * c.communication_cost)
+        s.counters[C_E_ENERGY] += float((s.energy[:n_e] - new_e).sum())
+        s.energy[:n_e] = new_e
+        s.counters[C_COMM] += float(rounds.sum())
+        s.counters[C_DECISIONS] += 1.0
+        s.counters[C_LAST_DEC] = float(s.tick)
+        s.counters[C_E_EVENT] = 0.0
+        s.new_pending[:] = False
+        s.died_pending[:] = False
+        self.needs_explorer_decision = False
+        if self._trace is not None:
+            self._trace.decision(s)
+
+    def apply_alien_orders(self, orders: AlienOrders) -> None:
+        """Put alien orders in force (aliens do not communicate: no energy charged)."""
+        s = self.state
+        n_e = s.n_explorers
+        orders.validate(s.n_aliens, n_e)
+        s.target[n_e:] = orders.target
+        s.mode[n_e:] = orders.mode
+        s.counters[C_A_DECISIONS] += 1.0
+        s.counters[C_A_EVENT] = 0.0
+        self.needs_alien_decision = False
+
+    # -------------------------------------------------------------------- results
+    def trace(self) -> Trace | None:
+        """The trace recorded so far (``None`` if tracing is off)."""
+        if self._trace is None:
+            return None
+        self._trace.frame(self.state)
+        return self._trace.build(self.state, self.config)
+
+    def result(self) -> TrialResult:
+        """The trial's result so far (final once :attr:`done`)."""
+        s, c = self.state, self.config
+        n_e = s.n_explorers
+        k = s.counters
+        alive_e = s.alive[:n_e]
+        return TrialResult(
+            won=self.won,
+            steps=s.tick,
+            timed_out=bool(k[C_TIMED_OUT] > 0),
+            n_explorers=c.n_explorers,
+            n_aliens=c.n_aliens,
+            explorer_energy_spent=float(k[C_E_ENERGY]),
+            alien_energy_spent=float(k[C_A_ENERGY]),
+            explorer_hp_spent=float(k[C_E_HP]),
+            alien_hp_spent=float(k[C_A_HP]),
+            explorers_lost=int(n_e - alive_e.sum()),
+            aliens_killed=int(s.n_aliens - s.alive[n_e:].sum()),
+            explorer_move_steps=float(k[C_E_MOVES]),
+            alien_move_steps=float(k[C_A_MOVES]),
+            explorer_attacks=int(k[C_E_ATTACKS]),
+            alien_attacks=int(k[C_A_ATTACKS]),
+            decisions=int(k[C_DECISIONS]),
+            alien_decisions=int(k[C_A_DECISIONS]),
+            communication_rounds=int(k[C_COMM]),
+            explorers_alive=int(alive_e.sum()),
+            aliens_alive=int(s.alive[n_e:].sum()),
+            explorer_mean_energy=float(s.energy[:n_e][alive_e].mean()) if alive_e.any() else 0.0,
+            explorer_mean_hp=float(s.hp[:n_e][alive_e].mean()) if alive_e.any() else 0.0,
+            policy=self.explorer_policy.name if self.explorer_policy else "external",
+            alien_policy=self.alien_policy.name if self.alien_policy else "external",
+        )
+
+
+def run_trial(
+    config: ExploreConfig,
+    explorer_policy: ExplorerPolicy,
+    alien_policy: AlienPolicy,
+    rng_or_seed: RngLike,
+) -> TrialResult:
+    """Play one trial to the end; the experiments layer's entry point."""
+    return Simulator(config, explorer_policy, alien_policy, rng_or_seed, trace_every=0).run()
+
+
+def trace_trial(
+    config: ExploreConfig,
+    explorer_policy: ExplorerPolicy,
+    alien_policy: AlienPolicy,
+    rng_or_seed: RngLike,
+    trace_every: int = 10,
+) -> tuple[TrialResult, Trace]:
+    """Play one trial, recording a :class:`Trace` every ``trace_every`` ticks (> 0)."""
+    if trace_every < 1:
+        raise ValueError(f"trace_every: must be >= 1, got {trace_every}")
+    sim = Simulator(config, explorer_policy, alien_policy, rng_or_seed, trace_every)
+    result = sim.run()
+    trace = sim.trace()
+    assert trace is not None
+    return result, trace

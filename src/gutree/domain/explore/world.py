@@ -1,0 +1,60 @@
+"""Initial layout of a trial, drawn from the trial's Generator.
+
+- Explorers start in Patrol formation (``formation_spacing`` apart) centred on the start
+  point, facing the treasure (paper: "the explorers group as Patrol formation"); if the
+  formation sticks out of the map (bodies included) it is translated, as a whole, inside.
+- Aliens are scattered uniformly at random in the band ``alien_zone_x_min <= x <=
+  alien_zone_x_max``, ``alien_zone_margin <= y <= map_height - alien_zone_margin``
+  between start and treasure, blocking the route (paper: "randomly distributed"); a draw
+  inside a mountain is redrawn (up to 100 times, then pushed out of it).
+- Everyone starts with ``initial_hp`` and ``initial_energy``; no targets.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from gutree.domain.explore.config import ExploreConfig
+from gutree.domain.explore.edge import inside, push_out
+from gutree.domain.explore.formations import formation_offsets
+from gutree.domain.explore.mountains import mountain_polygons
+from gutree.domain.explore.state import PATROL, ExploreState, empty_state
+
+
+def initial_state(config: ExploreConfig, rng: np.random.Generator) -> ExploreState:
+    """Return the trial's starting state (draws ``2 * n_aliens`` uniforms or more)."""
+    c = config
+    s = empty_state(c.n_explorers, c.n_aliens)
+    n_e = c.n_explorers
+    fx, fy = c.treasure_x - c.start_x, c.treasure_y - c.start_y
+    norm = math.hypot(fx, fy)
+    fx, fy = fx / norm, fy / norm
+    off = formation_offsets(PATROL, n_e, c.formation_spacing)
+    off -= off.mean(axis=0)
+    s.pos[:n_e, 0] = c.start_x + off[:, 0] * fx - off[:, 1] * fy
+    s.pos[:n_e, 1] = c.start_y + off[:, 0] * fy + off[:, 1] * fx
+    body = c.explorer_body_radius
+    for axis, size in ((0, c.map_width), (1, c.map_height)):
+        low, high = s.pos[:n_e, axis].min() - body, s.pos[:n_e, axis].max() + body
+        if high - low <= size:  # translate the whole formation inside the map
+            s.pos[:n_e, axis] += max(0.0, -low) - max(0.0, high - size)
+        s.pos[:n_e, axis] = np.clip(s.pos[:n_e, axis], 0.0, size)
+    s.heading[:n_e] = math.atan2(fy, fx)
+    s.heading[n_e:] = math.atan2(-fy, -fx)
+    polys = mountain_polygons(c, c.alien_body_radius)
+    y_low, y_high = c.alien_zone_margin, c.map_height - c.alien_zone_margin
+    for j in range(c.n_aliens):
+        x = y = 0.0
+        for _ in range(100):
+            x = float(rng.uniform(c.alien_zone_x_min, c.alien_zone_x_max))
+            y = float(rng.uniform(y_low, y_high))
+            if inside(x, y, polys) < 0:
+                break
+        x, y = push_out(x, y, polys)
+        s.pos[n_e + j] = (x, y)
+    s.hp[:] = c.initial_hp
+    s.energy[:] = c.initial_energy
+    s.formation[:] = PATROL
+    return s

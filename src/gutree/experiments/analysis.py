@@ -1,0 +1,50 @@
+"""From records to outputs: tables, figures, claims, landscape and both reports."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+from gutree.experiments.claims import all_claims
+from gutree.experiments.figures import all_figures, sweep_figures
+from gutree.experiments.landscape import landscape_section
+from gutree.experiments.report import Report, write_report
+from gutree.experiments.runner import RunStats
+from gutree.experiments.summary import summarize
+from gutree.experiments.tables import cells_table, paper_tables, write_table
+from gutree.experiments.trial import Record
+
+
+def analyse(
+    records: Sequence[Record],
+    out_dir: Path,
+    seed: int,
+    kind: str = "reproduce",
+    stats: RunStats | None = None,
+) -> list[Path]:
+    """Write ``tables/``, ``figures/``, ``report.md`` and ``report.html``; return the paths."""
+    summaries = list(summarize(records, seed).values())
+    tables = paper_tables(summaries) if kind == "reproduce" else [cells_table(summaries)]
+    files: list[Path] = []
+    for table in tables:
+        files += write_table(table, out_dir / "tables")
+    fig_dir = out_dir / "figures"
+    figures = (
+        all_figures(records, fig_dir) if kind == "reproduce" else sweep_figures(records, fig_dir)
+    )
+    files += figures
+    n = sorted({s.n for s in summaries})
+    intro = [
+        f"Run: `{kind}`, root seed {seed}, {len(summaries)} cells, "
+        f"{'/'.join(map(str, n))} trials a cell, {len(records)} trials in all.",
+    ]
+    if stats is not None:
+        intro.append(f"This invocation: {stats.line()}.")
+    report = Report(title=f"gutree {kind} report", intro=intro, tables=tables, figures=figures)
+    if kind == "reproduce":
+        report.claims = all_claims(records, seed)
+        report.landscape, report.landscape_figures = landscape_section(out_dir)
+    else:
+        report.landscape = ["(not part of a sweep report)"]
+    files += write_report(report, out_dir)
+    return files

@@ -1,0 +1,197 @@
+"""Execution backends: in-process, a local process pool, and Ray tasks.
+
+Every backend runs the same pure trial function on the same specs, so the records do not
+depend on the backend, the number of workers or the completion order (the store sorts
+them). Specs are sent in small chunks (a few trials a task) so that the per-task overhead
+stays low while a killed run loses at most the chunks in flight; worker processes live for
+the whole run, so imports and compiled (numba) caches are paid once per worker.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+from collections.abc import Iterator, Sequence
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+from gutree.errors import BackendUnavailableError, ConfigError, GutreeError
+from gutree.experiments.spec import TrialSpec
+from gutree.experiments.trial import Record, TrialFn
+
+BACKENDS: tuple[str, ...] = ("local", "ray")
+
+
+def run_chunk(trial_fn: TrialFn, specs: Sequence[TrialSpec]) -> list[Record]:
+    """Run the trials of one chunk in order (the task every backend executes)."""
+    return [trial_fn(spec) for spec in specs]
+
+
+def chunked(specs: Sequence[TrialSpec], size: int) -> list[list[TrialSpec]]:
+    """Split ``specs`` into consecutive chunks of at most ``size`` specs."""
+    if size < 1:
+        raise ConfigError(f"chunk_size: must be >= 1, got {size}")
+    return [list(specs[i : i + size]) for i in range(0, len(specs), size)]
+
+
+def auto_chunk_size(n_specs: int, workers: int, max_chunk: int = 4) -> int:
+    """About eight chunks per worker, between 1 and ``max_chunk`` trials each."""
+    return max(1, min(max_chunk, n_specs // max(1, workers * 8)))
+
+
+def available_cores() -> int:
+    """The cores this process may use (``sched_getaffinity`` where it exists)."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover - not Linux
+        return max(1, os.cpu_count() or 1)
+
+
+class Backend(Protocol):
+    """Runs trial specs and yields finished records chunk by chunk, in any order."""
+
+    name: str
+
+    def run(self, specs: Sequence[TrialSpec], trial_fn: TrialFn) -> Iterator[list[Record]]:
+        """Yield the records of each finished chunk."""
+
+
+@dataclass
+class LocalBackend:
+    """A pool of worker processes (``spawn`` context); one worker runs in-process.
+
+    Parameters
+    ----------
+    workers
+        Worker processes (>= 1); default all available cores.
+    chunk_size
+        Trials per task; default :func:`auto_chunk_size`.
+    start_method
+        ``"spawn"`` (default) or ``"forkserver"``; never ``fork`` (unsafe with threads).
+    """
+
+    workers: int = field(default_factory=available_cores)
+    chunk_size: int | None = None
+    start_method: str = "spawn"
+    name: str = "local"
+
+    def __post_init__(self) -> None:
+        if self.workers < 1:
+            raise ConfigError(f"workers: must be >= 1, got {self.workers}")
+        if self.start_method not in ("spawn", "forkserver"):
+            raise ConfigError(
+                f"start_method: must be 'spawn' or 'forkserver', got {self.start_method!r}"
+            )
+
+    def run(self, specs: Sequence[TrialSpec], trial_fn: TrialFn) -> Iterator[list[Record]]:
+        """Yield finished chunks as they complete."""
+        size = self.chunk_size or auto_chunk_size(len(specs), self.workers)
+        chunks = chunked(specs, size)
+        if not chunks:
+            return
+        if self.workers == 1:
+            for chunk in chunks:
+                yield run_chunk(trial_fn, chunk)
+            return
+        context = multiprocessing.get_context(self.start_method)
+        with ProcessPoolExecutor(max_workers=self.workers, mp_context=context) as pool:
+            pending: set[Future[list[Record]]] = {
+                pool.submit(run_chunk, trial_fn, chunk) for chunk in chunks
+            }
+            try:
+                while pending:
+                    done, pending = wait(pending, return_when=FIRST_COMPLETED)
+                    for future in done:
+                        yield future.result()
+            except BrokenProcessPool as exc:
+                raise GutreeError(
+                    f"backend local: a worker process died ({exc}); finished trials are kept,"
+                    " rerun the same command to resume"
+                ) from exc
+            finally:
+                for future in pending:
+                    future.cancel()
+
+
+def _import_ray() -> Any:
+    try:
+        import ray
+    except ImportError as exc:
+        raise BackendUnavailableError(
+            "backend ray: the 'ray' package is not installed (pip install 'gutree[ray]')"
+        ) from exc
+    return ray
+
+
+@dataclass
+class RayBackend:
+    """Trials as Ray tasks, on a local Ray (started here) or a cluster at ``address``.
+
+    Parameters
+    ----------
+    address
+        A Ray cluster address (``"auto"``, ``"ray://host:10001"``); ``None`` starts a local
+        Ray with ``num_cpus`` CPUs and shuts it down after the run.
+    num_cpus
+        CPUs of a local Ray; ignored with ``address``.
+    chunk_size
+        Trials per task.
+    runtime_env
+        Passed to ``ray.init`` (e.g. ``env_vars`` for workers).
+    """
+
+    address: str | None = None
+    num_cpus: int | None = None
+    chunk_size: int | None = None
+    runtime_env: dict[str, Any] | None = None
+    name: str = "ray"
+
+    def run(self, specs: Sequence[TrialSpec], trial_fn: TrialFn) -> Iterator[list[Record]]:
+        """Yield finished chunks as their tasks complete."""
+        ray = _import_ray()
+        started = False
+        if not ray.is_initialized():
+            kwargs: dict[str, Any] = {
+                "include_dashboard": False,
+                "log_to_driver": False,
+                "configure_logging": False,
+            }
+            if self.address is not None:
+                kwargs["address"] = self.address
+            elif self.num_cpus is not None:
+                kwargs["num_cpus"] = self.num_cpus
+            if self.runtime_env is not None:
+                kwargs["runtime_env"] = self.runtime_env
+            ray.init(**kwargs)
+            started = True
+        try:
+            cpus = int(ray.cluster_resources().get("CPU", 1))
+            size = self.chunk_size or auto_chunk_size(len(specs), cpus)
+            task = ray.remote(run_chunk)
+            refs = [task.remote(trial_fn, chunk) for chunk in chunked(specs, size)]
+            while refs:
+                done, refs = ray.wait(refs, num_returns=1)
+                for ref in done:
+                    yield ray.get(ref)
+        finally:
+            if started:
+                ray.shutdown()
+
+
+def make_backend(
+    name: str,
+    workers: int | None = None,
+    address: str | None = None,
+    chunk_size: int | None = None,
+) -> Backend:
+    """A backend by CLI name: ``local`` (process pool) or ``ray``."""
+    if name == "local":
+        if address is not None:
+            raise ConfigError("address: only valid with --backend ray")
+        return LocalBackend(workers=workers or available_cores(), chunk_size=chunk_size)
+    if name == "ray":
+        _import_ray()
+        return RayBackend(address=address, num_cpus=workers, chunk_size=chunk_size)
+    raise ConfigError(f"backend: must be one of {', '.join(BACKENDS)}, got {name!r}")

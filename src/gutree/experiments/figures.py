@@ -1,0 +1,188 @@
+"""The paper's figures regenerated with matplotlib (PNG and SVG), box plots per cell.
+
+Per-trial quantities (``metrics``): explorer average HP cost = explorer HP spent / team
+size; explorers lost per alien killed and HP cost per alien killed = totals / aliens killed
+of that trial (trials with no kill have no value and are left out of the box); for the
+mountain scenario, the HP and energy spent per explorer and the explorers lost, over the
+won trials ("per win"). A box with no value is drawn empty and labelled ``n/a``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+from gutree.experiments import metrics as m
+from gutree.experiments import paper
+from gutree.experiments.summary import experiment_of, group_by_cell
+from gutree.experiments.trial import Record
+
+PerTrial = Callable[[Record], float | None]
+
+QUANTITIES: dict[str, tuple[str, PerTrial]] = {
+    "avg_hp": ("Explorer average HP cost", lambda r: m.per_explorer(r, m.HP)),
+    "lost_per_kill": ("Kill per alien - explorers lost", lambda r: m.per_kill(r, m.LOST)),
+    "hp_per_kill": ("Kill per alien - HP cost", lambda r: m.per_kill(r, m.HP)),
+}
+PER_WIN: dict[str, tuple[str, PerTrial]] = {
+    "hp_per_win": ("Explorer average HP cost winning a round", lambda r: m.per_explorer(r, m.HP)),
+    "energy_per_win": (
+        "Explorer average energy cost winning a round",
+        lambda r: m.per_explorer(r, m.ENERGY),
+    ),
+    "lost_per_win": ("Explorers lost winning a round", lambda r: float(r[m.LOST])),
+}
+
+
+def _pyplot() -> object:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    plt.rcParams["svg.hashsalt"] = "gutree"
+    return plt
+
+
+def _vals(rows: Sequence[Record], fn: PerTrial, wins_only: bool = False) -> list[float]:
+    out = []
+    for r in rows:
+        if wins_only and not r[m.WON]:
+            continue
+        v = fn(r)
+        if v is not None:
+            out.append(v)
+    return out
+
+
+def _order(labels: dict[str, str], name: str) -> tuple[int, str]:
+    """The paper's order (the label table's order), unknown names last."""
+    keys = list(labels)
+    return (keys.index(name) if name in keys else len(keys), name)
+
+
+def _save(fig: object, out_dir: Path, name: str) -> list[Path]:
+    out_dir.mkdir(parents=True, exist_ok=True)
+    paths = [out_dir / f"{name}.png", out_dir / f"{name}.svg"]
+    fig.savefig(paths[0], dpi=110, metadata={"Software": None})  # type: ignore[attr-defined]
+    fig.savefig(paths[1], metadata={"Date": None})  # type: ignore[attr-defined]
+    return paths
+
+
+def box_panels(
+    panels: Sequence[tuple[str, Sequence[tuple[str, list[float]]]]],
+    ylabel: str,
+    title: str,
+    out_dir: Path,
+    name: str,
+) -> list[Path]:
+    """One subplot a panel, one box a (label, values) group; empty groups say ``n/a``."""
+    plt = _pyplot()
+    width = max(4.0, 2.2 * len(panels))
+    fig, axes = plt.subplots(1, len(panels), figsize=(width, 4.2), squeeze=False)  # type: ignore[attr-defined]
+    for ax, (panel_title, groups) in zip(axes[0], panels, strict=True):
+        data = [vals if vals else [float("nan")] for _, vals in groups]
+        ax.boxplot(data, tick_labels=[g for g, _ in groups], patch_artist=True)
+        for i, (_, vals) in enumerate(groups, start=1):
+            if not vals:
+                ax.text(i, 0.5, "n/a", transform=ax.get_xaxis_transform(), ha="center")
+        ax.set_title(panel_title, fontsize=10)
+        ax.tick_params(axis="x", labelrotation=45, labelsize=8)
+    axes[0][0].set_ylabel(ylabel)
+    fig.suptitle(title, fontsize=11)
+    # Fixed margins instead of tight_layout: one draw pass less per figure.
+    fig.subplots_adjust(left=0.6 / width + 0.02, right=0.98, bottom=0.26, top=0.86, wspace=0.4)
+    paths = _save(fig, out_dir, name)
+    plt.close(fig)  # type: ignore[attr-defined]
+    return paths
+
+
+def _by_experiment(records: Sequence[Record], experiment: str) -> dict[str, list[Record]]:
+    return {c: rows for c, rows in group_by_cell(records).items() if experiment_of(c) == experiment}
+
+
+def experiment_figures(records: Sequence[Record], experiment: str, out_dir: Path) -> list[Path]:
+    """The three box-plot figures of ``interaction`` (boxes: policies) or ``information``
+    (boxes: information models), one panel per ratio."""
+    cells = _by_experiment(records, experiment)
+    if not cells:
+        return []
+    key = "policy" if experiment == "interaction" else "info"
+    labels = paper.POLICY_LABELS if key == "policy" else paper.INFO_LABELS
+    ratios = sorted(
+        {(int(r[0]["explorers"]), int(r[0]["aliens"])) for r in cells.values()},
+        key=lambda ea: (ea[0], -ea[1]),
+    )
+    paths: list[Path] = []
+    for qname, (ylabel, fn) in QUANTITIES.items():
+        panels = []
+        for e, a in ratios:
+            chosen = sorted(
+                (
+                    rows
+                    for rows in cells.values()
+                    if (int(rows[0]["explorers"]), int(rows[0]["aliens"])) == (e, a)
+                ),
+                key=lambda rows: _order(labels, str(rows[0][key])),
+            )
+            groups = [
+                (labels.get(str(rows[0][key]), str(rows[0][key])), _vals(rows, fn))
+                for rows in chosen
+            ]
+            panels.append((f"{e}e vs {a}a", groups))
+        paths += box_panels(
+            panels, ylabel, f"{experiment} experiment", out_dir, f"{experiment}_{qname}"
+        )
+    return paths
+
+
+def mountain_figures(records: Sequence[Record], out_dir: Path) -> list[Path]:
+    """Per-win HP, energy and explorers lost: for each information model, 25:25 without
+    mountains (Int.) beside 25:25 with mountains and QMIX-style aliens (Int.+Unint.)."""
+    mountains = _by_experiment(records, "mountains")
+    if not mountains:
+        return []
+    info_cells = _by_experiment(records, "information")
+    paths: list[Path] = []
+    for qname, (ylabel, fn) in PER_WIN.items():
+        panels = []
+        ordered = sorted(
+            mountains.values(), key=lambda rows: _order(paper.INFO_LABELS, str(rows[0]["info"]))
+        )
+        for rows in ordered:
+            e, a, info = int(rows[0]["explorers"]), int(rows[0]["aliens"]), rows[0]["info"]
+            groups: list[tuple[str, list[float]]] = []
+            base = [
+                r
+                for r in info_cells.values()
+                if (int(r[0]["explorers"]), int(r[0]["aliens"]), r[0]["info"]) == (e, a, info)
+            ]
+            if base:
+                groups.append(("Int.", _vals(base[0], fn, wins_only=True)))
+            groups.append(("Int.+Unint.", _vals(rows, fn, wins_only=True)))
+            panels.append((paper.INFO_LABELS.get(str(info), str(info)), groups))
+        paths += box_panels(panels, ylabel, "25e vs 25a, mountains", out_dir, f"mountains_{qname}")
+    return paths
+
+
+def sweep_figures(records: Sequence[Record], out_dir: Path) -> list[Path]:
+    """For a sweep: the three per-trial quantities, one box a cell, one panel in all."""
+    cells = group_by_cell(records)
+    paths: list[Path] = []
+    for qname, (ylabel, fn) in QUANTITIES.items():
+        groups = [(c.split("/", 1)[1], _vals(rows, fn)) for c, rows in cells.items()]
+        paths += box_panels([("sweep", groups)], ylabel, "sweep", out_dir, f"sweep_{qname}")
+    return paths
+
+
+def all_figures(records: Sequence[Record], out_dir: Path) -> list[Path]:
+    """Every figure the records allow (interaction, information, mountains, sweep)."""
+    m.check_columns(records)
+    paths = experiment_figures(records, "interaction", out_dir)
+    paths += experiment_figures(records, "information", out_dir)
+    paths += mountain_figures(records, out_dir)
+    if _by_experiment(records, "sweep"):
+        paths += sweep_figures(
+            [r for r in records if experiment_of(str(r["cell"])) == "sweep"], out_dir
+        )
+    return paths

@@ -1,0 +1,182 @@
+"""``report.md`` and a self-contained ``report.html`` (figures embedded as base64).
+
+Every table is shown with the paper's numbers beside ours; every figure beside the paper's
+original (from ``shared/reference/figures/``, copied into ``figures/paper/`` when that
+folder is found); every claim with its difference, interval and verdict; and the decision
+landscape of ``gutree.tree.landscape`` when that module is importable (the report says so
+when it is not).
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+import os
+import shutil
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from gutree.experiments import paper
+from gutree.experiments.claims import Claim
+from gutree.experiments.tables import Table
+
+REFERENCE_ENV = "GUTREE_REFERENCE_FIGURES"
+
+
+def reference_figures_dir() -> Path | None:
+    """The paper's figures: ``$GUTREE_REFERENCE_FIGURES`` or ``../shared/reference/figures``
+    next to the repository; ``None`` when neither exists."""
+    env = os.environ.get(REFERENCE_ENV)
+    candidates = [Path(env)] if env else []
+    candidates.append(Path(__file__).resolve().parents[4] / "shared" / "reference" / "figures")
+    candidates.append(Path.cwd().parent / "shared" / "reference" / "figures")
+    for c in candidates:
+        if c.is_dir():
+            return c
+    return None
+
+
+@dataclass
+class Report:
+    """The content of a report, rendered to markdown and HTML."""
+
+    title: str
+    intro: list[str] = field(default_factory=list)
+    tables: list[Table] = field(default_factory=list)
+    figures: list[Path] = field(default_factory=list)
+    claims: list[Claim] = field(default_factory=list)
+    landscape: list[str] = field(default_factory=list)
+    landscape_figures: list[Path] = field(default_factory=list)
+
+
+def _paper_figure(name: str, out_dir: Path) -> Path | None:
+    ref_name = paper.REFERENCE_FIGURES.get(name)
+    src_dir = reference_figures_dir()
+    if ref_name is None or src_dir is None or not (src_dir / ref_name).exists():
+        return None
+    dest = out_dir / "figures" / "paper" / ref_name
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    if not dest.exists():
+        shutil.copyfile(src_dir / ref_name, dest)
+    return dest
+
+
+def _claims_md(claims: Sequence[Claim]) -> list[str]:
+    lines = ["| claim | difference | estimate [95% CI] | verdict |", "|---|---|---|---|"]
+    for c in claims:
+        cells = (c.text, c.difference, c.interval.format(3), f"**{c.verdict}**")
+        lines.append("| " + " | ".join(x.replace("|", "\\|") for x in cells) + " |")
+    return lines
+
+
+RULE = (
+    "Rule: a claimed difference is *supported* when its 95% interval excludes 0 in the claimed "
+    "direction, *contradicted* when it excludes 0 the other way, *not resolved* otherwise "
+    "(also when a value is n/a). Win-rate differences: Newcombe hybrid score intervals; cost "
+    "differences: independent bootstrap of the two cells (2000 resamples, seeded)."
+)
+
+
+def _pngs(paths: Sequence[Path]) -> list[Path]:
+    return [p for p in paths if p.suffix == ".png"]
+
+
+def render_markdown(report: Report, out_dir: Path) -> str:
+    """The report as markdown with relative image links."""
+    lines = [f"# {report.title}", "", *report.intro, ""]
+    lines += ["## Tables", ""]
+    for table in report.tables:
+        lines += [table.markdown(), f"(CSV: `tables/{table.name}.csv`)", ""]
+    lines += ["## Figures", ""]
+    for png in _pngs(report.figures):
+        rel = png.relative_to(out_dir).as_posix()
+        lines += [f"### {png.stem}", "", f"![{png.stem}]({rel})"]
+        ref = _paper_figure(png.stem, out_dir)
+        if ref is not None:
+            lines += [
+                "",
+                f"Paper's figure: ![paper {png.stem}]({ref.relative_to(out_dir).as_posix()})",
+            ]
+        elif png.stem in paper.REFERENCE_FIGURES:
+            lines += ["", f"Paper's figure: `{paper.REFERENCE_FIGURES[png.stem]}` (not found here)"]
+        lines.append("")
+    if report.claims:
+        lines += ["## The paper's claims", "", RULE, "", *_claims_md(report.claims), ""]
+    lines += ["## Decision landscape", "", *report.landscape, ""]
+    for png in _pngs(report.landscape_figures):
+        lines += [f"![{png.stem}]({png.relative_to(out_dir).as_posix()})", ""]
+    return "\n".join(lines)
+
+
+def _img(path: Path, alt: str) -> str:
+    data = base64.b64encode(path.read_bytes()).decode("ascii")
+    return (
+        f'<img alt="{html.escape(alt)}" src="data:image/png;base64,{data}" style="max-width:48%">'
+    )
+
+
+def _table_html(table: Table) -> str:
+    md = table.markdown().splitlines()
+    rows = [line for line in md if line.startswith("|") and not line.startswith("|---")]
+    out = [f"<h3>{html.escape(table.title)}</h3>", "<table>"]
+    for i, row in enumerate(rows):
+        tag = "th" if i == 0 else "td"
+        cells = [c.strip() for c in row.strip("|").split(" | ")]
+        out.append("<tr>" + "".join(f"<{tag}>{html.escape(c)}</{tag}>" for c in cells) + "</tr>")
+    out.append("</table>")
+    if table.note:
+        out.append(f"<p><small>{html.escape(table.note)}</small></p>")
+    return "\n".join(out)
+
+
+def render_html(report: Report, out_dir: Path) -> str:
+    """The report as one HTML file with every image embedded (no external files)."""
+    parts = [
+        "<!DOCTYPE html><html><head><meta charset='utf-8'>",
+        f"<title>{html.escape(report.title)}</title>",
+        "<style>body{font-family:sans-serif;max-width:1200px;margin:auto}"
+        "table{border-collapse:collapse;font-size:12px}td,th{border:1px solid #999;padding:3px}"
+        "</style></head><body>",
+        f"<h1>{html.escape(report.title)}</h1>",
+    ]
+    parts += [f"<p>{html.escape(p)}</p>" for p in report.intro if p]
+    parts.append("<h2>Tables</h2>")
+    parts += [_table_html(t) for t in report.tables]
+    parts.append("<h2>Figures</h2>")
+    for png in _pngs(report.figures):
+        parts.append(f"<h3>{html.escape(png.stem)}</h3><div>{_img(png, png.stem)}")
+        ref = _paper_figure(png.stem, out_dir)
+        if ref is not None:
+            parts.append(_img(ref, "paper " + png.stem))
+        parts.append("</div>")
+    if report.claims:
+        parts += [
+            "<h2>The paper's claims</h2>",
+            f"<p>{html.escape(RULE)}</p>",
+            "<table>",
+            "<tr><th>claim</th><th>difference</th><th>estimate [95% CI]</th><th>verdict</th></tr>",
+        ]
+        for c in report.claims:
+            parts.append(
+                "<tr>"
+                + "".join(
+                    f"<td>{html.escape(x)}</td>"
+                    for x in (c.text, c.difference, c.interval.format(3), c.verdict)
+                )
+                + "</tr>"
+            )
+        parts.append("</table>")
+    parts.append("<h2>Decision landscape</h2>")
+    parts += [f"<p>{html.escape(p)}</p>" for p in report.landscape if p]
+    parts += [_img(p, p.stem) for p in _pngs(report.landscape_figures)]
+    parts.append("</body></html>")
+    return "\n".join(parts)
+
+
+def write_report(report: Report, out_dir: Path) -> tuple[Path, Path]:
+    """Write ``report.md`` and ``report.html`` into ``out_dir``."""
+    md_path, html_path = out_dir / "report.md", out_dir / "report.html"
+    md_path.write_text(render_markdown(report, out_dir), encoding="utf-8")
+    html_path.write_text(render_html(report, out_dir), encoding="utf-8")
+    return md_path, html_path

@@ -1,0 +1,198 @@
+"""Crash-safe incremental storage of trial records, resume, and the final tables.
+
+Each finished chunk of trials is appended to ``trials.jsonl`` (one JSON object a line)
+and made durable with ``flush`` + ``os.fsync`` before the runner goes on. A run killed at
+any moment leaves at most a torn last line, which :meth:`TrialStore.open` cuts off; every
+complete line is a finished trial. Rerunning on the same directory skips the trials whose
+``(cell, trial)`` is already in the log, and the store never appends a key twice. The
+final ``trials.parquet`` and ``trials.csv`` (sorted by ``(cell, trial)``) are written to a
+temporary name and renamed into place, so they are either absent, old or complete.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+from collections.abc import Iterable, Sequence
+from pathlib import Path
+from typing import Any
+
+from gutree.errors import ConfigError, GutreeError
+from gutree.experiments.trial import Record
+
+LOG_NAME = "trials.jsonl"
+MANIFEST_NAME = "run.json"
+PARQUET_NAME = "trials.parquet"
+CSV_NAME = "trials.csv"
+
+Key = tuple[str, int]
+
+
+def record_key(record: Record) -> Key:
+    """``(cell, trial)`` of a record."""
+    return (str(record["cell"]), int(record["trial"]))
+
+
+def sort_records(records: Iterable[Record]) -> list[Record]:
+    """Records sorted by ``(cell, trial)``."""
+    return sorted(records, key=record_key)
+
+
+def _fsync_dir(path: Path) -> None:
+    fd = os.open(path, os.O_RDONLY)
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
+
+
+def write_atomic(path: Path, data: bytes) -> None:
+    """Write ``data`` to ``path`` via a temporary file, fsync and rename."""
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "wb") as fh:
+        fh.write(data)
+        fh.flush()
+        os.fsync(fh.fileno())
+    os.replace(tmp, path)
+    _fsync_dir(path.parent)
+
+
+def read_log(path: Path, repair: bool = False) -> list[Record]:
+    """The complete records of a log; a torn last line is ignored (or cut, with ``repair``)."""
+    if not path.exists():
+        return []
+    data = path.read_bytes()
+    records: list[Record] = []
+    good_end = 0
+    pos = 0
+    while pos < len(data):
+        nl = data.find(b"\n", pos)
+        if nl < 0:
+            break  # torn tail: no newline, never fsynced as a whole line
+        line = data[pos:nl]
+        try:
+            records.append(json.loads(line))
+        except json.JSONDecodeError as exc:
+            if data.find(b"\n", nl + 1) >= 0:
+                raise GutreeError(f"{path}: corrupt record on a middle line: {exc}") from exc
+            break
+        pos = good_end = nl + 1
+    if repair and good_end < len(data):
+        with open(path, "r+b") as fh:
+            fh.truncate(good_end)
+            fh.flush()
+            os.fsync(fh.fileno())
+    return records
+
+
+class TrialStore:
+    """The records of one run directory (``trials.jsonl`` plus a ``run.json`` manifest)."""
+
+    def __init__(self, out_dir: Path | str) -> None:
+        self.out_dir = Path(out_dir)
+        self.log_path = self.out_dir / LOG_NAME
+        self._done: dict[Key, Record] = {}
+
+    def open(self, manifest: dict[str, Any]) -> set[Key]:
+        """Create or resume the run; return the keys already finished.
+
+        ``manifest["root_seed"]`` must equal the stored one when resuming (other trials'
+        seeds would differ), otherwise a :class:`ConfigError` names both.
+        """
+        self.out_dir.mkdir(parents=True, exist_ok=True)
+        manifest_path = self.out_dir / MANIFEST_NAME
+        if manifest_path.exists():
+            old = json.loads(manifest_path.read_text())
+            if old.get("root_seed") != manifest.get("root_seed"):
+                raise ConfigError(
+                    f"seed: {self.out_dir} holds a run with seed {old.get('root_seed')}, "
+                    f"not {manifest.get('root_seed')}; use another --out"
+                )
+        write_atomic(manifest_path, (json.dumps(manifest, indent=2) + "\n").encode())
+        self._done = {}
+        for record in read_log(self.log_path, repair=True):
+            self._done.setdefault(record_key(record), record)
+        return set(self._done)
+
+    @property
+    def done(self) -> set[Key]:
+        """Keys of the finished trials."""
+        return set(self._done)
+
+    def append(self, records: Sequence[Record]) -> int:
+        """Append the new records durably; return how many were new."""
+        fresh = []
+        for record in records:
+            key = record_key(record)
+            if key not in self._done:
+                self._done[key] = record
+                fresh.append(record)
+        if not fresh:
+            return 0
+        payload = "".join(json.dumps(r, allow_nan=False) + "\n" for r in fresh)
+        with open(self.log_path, "a", encoding="utf-8") as fh:
+            fh.write(payload)
+            fh.flush()
+            os.fsync(fh.fileno())
+        return len(fresh)
+
+    def records(self, keys: Iterable[Key] | None = None) -> list[Record]:
+        """The stored records (of ``keys`` if given), sorted by ``(cell, trial)``."""
+        if keys is None:
+            return sort_records(self._done.values())
+        return sort_records(self._done[k] for k in keys if k in self._done)
+
+
+def columns_of(records: Sequence[Record]) -> list[str]:
+    """Column names in first-seen order over all records."""
+    columns: dict[str, None] = {}
+    for record in records:
+        for name in record:
+            columns.setdefault(name, None)
+    return list(columns)
+
+
+def write_tables(out_dir: Path, records: Sequence[Record]) -> tuple[Path, Path]:
+    """Write ``trials.parquet`` and ``trials.csv`` (sorted by cell, trial) atomically."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    rows = sort_records(records)
+    columns = columns_of(rows)
+    table = pa.table({c: [r.get(c) for r in rows] for c in columns})
+    parquet_path = out_dir / PARQUET_NAME
+    tmp = parquet_path.with_name(PARQUET_NAME + ".tmp")
+    pq.write_table(table, tmp)
+    with open(tmp, "rb") as fh:
+        os.fsync(fh.fileno())
+    os.replace(tmp, parquet_path)
+    csv_path = out_dir / CSV_NAME
+    lines: list[list[str]] = [columns]
+    lines += [["" if r.get(c) is None else str(r.get(c)) for c in columns] for r in rows]
+    buf = _csv_text(lines)
+    write_atomic(csv_path, buf.encode("utf-8"))
+    return parquet_path, csv_path
+
+
+def _csv_text(lines: list[list[str]]) -> str:
+    import io
+
+    out = io.StringIO()
+    csv.writer(out, lineterminator="\n").writerows(lines)
+    return out.getvalue()
+
+
+def load_records(path: Path | str) -> list[Record]:
+    """Records of a run directory or a ``trials.parquet``/``trials.jsonl`` file."""
+    path = Path(path)
+    if path.is_dir():
+        path = path / PARQUET_NAME if (path / PARQUET_NAME).exists() else path / LOG_NAME
+    if not path.exists():
+        raise FileNotFoundError(f"no trial records at {path}")
+    if path.suffix == ".parquet":
+        import pyarrow.parquet as pq
+
+        rows: list[Record] = pq.read_table(path).to_pylist()
+        return sort_records(rows)
+    return sort_records(read_log(path))

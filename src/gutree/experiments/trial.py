@@ -1,0 +1,128 @@
+"""The single seam between the experiments and the simulator: one spec -> one record.
+
+:func:`run_trial_record` is a pure function of its :class:`TrialSpec`: it builds the
+simulator config (with the spec's overrides), the explorer policy, the alien policy and the
+information model from their registries, runs one trial with the Generator of the spec's
+seed, and returns the record row: the spec's identity columns, ``won``, ``steps``, then
+every metric of ``TrialResult.to_record()`` in its own order.
+
+Tests (and only tests) can replace the trial function in a subprocess by naming an import
+path ``"module:function"`` in the environment variable ``GUTREE_TRIAL_FN``; see
+``docs/experiments.md``.
+"""
+
+from __future__ import annotations
+
+import importlib
+import math
+import os
+from collections.abc import Callable, Mapping
+from typing import Any
+
+import numpy as np
+
+from gutree.errors import ConfigError, GutreeError
+from gutree.experiments.seeds import trial_rng
+from gutree.experiments.spec import TrialSpec
+
+Record = dict[str, Any]
+TrialFn = Callable[[TrialSpec], Record]
+
+#: Environment variable naming a replacement trial function (tests only).
+TRIAL_FN_ENV = "GUTREE_TRIAL_FN"
+
+
+class SimulatorUnavailableError(GutreeError, RuntimeError):
+    """The simulator or the policies layer a trial needs is not importable."""
+
+
+def _scalar(name: str, value: Any) -> bool | int | float | str:
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, bool | int | str):
+        return value
+    if isinstance(value, float):
+        if not math.isfinite(value):
+            raise GutreeError(f"trial metric {name}: not finite ({value})")
+        return value
+    raise GutreeError(f"trial metric {name}: not a scalar ({type(value).__name__})")
+
+
+def make_record(spec: TrialSpec, metrics: Mapping[str, Any]) -> Record:
+    """The record row: identity columns, ``won``, ``steps``, then the other metrics."""
+    for required in ("won", "steps"):
+        if required not in metrics:
+            raise GutreeError(f"trial metrics: missing {required!r}")
+    record: Record = dict(spec.identity())
+    record["won"] = bool(metrics["won"])
+    record["steps"] = int(metrics["steps"])
+    for name, value in metrics.items():
+        if name in record:
+            continue
+        record[name] = _scalar(name, value)
+    return record
+
+
+def spec_config(spec: TrialSpec) -> Any:
+    """The simulator config of a spec: its overrides plus team sizes and mountains."""
+    try:
+        from gutree.domain.explore import ExploreConfig
+    except ImportError as exc:
+        raise SimulatorUnavailableError(
+            f"the Explore simulator is not available (gutree.domain.explore: {exc})"
+        ) from exc
+    values: dict[str, Any] = dict(spec.overrides)
+    values["n_explorers"] = spec.explorers
+    values["n_aliens"] = spec.aliens
+    values["n_mountains"] = spec.mountains
+    return ExploreConfig.from_dict(values)
+
+
+def trial_parts(spec: TrialSpec) -> tuple[Any, Any, Any]:
+    """``(config, explorer_policy, alien_policy)`` of a spec, fresh objects from the
+    registries of ``gutree.policies`` (the information model is the explorer policy's)."""
+    config = spec_config(spec)
+    try:
+        from gutree.policies import make_alien_policy, make_explorer_policy
+    except ImportError as exc:
+        raise SimulatorUnavailableError(
+            f"the policies layer is not available (gutree.policies: {exc})"
+        ) from exc
+    explorer_policy = make_explorer_policy(spec.policy, info=spec.info)
+    alien_policy = make_alien_policy(spec.alien_policy)
+    return config, explorer_policy, alien_policy
+
+
+def _build_and_run(spec: TrialSpec) -> Mapping[str, Any]:
+    config, explorer_policy, alien_policy = trial_parts(spec)
+    from gutree.domain.explore import run_trial
+
+    result = run_trial(config, explorer_policy, alien_policy, trial_rng(spec.seed))
+    metrics: Mapping[str, Any] = result.to_record()
+    return metrics
+
+
+def run_trial_record(spec: TrialSpec) -> Record:
+    """Run one trial of the Explore domain and return its record row."""
+    return make_record(spec, _build_and_run(spec))
+
+
+def load_trial_fn(path: str) -> TrialFn:
+    """Import a trial function from ``"package.module:function"``."""
+    module_name, sep, attr = path.partition(":")
+    if not sep or not module_name or not attr:
+        raise ConfigError(f"{TRIAL_FN_ENV}: must be 'module:function', got {path!r}")
+    try:
+        module = importlib.import_module(module_name)
+    except ImportError as exc:
+        raise ConfigError(f"{TRIAL_FN_ENV}: cannot import {module_name!r}: {exc}") from exc
+    fn = getattr(module, attr, None)
+    if not callable(fn):
+        raise ConfigError(f"{TRIAL_FN_ENV}: {path!r} is not a callable")
+    return fn  # type: ignore[no-any-return]
+
+
+def default_trial_fn() -> TrialFn:
+    """:func:`run_trial_record`, unless ``GUTREE_TRIAL_FN`` names a test replacement."""
+    path = os.environ.get(TRIAL_FN_ENV)
+    return load_trial_fn(path) if path else run_trial_record

@@ -1,0 +1,41 @@
+"""Shared parts of the explorer policies: the information model, the needs config and
+the GUT decision rule, and the per-trial reset."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from gutree.needs.config import NeedsConfig
+from gutree.policies.info import CompleteInfo, InfoModel
+
+if TYPE_CHECKING:
+    from gutree.domain.explore.config import ExploreConfig
+
+#: Decision rules of :meth:`gutree.tree.GUT.decide`.
+TREE_RULES = ("map", "greedy", "sample")
+
+
+@dataclass
+class PolicyBase:
+    """``info`` (information model), ``needs_config`` (W/E/H, gating) and ``rule``."""
+
+    info: InfoModel = field(default_factory=CompleteInfo)
+    needs_config: NeedsConfig = field(default_factory=NeedsConfig)
+    rule: str = "map"
+
+    def __post_init__(self) -> None:
+        if self.rule not in TREE_RULES:
+            raise ValueError(
+                f"{type(self).__name__}.rule: must be one of {TREE_RULES}, got {self.rule!r}"
+            )
+        if not isinstance(self.info, InfoModel):
+            raise ValueError(
+                f"{type(self).__name__}.info: must be an InfoModel, got {type(self.info).__name__}"
+            )
+
+    def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
+        """Reset the information model for a new trial."""
+        self.info.reset(config, rng)

@@ -1,0 +1,75 @@
+"""GUT (FC), ``gut-fc``: full cooperation (collective rationality), full communication
+(paper, Interaction Experiments 4; appendix "Relative Definitions").
+
+The communication graph is complete (paper: "a completely connected graph"), so one
+exchange round brings information equilibrium: every living explorer pays one round per
+decision (``comm_rounds = 1``), also when no alien is known (the round is how they learn
+it). All decide with one GUT on the shared knowledge (all living explorers, every alien
+any of them perceives; level 1 is the team's group utility over its members, see
+``gutree.needs.winning.level1_matrix``) and act as one team: one formation, the chosen
+number g of groups, group i engaging the i-th target of the level-2 rule's ranking
+(cycling if fewer aliens), members split by
+:func:`~gutree.domain.explore.formations.assign_groups` (balanced sizes; each group takes
+the unassigned explorers nearest its target). No alien: Patrol, one group.
+
+Extension (``graph="range"``): the communication graph is the range-limited one of the
+view (``communication_range``); each connected component floods for its hop diameter D
+(information equilibrium within the component), each member paying D rounds, and decides
+as one team; components are batched in one tree call.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from gutree.domain.explore.gut import decide_explore
+from gutree.domain.explore.policy import ExplorerOrders, ExplorerView
+from gutree.policies.base import PolicyBase
+from gutree.policies.communication import complete_graph, flooding
+from gutree.policies.knowledge import build_summaries, local_aliens
+from gutree.policies.orders import FORMATION_CODE, OrderBuilder
+
+GRAPHS = ("complete", "range")
+
+
+@dataclass
+class GutFC(PolicyBase):
+    """GUT (FC): one team, one GUT (module docstring)."""
+
+    graph: str = "complete"
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if self.graph not in GRAPHS:
+            raise ValueError(f"GutFC.graph: must be one of {GRAPHS}, got {self.graph!r}")
+
+    @property
+    def name(self) -> str:
+        """``"gut-fc"``."""
+        return "gut-fc"
+
+    def decide(self, view: ExplorerView, rng: np.random.Generator) -> ExplorerOrders:
+        """Orders for every explorer (one tree call for all teams)."""
+        self.info.observe(view)
+        out = OrderBuilder(view)
+        alive = np.asarray(view.alive, dtype=bool)
+        if not alive.any():
+            return out.build(self.needs_config)
+        adjacency = complete_graph(alive) if self.graph == "complete" else view.communication
+        labels, rounds = flooding(adjacency, alive)
+        out.comm[:] = rounds  # the complete graph: 1 round for every living explorer
+        if self.graph == "complete":
+            out.comm[alive] = 1
+        teams = labels[None, :] == np.arange(int(labels.max()) + 1)[:, None]
+        known = local_aliens(view, teams)
+        engaged = np.flatnonzero(known.any(axis=1))
+        if engaged.size == 0:
+            return out.build(self.needs_config)
+        summaries = build_summaries(view, teams[engaged], known[engaged], self.info, rng)
+        decisions = decide_explore(summaries, self.needs_config, self.rule, rng)
+        for t, d in zip(engaged.tolist(), decisions, strict=True):
+            targets = np.asarray(d.target_ids, dtype=np.int64)
+            out.engage(np.flatnonzero(teams[t]), FORMATION_CODE[d.formation], targets)
+        return out.build(self.needs_config)

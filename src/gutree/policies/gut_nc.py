@@ -1,0 +1,59 @@
+"""GUT (NC), ``gut-nc``: noncooperation, no communication (paper, Interaction
+Experiments 1; appendix "Relative Definitions").
+
+Each living explorer that perceives an alien decides on its own knowledge summary: itself,
+the explorers within its sensing range (its observation-graph neighbours: it perceives
+them, it does not talk to them) and the aliens *it* perceives. All these trees are solved
+in one batched :func:`~gutree.domain.explore.gut.decide_explore` call. Each explorer
+takes its own decision's formation and its own role in it: with one group it engages the
+first-ranked target of its level-2 rule; with g groups it splits the explorers it knows
+by :func:`~gutree.domain.explore.formations.assign_groups` and engages its own group's
+target. Nothing is agreed, so neighbours may engage different aliens. No communication
+round is spent. Explorers that perceive no alien Patrol (Algorithm 1).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from gutree.domain.explore.gut import decide_explore
+from gutree.domain.explore.policy import ExplorerOrders, ExplorerView
+from gutree.policies.base import PolicyBase
+from gutree.policies.communication import closed_neighbourhood
+from gutree.policies.knowledge import build_summaries
+from gutree.policies.orders import FORMATION_CODE, OrderBuilder, member_groups
+
+
+@dataclass
+class GutNC(PolicyBase):
+    """GUT (NC): one GUT per explorer on its own perception (module docstring)."""
+
+    @property
+    def name(self) -> str:
+        """``"gut-nc"``."""
+        return "gut-nc"
+
+    def decide(self, view: ExplorerView, rng: np.random.Generator) -> ExplorerOrders:
+        """Orders for every explorer (one batched tree call for all deciders)."""
+        self.info.observe(view)
+        out = OrderBuilder(view)
+        alive = np.asarray(view.alive, dtype=bool)
+        known = np.asarray(view.perceived, dtype=bool) & np.asarray(view.alien_alive)[None, :]
+        deciders = np.flatnonzero(alive & known.any(axis=1))
+        if deciders.size == 0:
+            return out.build(self.needs_config)
+        members = closed_neighbourhood(view.observation, alive)[deciders]
+        summaries = build_summaries(view, members, known[deciders], self.info, rng, deciders)
+        decisions = decide_explore(summaries, self.needs_config, self.rule, rng)
+        for i, d in zip(deciders.tolist(), decisions, strict=True):
+            targets = np.asarray(d.target_ids, dtype=np.int64)
+            group = 0
+            if targets.size > 1:
+                mem = np.asarray(d.member_ids, dtype=np.int64)
+                group = int(member_groups(view, mem, targets)[int(np.flatnonzero(mem == i)[0])])
+            out.formation[i] = FORMATION_CODE[d.formation]
+            out.group[i] = group
+            out.target[i] = targets[group]
+        return out.build(self.needs_config)

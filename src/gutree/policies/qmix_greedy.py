@@ -1,0 +1,98 @@
+"""QMIX (PC), ``qmix-greedy``: the paper's baseline, its decision part only (paper,
+Interaction Experiments 2). Not a learned QMIX: the paper itself uses only QMIX's
+decentralised greedy execution, which it describes as a rule, implemented here.
+
+Partial communication: each living explorer shares information with the explorers it
+observes (observation-graph neighbours; one round each, for explorers with at least one
+neighbour). On that local knowledge it computes the winning probability W of the paper's
+level-1 formula (:func:`gutree.needs.winning.winning_probability`) from the numbers n of
+known explorers (itself included) and m of known aliens, at their mean energies (aliens'
+energies from the information model), abilities unmodulated; it attacks if
+``W >= attack_threshold`` (default 0.5: winning at least as likely as not) and defends
+otherwise, and targets the known alien with the lowest HP (ties: lower index), chosen on
+its own (no agreement step). One group. No alien known: Patrol. Fully vectorised.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+from gutree.domain.explore.policy import ExplorerOrders, ExplorerView
+from gutree.domain.explore.state import ATTACK, DEFEND
+from gutree.needs.winning import winning_probability
+from gutree.policies.base import PolicyBase
+from gutree.policies.communication import closed_neighbourhood
+from gutree.policies.knowledge import ENERGY_FLOOR, estimates_for, local_aliens
+from gutree.policies.orders import OrderBuilder
+
+BoolArray = npt.NDArray[np.bool_]
+FloatArray = npt.NDArray[np.float64]
+#: Default W threshold for Attack (docs/policies.md).
+ATTACK_THRESHOLD = 0.5
+
+
+@dataclass
+class QmixGreedy(PolicyBase):
+    """The paper's QMIX baseline as a greedy rule (module docstring)."""
+
+    attack_threshold: float = ATTACK_THRESHOLD
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if not (np.isfinite(self.attack_threshold) and self.attack_threshold >= 0):
+            raise ValueError(
+                f"QmixGreedy.attack_threshold: must be >= 0, got {self.attack_threshold!r}"
+            )
+
+    @property
+    def name(self) -> str:
+        """``"qmix-greedy"``."""
+        return "qmix-greedy"
+
+    def decide(self, view: ExplorerView, rng: np.random.Generator) -> ExplorerOrders:
+        """Orders for every explorer."""
+        self.info.observe(view)
+        out = OrderBuilder(view)
+        alive = np.asarray(view.alive, dtype=bool)
+        local = closed_neighbourhood(view.observation, alive)
+        out.comm[:] = (local.sum(axis=1) > 1).astype(np.int64)
+        known = local_aliens(view, local)
+        deciders = np.flatnonzero(alive & known.any(axis=1))
+        if deciders.size == 0:
+            return out.build(self.needs_config)
+        mem, kn = local[deciders], known[deciders]
+        w = local_win_probability(view, mem, kn, self, rng)
+        out.formation[deciders] = np.where(w >= self.attack_threshold, ATTACK, DEFEND)
+        hp = np.where(kn, np.asarray(view.alien_hp)[None, :], np.inf)
+        out.target[deciders] = np.argmin(hp, axis=1)
+        return out.build(self.needs_config)
+
+
+def local_win_probability(
+    view: ExplorerView,
+    members: BoolArray,
+    known: BoolArray,
+    policy: PolicyBase,
+    rng: np.random.Generator,
+) -> FloatArray:
+    """W per decider from (n, m) at the mean energies of its members and known aliens."""
+    cfg = policy.needs_config
+    mf = members.astype(np.float64)
+    kf = known.astype(np.float64)
+    n = mf.sum(axis=1)
+    m = kf.sum(axis=1)
+    e_exp = (mf @ np.asarray(view.energy, dtype=np.float64)) / n
+    est = estimates_for(view, members, policy.info, rng)
+    e_al = np.maximum((np.asarray(est.energy) * kf).sum(axis=1) / m, ENERGY_FLOOR)
+    return winning_probability(
+        cfg.explorer_gamma * e_exp,
+        cfg.explorer_delta * e_exp,
+        cfg.alien_gamma * e_al,
+        cfg.alien_delta * e_al,
+        n,
+        m,
+        cfg,
+    )

@@ -1,0 +1,8 @@
+"""Make the crafted-fixture helpers (``crafted.py``) importable by this directory's tests."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).parent))

@@ -1,0 +1,287 @@
+"""The PettingZoo face of the Explore domain (``gutree.domain.explore.env``)."""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+import pytest
+from pettingzoo.test import api_test, parallel_api_test, parallel_seed_test
+
+from gutree.domain.explore import ATTACK, DEFEND, PATROL, RETREAT
+from gutree.domain.explore.env import env as aec_env
+from gutree.domain.explore.env import parallel_env
+from gutree.domain.explore.env_spaces import N_ALLY, N_ENEMY, N_OWN, EnvConfig
+from gutree.errors import ConfigError
+
+SMALL = {"n_explorers": 6, "n_aliens": 6}
+
+
+def _random_actions(env, rng):  # type: ignore[no-untyped-def]
+    return {a: int(rng.integers(env.action_space(a).n)) for a in env.agents}
+
+
+def test_parallel_api_explorers() -> None:
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # the API test warns on convention breaches
+        parallel_api_test(parallel_env(config=SMALL, ticks_per_step=16), num_cycles=400)
+
+
+def test_parallel_api_both_sides_team_perception() -> None:
+    e = parallel_env(config=SMALL, learnable="both", perception="team", ticks_per_step=16)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        parallel_api_test(e, num_cycles=400)
+
+
+def test_parallel_seed_test() -> None:
+    parallel_seed_test(lambda: parallel_env(config=SMALL, learnable="both"), num_cycles=50)
+
+
+def test_aec_api() -> None:
+    api_test(aec_env(config=SMALL, ticks_per_step=16), num_cycles=50)
+
+
+def test_same_seed_same_episode_different_seed_differs() -> None:
+    def episode(seed: int) -> list[np.ndarray]:
+        e = parallel_env(config=SMALL, ticks_per_step=8)
+        obs, _ = e.reset(seed=seed)
+        rng = np.random.default_rng(123)
+        out = [np.stack(list(obs.values())), e.state()]
+        for _ in range(60):
+            obs, *_ = e.step(_random_actions(e, rng))
+            if not e.agents:
+                break
+            out += [np.stack(list(obs.values())), e.state()]
+        return out
+
+    a, b, c = episode(5), episode(5), episode(6)
+    assert len(a) == len(b) and all(np.array_equal(x, y) for x, y in zip(a, b, strict=True))
+    assert not np.array_equal(a[1], c[1])  # aliens are scattered by the seed
+
+
+def test_spaces_cached_and_contain_everything() -> None:
+    e = parallel_env(config=SMALL, learnable="both", perception="team", ticks_per_step=8)
+    obs, _ = e.reset(seed=1)
+    rng = np.random.default_rng(0)
+    for _ in range(150):
+        assert e.state() in e.state_space
+        for a, o in obs.items():
+            assert e.observation_space(a) is e.observation_space(a)
+            assert e.action_space(a) is e.action_space(a)
+            assert o.dtype == np.float32 and o in e.observation_space(a), a
+        obs, *_ = e.step(_random_actions(e, rng))
+        if not e.agents:
+            obs, _ = e.reset()
+
+
+def _reference_obs(e, name: str) -> np.ndarray:  # type: ignore[no-untyped-def]
+    """Observation of one agent recomputed with plain numpy from the documented layout."""
+    s, w, o = e.simulator.state, e.world, e.options
+    n_e = w.n_explorers
+    g = int(name.split("_")[1]) + (0 if name.startswith("explorer") else n_e)
+    side = int(g >= n_e)
+    r = w.explorer_sensing_range if side == 0 else w.alien_sensing_range
+    row = np.zeros(o.obs_dim)
+    p = s.pos[g]
+    row[:6] = [p[0] / w.map_width, p[1] / w.map_height, s.hp[g] / w.initial_hp,
+               s.energy[g] / w.initial_energy, (w.treasure_x - p[0]) / w.map_width,
+               (w.treasure_y - p[1]) / w.map_height]  # fmt: skip
+    if side == 0:
+        row[6:10] = [s.formation[g] == PATROL, s.formation[g] == ATTACK,
+                     s.formation[g] == DEFEND, s.move[g] == RETREAT]  # fmt: skip
+    t = s.target[g]
+    tg = -1 if t < 0 else (t + n_e if side == 0 else t)
+    row[10] = tg >= 0 and s.alive[tg]
+    row[11] = min(1.0, s.tick / w.step_limit)
+    row[12] = side
+    base = N_OWN
+    for block, k, width in ((0, o.k_allies, N_ALLY), (1, o.k_enemies, N_ENEMY)):
+        same = (np.arange(w.n_agents) >= n_e) == bool(side)
+        cand = np.flatnonzero(s.alive & (same if block == 0 else ~same))
+        cand = cand[cand != g]
+        diff = s.pos[cand] - p
+        d = diff[:, 0] ** 2 + diff[:, 1] ** 2  # squared, as the kernel ranks (exact ties)
+        cand, d = cand[d <= r * r], d[d <= r * r]
+        for slot, j in enumerate(cand[np.argsort(d, kind="stable")][:k]):
+            c = base + slot * width
+            row[c : c + 5] = [1.0, (s.pos[j, 0] - p[0]) / r, (s.pos[j, 1] - p[1]) / r,
+                              s.hp[j] / w.initial_hp, s.energy[j] / w.initial_energy]  # fmt: skip
+            if block == 1:
+                row[c + 5] = j == tg
+        base += k * width
+    return row
+
+
+def test_observations_match_documented_layout() -> None:
+    e = parallel_env(learnable="both", k_allies=3, k_enemies=4, ticks_per_step=20)
+    obs, _ = e.reset(seed=3)
+    rng = np.random.default_rng(1)
+    checked_enemy = False
+    for _ in range(120):
+        for a, o in obs.items():
+            if e.simulator.state.alive[e._slot[a]]:
+                np.testing.assert_allclose(o, _reference_obs(e, a), rtol=1e-6, atol=1e-6)
+                checked_enemy |= bool(o[N_OWN + 3 * N_ALLY] == 1.0)
+        obs, *_ = e.step(_random_actions(e, rng))
+        if not e.agents:
+            break
+    assert checked_enemy  # the enemy block was exercised, not only padding
+
+
+def test_actions_become_the_documented_orders() -> None:
+    e = parallel_env(ticks_per_step=1)
+    e.reset(seed=0)
+    s = e.simulator.state
+    n_e = e.world.n_explorers
+    while not e.simulator.done:  # advance until someone perceives an alien
+        e.step(dict.fromkeys(e.agents, 0))
+        diff = s.pos[:n_e, None, :] - s.pos[None, n_e:, :]
+        seen = diff[..., 0] ** 2 + diff[..., 1] ** 2 <= e.world.explorer_sensing_range**2
+        seen &= s.alive[None, n_e:]
+        if seen.any():
+            break
+    i = int(np.flatnonzero(seen.any(axis=1))[0])
+    acts = dict.fromkeys(e.agents, 9)  # everyone retreats ...
+    acts[f"explorer_{i}"] = 3  # ... but i: Attack, highest attack ability (= energy)
+    energy_before = s.energy[n_e:].copy()
+    e.step(acts)
+    cand = np.flatnonzero(seen[i])
+    expected = cand[np.argmin(-energy_before[cand])]  # first = lowest index on ties
+    assert s.formation[i] == ATTACK and s.target[i] == expected and s.group[i] == 1
+    others = np.arange(n_e) != i
+    assert (s.move[:n_e][others] == RETREAT).all() and (s.target[:n_e][others] == -1).all()
+    e.step(dict.fromkeys(e.agents, 0))
+    assert (s.formation[:n_e] == PATROL).all() and (s.target[:n_e] == -1).all()
+
+
+def test_reward_is_the_documented_formula() -> None:
+    cfg = {"hp_cost": 2.0, "energy_cost": 3.0, "kill_reward": 5.0, "win_reward": 7.0}
+    e = parallel_env(config=SMALL, learnable="both", ticks_per_step=16, **cfg)
+    e.reset(seed=2)
+    s, w, n_e = e.simulator.state, e.world, e.world.n_explorers
+    rng = np.random.default_rng(4)
+    total = 0.0
+    while e.agents:
+        hp0, en0, al0 = s.hp.copy(), s.energy.copy(), s.alive.copy()
+        _, rew, *_ = e.step(_random_actions(e, rng))
+        kills_a = int((al0[n_e:] & ~s.alive[n_e:]).sum())
+        kills_e = int((al0[:n_e] & ~s.alive[:n_e]).sum())
+        for a, r in rew.items():
+            g = e._slot[a]
+            want = -2.0 * (hp0[g] - s.hp[g]) / w.initial_hp
+            want -= 3.0 * (en0[g] - s.energy[g]) / w.initial_energy
+            want += 5.0 * (kills_a if g < n_e else kills_e)
+            if e.simulator.done:
+                want += 7.0 * (e.simulator.won == (g < n_e))
+            assert r == pytest.approx(want, abs=1e-9)
+            total += r
+    assert total != 0.0
+
+
+def test_dead_agents_leave_and_truncation_at_max_cycles() -> None:
+    e = parallel_env(config=SMALL, ticks_per_step=32)
+    e.reset(seed=0)
+    rng = np.random.default_rng(0)
+    gone: set[str] = set()
+    saw_death = False
+    while e.agents:
+        _, _, term, trunc, _ = e.step(_random_actions(e, rng))
+        assert not gone & set(term)
+        for a in term:
+            if term[a] or trunc[a]:
+                gone.add(a)
+            if term[a] and not e.simulator.done:
+                saw_death = True
+                assert not e.simulator.state.alive[e._slot[a]]
+    assert gone == set(e.possible_agents)
+    assert saw_death  # this seeded episode has deaths before its end
+    e = parallel_env(config=SMALL, max_cycles=5)
+    e.reset(seed=0)
+    for _ in range(5):
+        _, _, term, trunc, _ = e.step(dict.fromkeys(e.agents, 0))
+    assert all(trunc.values()) and not any(term.values()) and e.agents == []
+
+
+def test_both_sides_learnable_aliens_follow_their_actions() -> None:
+    e = parallel_env(config=SMALL, learnable="both", ticks_per_step=8)
+    obs, _ = e.reset(seed=0)
+    assert {a.split("_")[0] for a in obs} == {"explorer", "alien"}
+    s, n_e = e.simulator.state, e.world.n_explorers
+    for _ in range(80):  # aliens hold: never a target, never a step
+        pos_a = s.pos[n_e:].copy()
+        e.step({a: 0 for a in e.agents})
+        assert (s.target[n_e:] == -1).all() and np.array_equal(s.pos[n_e:], pos_a)
+    for _ in range(300):  # explorers advance, aliens chase their nearest explorer
+        e.step({a: (1 if a.startswith("alien") else 0) for a in e.agents})
+        if (s.target[n_e:] >= 0).any() or not e.agents:
+            break
+    j = int(np.flatnonzero(s.target[n_e:] >= 0)[0])
+    assert s.mode[n_e + j] == 0  # Independent
+    assert e.simulator.result().alien_policy == "external"
+
+
+def test_aliens_learnable_only() -> None:
+    e = parallel_env(config=SMALL, learnable="aliens")
+    obs, _ = e.reset(seed=0)
+    assert sorted(obs) == [f"alien_{j}" for j in range(6)]
+    assert e.simulator.result().policy == "nearest"
+
+
+def test_bad_input_is_rejected() -> None:
+    with pytest.raises(ConfigError, match=r"EnvConfig: unknown key"):
+        parallel_env(colour="red")
+    with pytest.raises(ConfigError, match=r"EnvConfig\.learnable"):
+        parallel_env(learnable="nobody")
+    with pytest.raises(ConfigError, match=r"EnvConfig\.ticks_per_step"):
+        EnvConfig(ticks_per_step=0)
+    with pytest.raises(ValueError, match="render_mode"):
+        parallel_env(render_mode="human")
+    e = parallel_env(config=SMALL)
+    e.reset(seed=0)
+    with pytest.raises(ValueError, match=r"explorer actions must be integers in \[0, 9\]"):
+        e.step({"explorer_0": 10})
+
+
+def test_render_rgb_array_frames() -> None:
+    e = parallel_env(config=SMALL, render_mode="rgb_array", ticks_per_step=40)
+    e.reset(seed=0)
+    first = e.render()
+    assert first is not None and first.dtype == np.uint8 and first.ndim == 3
+    assert first.shape[2] == 3
+    assert len(np.unique(first.reshape(-1, 3), axis=0)) > 5  # not blank
+    for _ in range(10):
+        e.step(dict.fromkeys(e.agents, 0))
+    later = e.render()
+    assert later is not None and later.shape == first.shape
+    assert not np.array_equal(first, later)
+    assert parallel_env(config=SMALL).render() is None
+
+
+def test_ten_thousand_random_steps() -> None:
+    e = parallel_env(config=SMALL, learnable="both", ticks_per_step=4)
+    e.reset(seed=11)
+    for a in e.possible_agents:
+        e.action_space(a).seed(7)
+    episodes = 0
+    for _ in range(10_000):
+        _, rew, _, _, _ = e.step({a: e.action_space(a).sample() for a in e.agents})
+        assert all(np.isfinite(r) for r in rew.values())
+        if not e.agents:
+            episodes += 1
+            e.reset()
+    assert episodes >= 1
+
+
+@pytest.mark.parametrize("perception", ["own", "team"])
+def test_communication_charged_only_on_order_changes_with_team_perception(
+    perception: str,
+) -> None:
+    e = parallel_env(config=SMALL, perception=perception, comm_rounds=2, ticks_per_step=1)
+    e.reset(seed=0)
+    rounds = []
+    for action in (0, 9, 9, 0):
+        e.step(dict.fromkeys(e.agents, action))
+        rounds.append(e.simulator.result().communication_rounds)
+    per_change = 2 * 6 if perception == "team" else 0
+    assert rounds == [0, per_change, per_change, 2 * per_change]

@@ -1,0 +1,56 @@
+"""SIGKILL in the middle, rerun: every trial exactly once, records equal an uninterrupted run."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+from experiments_fake_trial import FAKE_PATH
+from kill_run_script import CELLS, TRIALS
+
+from gutree.experiments.store import LOG_NAME, load_records, read_log
+
+HERE = Path(__file__).resolve().parent
+
+
+def _env(delay: str) -> dict[str, str]:
+    env = dict(os.environ)
+    env["GUTREE_TRIAL_FN"] = FAKE_PATH
+    env["GUTREE_FAKE_DELAY"] = delay
+    env["PYTHONPATH"] = os.pathsep.join([str(HERE), env.get("PYTHONPATH", "")])
+    return env
+
+
+def _cmd(out: Path, workers: int) -> list[str]:
+    return [sys.executable, str(HERE / "kill_run_script.py"), str(out), str(workers)]
+
+
+@pytest.mark.slow
+def test_sigkill_then_resume(tmp_path: Path) -> None:
+    total = len(CELLS) * TRIALS
+    killed = tmp_path / "killed"
+    proc = subprocess.Popen(_cmd(killed, 2), env=_env("0.05"))
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:
+        if (killed / LOG_NAME).exists() and len(read_log(killed / LOG_NAME)) >= 8:
+            break
+        time.sleep(0.02)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    partial = len(read_log(killed / LOG_NAME))
+    assert 8 <= partial < total, "the kill must land in the middle of the run"
+    assert not (killed / "trials.parquet").exists()
+
+    subprocess.run(_cmd(killed, 2), env=_env("0"), check=True)
+    clean = tmp_path / "clean"
+    subprocess.run(_cmd(clean, 1), env=_env("0"), check=True)
+
+    log = read_log(killed / LOG_NAME)
+    keys = [(r["cell"], r["trial"]) for r in log]
+    assert len(keys) == len(set(keys)) == total
+    assert load_records(killed) == load_records(clean)

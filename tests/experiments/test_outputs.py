@@ -1,0 +1,120 @@
+"""Tables, figures and both reports from a small synthetic run (fake trial function)."""
+
+from __future__ import annotations
+
+import base64
+from pathlib import Path
+
+import pytest
+from experiments_fake_trial import fake_trial_record
+
+from gutree.experiments.backends import LocalBackend
+from gutree.experiments.grids import sweep_cells
+from gutree.experiments.reproduce import reproduce
+from gutree.experiments.store import load_records
+from gutree.experiments.sweep import sweep
+
+pytestmark = pytest.mark.slow
+
+
+@pytest.fixture(scope="module")
+def run_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("reproduce")
+    result = reproduce(
+        out,
+        trials=4,
+        seed=9,
+        backend=LocalBackend(workers=1),
+        trial_fn=fake_trial_record,
+        progress=False,
+    )
+    assert result.stats.ran == 36 * 4
+    return out
+
+
+def test_records_and_files(run_dir: Path) -> None:
+    records = load_records(run_dir)
+    assert len(records) == 144
+    for name in (
+        "trials.parquet",
+        "trials.csv",
+        "report.md",
+        "report.html",
+        "tables/interaction_win_rate.md",
+        "tables/interaction_win_rate.csv",
+        "tables/system_utility.md",
+        "tables/system_utility.csv",
+        "tables/cells.csv",
+    ):
+        assert (run_dir / name).is_file(), name
+    for stem in (
+        "interaction_avg_hp",
+        "interaction_lost_per_kill",
+        "interaction_hp_per_kill",
+        "information_avg_hp",
+        "information_lost_per_kill",
+        "information_hp_per_kill",
+        "mountains_hp_per_win",
+        "mountains_energy_per_win",
+        "mountains_lost_per_win",
+    ):
+        png = run_dir / "figures" / f"{stem}.png"
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", stem
+        assert (run_dir / "figures" / f"{stem}.svg").read_text().lstrip().startswith("<?xml")
+
+
+def test_tables_show_ours_beside_the_paper(run_dir: Path) -> None:
+    md = (run_dir / "tables" / "interaction_win_rate.md").read_text()
+    assert "GUT (FC) paper" in md and "70%" in md  # the paper's 20v30 GUT (FC)
+    util = (run_dir / "tables" / "system_utility.md").read_text()
+    assert "70% / 1077.37 / 2649.80" in util
+    csv_text = (run_dir / "tables" / "system_utility.csv").read_text()
+    assert "Com WR_low" in csv_text.splitlines()[0]
+
+
+def test_reports(run_dir: Path) -> None:
+    md = (run_dir / "report.md").read_text()
+    for section in ("## Tables", "## Figures", "## The paper's claims", "## Decision landscape"):
+        assert section in md
+    assert "GUT (FC) wins more than gut-nc at 20v30" in md
+    html = (run_dir / "report.html").read_text()
+    assert 'src="figures/' not in html  # self-contained
+    payload = html.split("data:image/png;base64,", 1)[1].split('"', 1)[0]
+    assert base64.b64decode(payload)[:4] == b"\x89PNG"
+
+
+def test_rerun_is_a_noop_and_identical(run_dir: Path) -> None:
+    before = load_records(run_dir)
+    again = reproduce(
+        run_dir,
+        trials=4,
+        seed=9,
+        backend=LocalBackend(workers=1),
+        trial_fn=fake_trial_record,
+        progress=False,
+    )
+    assert again.stats.ran == 0 and again.stats.skipped == 144
+    assert load_records(run_dir) == before
+
+
+def test_sweep_with_a_never_winning_cell_reports_na(tmp_path: Path) -> None:
+    cells = sweep_cells([20], [30], ["gut-fc", "never-wins"])
+    sweep(
+        cells,
+        tmp_path,
+        trials=5,
+        seed=2,
+        backend=LocalBackend(workers=1),
+        trial_fn=fake_trial_record,
+        progress=False,
+    )
+    rows = (tmp_path / "tables" / "cells.md").read_text().splitlines()
+    never = next(r for r in rows if "never-wins" in r)
+    cols = [c.strip() for c in never.strip("|").split("|")]
+    assert cols[9].startswith("0%") and cols[10] == "n/a" and cols[11] == "n/a"
+    assert "inf" not in never
+    csv_row = next(
+        r for r in (tmp_path / "tables" / "cells.csv").read_text().splitlines() if "never-wins" in r
+    )
+    assert ",,," in csv_row  # n/a is an empty field, never 0 or inf
+    assert (tmp_path / "figures" / "sweep_avg_hp.png").is_file()

@@ -1,0 +1,82 @@
+"""Durable append, torn-line repair, resume without duplicates, final tables."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import pyarrow.parquet as pq
+import pytest
+from experiments_fake_trial import fake_trial_record
+
+from gutree.errors import ConfigError
+from gutree.experiments.grids import sweep_cells
+from gutree.experiments.spec import expand_specs
+from gutree.experiments.store import TrialStore, load_records, read_log, write_tables
+
+MANIFEST = {"kind": "test", "root_seed": 3}
+
+
+def _records(n: int = 6) -> list[dict[str, object]]:
+    specs = expand_specs(sweep_cells([20, 25], [25], ["gut-fc"]), n // 2, root_seed=3)
+    return [fake_trial_record(s) for s in specs]
+
+
+def test_append_resume_and_no_duplicates(tmp_path: Path) -> None:
+    recs = _records()
+    store = TrialStore(tmp_path)
+    assert store.open(MANIFEST) == set()
+    assert store.append(recs[:4]) == 4
+    assert store.append(recs[2:5]) == 1  # two already stored
+    again = TrialStore(tmp_path)
+    assert len(again.open(MANIFEST)) == 5
+    assert again.append(recs) == 1
+    assert len(read_log(again.log_path)) == 6
+
+
+def test_torn_last_line_is_cut(tmp_path: Path) -> None:
+    recs = _records()
+    store = TrialStore(tmp_path)
+    store.open(MANIFEST)
+    store.append(recs[:3])
+    with open(store.log_path, "ab") as fh:
+        fh.write(b'{"cell": "sweep/x", "tri')
+    assert len(read_log(store.log_path)) == 3
+    again = TrialStore(tmp_path)
+    assert len(again.open(MANIFEST)) == 3
+    again.append(recs[3:])
+    assert [r["trial"] for r in read_log(again.log_path)] == [r["trial"] for r in recs]
+
+
+def test_resume_with_another_seed_is_refused(tmp_path: Path) -> None:
+    TrialStore(tmp_path).open(MANIFEST)
+    with pytest.raises(ConfigError, match=r"seed: .* holds a run with seed 3, not 4"):
+        TrialStore(tmp_path).open({"kind": "test", "root_seed": 4})
+
+
+def test_final_tables_sorted_and_consistent(tmp_path: Path) -> None:
+    recs = _records()
+    write_tables(tmp_path, list(reversed(recs)))
+    rows = pq.read_table(tmp_path / "trials.parquet").to_pylist()
+    assert [(r["cell"], r["trial"]) for r in rows] == sorted((r["cell"], r["trial"]) for r in recs)
+    assert rows == load_records(tmp_path)
+    assert sorted(rows, key=lambda r: (r["cell"], r["trial"])) == sorted(
+        recs,
+        key=lambda r: (str(r["cell"]), int(r["trial"])),  # type: ignore[arg-type]
+    )
+    with open(tmp_path / "trials.csv") as fh:
+        table = list(csv.DictReader(fh))
+    assert list(table[0])[:11] == [
+        "cell",
+        "trial",
+        "seed",
+        "explorers",
+        "aliens",
+        "policy",
+        "alien_policy",
+        "info",
+        "mountains",
+        "won",
+        "steps",
+    ]
+    assert [float(r["explorer_hp_spent"]) for r in table] == [r["explorer_hp_spent"] for r in rows]
