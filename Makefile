@@ -21,7 +21,7 @@ $(VENV)/.installed-test: pyproject.toml | $(BIN)/python
 	touch $@ $(VENV)/.installed-run
 
 run: $(VENV)/.installed-run
-	$(BIN)/gutree solve '[[3,-1],[-2,4]]' --row-labels Attack,Defend --col-labels Attack,Defend $(RUN_ARGS)
+	$(BIN)/gutree reproduce $(RUN_ARGS)
 
 test: $(VENV)/.installed-test
 	$(BIN)/python -m pytest -n 2 --durations=15

@@ -1,8 +1,6 @@
-"""The trial seam: record layout, non-finite metrics, missing layers, the test override."""
+"""The trial seam: record layout, non-finite metrics, the test override."""
 
 from __future__ import annotations
-
-import sys
 
 import numpy as np
 import pytest
@@ -12,7 +10,6 @@ from gutree.experiments.grids import sweep_cells
 from gutree.experiments.spec import expand_specs
 from gutree.experiments.trial import (
     TRIAL_FN_ENV,
-    SimulatorUnavailableError,
     default_trial_fn,
     load_trial_fn,
     make_record,
@@ -39,12 +36,6 @@ def test_non_finite_or_non_scalar_metric_is_an_error(bad: object) -> None:
 def test_missing_won_is_an_error() -> None:
     with pytest.raises(GutreeError, match="won"):
         make_record(SPEC, {"steps": 1})
-
-
-def test_missing_policies_layer_is_named(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setitem(sys.modules, "gutree.policies", None)
-    with pytest.raises(SimulatorUnavailableError, match=r"gutree\.policies"):
-        run_trial_record(SPEC)
 
 
 def test_trial_fn_override(monkeypatch: pytest.MonkeyPatch) -> None:

@@ -70,7 +70,7 @@ def build_view(
     )
 
 
-@pytest.fixture
+@pytest.fixture(scope="session")
 def make_view() -> Callable[..., ExplorerView]:
     """The :func:`build_view` factory."""
     return build_view

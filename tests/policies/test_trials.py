@@ -58,3 +58,18 @@ def test_fc_charges_one_round_per_living_participant_per_decision() -> None:
     result = sim.result()
     assert decisions >= 1
     assert result.communication_rounds == rounds
+
+
+@pytest.mark.parametrize("options", [{"graph": "range"}, {"rule": "sample"}, {"rule": "greedy"}])
+def test_fc_variants_run_and_twins_agree(options) -> None:
+    cfg = ExploreConfig.from_dict({"n_explorers": 8, "n_aliens": 6})
+    records = [
+        run_trial(
+            cfg,
+            make_explorer_policy("gut-fc", "learned", **options),
+            make_alien_policy("qmix-greedy"),
+            21,
+        ).to_record()
+        for _ in range(2)
+    ]
+    assert records[0] == records[1]

@@ -9,7 +9,6 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from gutree import policies
 from gutree.domain.explore import (
     ExploreConfig,
     NearestExplorers,
@@ -18,7 +17,7 @@ from gutree.domain.explore import (
     trace_trial,
 )
 from gutree.errors import BackendUnavailableError
-from gutree.render import render_replay, render_spec, trace_frame
+from gutree.render import render_replay, trace_frame
 from gutree.render.replay import frame_indices
 
 CFG = ExploreConfig(n_explorers=5, n_aliens=5, n_mountains=2)
@@ -74,19 +73,3 @@ def test_bad_paths_and_mp4_backend(trace: Trace, tmp_path: Path) -> None:
             render_replay(trace, mp4, max_frames=5)
     else:
         assert render_replay(trace, mp4, max_frames=5).stat().st_size > 0
-
-
-def test_render_spec_plays_the_spec_trial(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    from gutree.experiments.spec import TrialSpec
-
-    def build(policy, alien_policy, info, config):  # type: ignore[no-untyped-def]
-        assert (policy, alien_policy, info) == ("nearest", "self", "complete")
-        assert (config.n_explorers, config.n_aliens, config.n_mountains) == (4, 3, 1)
-        return NearestExplorers(), SelfInterestedAliens()
-
-    monkeypatch.setattr(policies, "build_trial_policies", build, raising=False)
-    spec = TrialSpec(cell="c", trial=0, seed=5, explorers=4, aliens=3, policy="nearest",
-                     alien_policy="self", info="complete", mountains=1)  # fmt: skip
-    path = render_spec(spec, tmp_path / "spec.gif", trace_every=200, max_frames=8)
-    with Image.open(path) as im:
-        assert 2 <= im.n_frames <= 8

@@ -11,6 +11,7 @@ from __future__ import annotations
 import sys
 
 import typer
+from typer.exceptions import TyperException
 
 from gutree.cli import decide, landscape, reproduce, simulate, solve, sweep
 from gutree.errors import GutreeError
@@ -28,25 +29,26 @@ for _module in (solve, decide, landscape, simulate, sweep, reproduce):
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run the CLI; return the process exit status."""
+    """Run the CLI; return the process exit status.
+
+    Usage errors (typer's own ``TyperException`` family: a bad option value, a missing
+    argument) and user errors (``ValueError``, gutree's errors, a missing file) are printed
+    as one ``error: ...`` line on stderr; nothing the user typed produces a traceback.
+    """
     try:
-        app(args=argv, standalone_mode=False)
-    except (ValueError, GutreeError, FileNotFoundError, OSError) as exc:
+        code = app(args=argv, standalone_mode=False)
+    except TyperException as exc:
+        typer.echo(f"error: {exc.format_message()}", err=True)
+        return int(exc.exit_code) or 2
+    except (ValueError, GutreeError, OSError) as exc:
         typer.echo(f"error: {exc}", err=True)
         return 2
     except typer.Exit as exc:
         return int(exc.exit_code or 0)
-    except typer.Abort:
+    except (typer.Abort, KeyboardInterrupt):
         typer.echo("aborted", err=True)
-        return 1
-    except Exception as exc:  # click usage errors arrive here in standalone_mode=False
-        import click
-
-        if isinstance(exc, click.exceptions.ClickException):
-            typer.echo(f"error: {exc.format_message()}", err=True)
-            return exc.exit_code
-        raise
-    return 0
+        return 130
+    return int(code) if isinstance(code, int) else 0
 
 
 if __name__ == "__main__":

@@ -20,6 +20,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from gutree.experiments import metrics as m
+from gutree.experiments.paper import INFO_LABELS as INFO_ORDER
 from gutree.experiments.stats import (
     NA,
     Interval,
@@ -123,7 +124,14 @@ def mountain_claims(records: Sequence[Record], seed: int) -> list[Claim]:
     mount = {c: r for c, r in groups.items() if c.startswith("mountains/")}
     info = {c: r for c, r in groups.items() if c.startswith("information/")}
     out: list[Claim] = []
-    for rows in mount.values():
+    order = list(INFO_ORDER)
+
+    def rank(rows: list[Record]) -> int:
+        name = rows[0]["info"]
+        return order.index(name) if name in order else len(order)
+
+    ranked = sorted(mount.values(), key=rank)
+    for rows in ranked:
         e, a, name = rows[0]["explorers"], rows[0]["aliens"], rows[0]["info"]
         base = _find(info, explorers=e, aliens=a, info=name)
         for col, what in ((m.ENERGY, "energy"), (m.HP, "HP")):
@@ -171,7 +179,10 @@ def _closeness_interval(
 def information_claims(records: Sequence[Record], seed: int) -> list[Claim]:
     """Linear closer to complete than polynomial, per ratio, and the 4-of-5 rule."""
     cells = {c: r for c, r in group_by_cell(records).items() if c.startswith("information/")}
-    ratios = sorted({(int(r[0]["explorers"]), int(r[0]["aliens"])) for r in cells.values()})
+    ratios = sorted(
+        {(int(r[0]["explorers"]), int(r[0]["aliens"])) for r in cells.values()},
+        key=lambda ea: (ea[0], -ea[1]),  # the paper's order: 20:30, 20:25, 25:25, ...
+    )
     out: list[Claim] = []
     for e, a in ratios:
         lin, poly, com = (

@@ -5,16 +5,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from gutree.errors import ConfigError, GutreeError
+from gutree.domain.explore import trace_trial
+from gutree.errors import ConfigError
 from gutree.experiments.seeds import trial_rng
 from gutree.experiments.spec import TrialSpec
 from gutree.experiments.trial import trial_parts
+from gutree.render import render_replay as render_trace
 
 REPLAY_SUFFIXES = (".gif", ".mp4")
-
-
-class RenderUnavailableError(GutreeError, RuntimeError):
-    """``gutree.render`` (or the simulator's trace) is not available."""
 
 
 def check_replay_path(path: Path) -> None:
@@ -30,13 +28,7 @@ def render_replay(
     policies and Generator) with a trace every ``trace_every`` ticks, and write its replay
     with ``gutree.render.render_replay``."""
     check_replay_path(path)
-    try:
-        from gutree import render
-    except ImportError as exc:
-        raise RenderUnavailableError(f"--render: gutree.render is not available ({exc})") from exc
     config, explorer_policy, alien_policy = trial_parts(spec)
-    from gutree.domain.explore import trace_trial
-
     result, trace = trace_trial(
         config, explorer_policy, alien_policy, trial_rng(spec.seed), trace_every=trace_every
     )
@@ -44,5 +36,5 @@ def render_replay(
     caption = (
         f"{spec.policy} vs {spec.alien_policy} aliens ({spec.info}), seed {spec.seed}: {outcome}"
     )
-    written = render.render_replay(trace, path, fps=fps, max_frames=max_frames, caption=caption)
+    written = render_trace(trace, path, fps=fps, max_frames=max_frames, caption=caption)
     return Path(written)

@@ -21,19 +21,17 @@ from typing import Any
 
 import numpy as np
 
+from gutree.domain.explore import AlienPolicy, ExploreConfig, ExplorerPolicy, run_trial
 from gutree.errors import ConfigError, GutreeError
 from gutree.experiments.seeds import trial_rng
 from gutree.experiments.spec import TrialSpec
+from gutree.policies import make_alien_policy, make_explorer_policy
 
 Record = dict[str, Any]
 TrialFn = Callable[[TrialSpec], Record]
 
 #: Environment variable naming a replacement trial function (tests only).
 TRIAL_FN_ENV = "GUTREE_TRIAL_FN"
-
-
-class SimulatorUnavailableError(GutreeError, RuntimeError):
-    """The simulator or the policies layer a trial needs is not importable."""
 
 
 def _scalar(name: str, value: Any) -> bool | int | float | str:
@@ -63,14 +61,8 @@ def make_record(spec: TrialSpec, metrics: Mapping[str, Any]) -> Record:
     return record
 
 
-def spec_config(spec: TrialSpec) -> Any:
+def spec_config(spec: TrialSpec) -> ExploreConfig:
     """The simulator config of a spec: its overrides plus team sizes and mountains."""
-    try:
-        from gutree.domain.explore import ExploreConfig
-    except ImportError as exc:
-        raise SimulatorUnavailableError(
-            f"the Explore simulator is not available (gutree.domain.explore: {exc})"
-        ) from exc
     values: dict[str, Any] = dict(spec.overrides)
     values["n_explorers"] = spec.explorers
     values["n_aliens"] = spec.aliens
@@ -78,33 +70,20 @@ def spec_config(spec: TrialSpec) -> Any:
     return ExploreConfig.from_dict(values)
 
 
-def trial_parts(spec: TrialSpec) -> tuple[Any, Any, Any]:
+def trial_parts(spec: TrialSpec) -> tuple[ExploreConfig, ExplorerPolicy, AlienPolicy]:
     """``(config, explorer_policy, alien_policy)`` of a spec, fresh objects from the
     registries of ``gutree.policies`` (the information model is the explorer policy's)."""
     config = spec_config(spec)
-    try:
-        from gutree.policies import make_alien_policy, make_explorer_policy
-    except ImportError as exc:
-        raise SimulatorUnavailableError(
-            f"the policies layer is not available (gutree.policies: {exc})"
-        ) from exc
     explorer_policy = make_explorer_policy(spec.policy, info=spec.info)
     alien_policy = make_alien_policy(spec.alien_policy)
     return config, explorer_policy, alien_policy
 
 
-def _build_and_run(spec: TrialSpec) -> Mapping[str, Any]:
-    config, explorer_policy, alien_policy = trial_parts(spec)
-    from gutree.domain.explore import run_trial
-
-    result = run_trial(config, explorer_policy, alien_policy, trial_rng(spec.seed))
-    metrics: Mapping[str, Any] = result.to_record()
-    return metrics
-
-
 def run_trial_record(spec: TrialSpec) -> Record:
     """Run one trial of the Explore domain and return its record row."""
-    return make_record(spec, _build_and_run(spec))
+    config, explorer_policy, alien_policy = trial_parts(spec)
+    result = run_trial(config, explorer_policy, alien_policy, trial_rng(spec.seed))
+    return make_record(spec, result.to_record())
 
 
 def load_trial_fn(path: str) -> TrialFn:

@@ -29,7 +29,7 @@ def test_group_passes_two_mountains_to_the_goal_without_collision() -> None:
     order(sim, [-1] * 25, move=ADVANCE)
     used_edge = False
     while not sim.done:
-        sim.step(2)
+        sim.step(2, stop_at_decision=False)
         used_edge |= bool((sim.state.edge_dir[: cfg.n_explorers] != 0).any())
         assert no_collision(sim)
     assert sim.won
@@ -42,16 +42,16 @@ def test_a_lone_explorer_head_on_stops_on_the_tie_then_breaks_it() -> None:
     )
     order(sim, [-1], move=ADVANCE)
     while sim.state.edge_wait[0] == 0:
-        sim.step(1)
+        sim.step(1, stop_at_decision=False)
     stopped_at = sim.state.pos[0].copy()
-    sim.step(29)  # waiting out the tie (n = m = 0 collision-free agents on each side)
+    sim.step(29, stop_at_decision=False)  # waiting out the tie (n = m = 0 collision-free agents on each side)
     assert np.array_equal(sim.state.pos[0], stopped_at)
     assert sim.state.edge_wait[0] == 30
-    sim.step(1)  # the tie-break: +tangent when both sides are equally close to the goal
+    sim.step(1, stop_at_decision=False)  # the tie-break: +tangent when both sides are equally close to the goal
     assert sim.state.edge_dir[0] == 1
     assert not np.array_equal(sim.state.pos[0], stopped_at)
     while not sim.done:
-        sim.step(100)
+        sim.step(100, stop_at_decision=False)
         assert no_collision(sim)
     assert sim.won
 

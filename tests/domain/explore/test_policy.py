@@ -83,3 +83,20 @@ def test_formation_shapes() -> None:
     arrow = formation_offsets(PATROL, 25, 4.0)
     assert arrow[:, 0].max() == pytest.approx(0.0)  # the column tip is the front point
     assert np.unique(arrow.round(9), axis=0).shape[0] == 25  # no two members share a slot
+
+
+def test_the_explorer_view_shows_truth_for_perceived_aliens_only() -> None:
+    cfg = ExploreConfig.from_dict({"n_explorers": 2, "n_aliens": 2})
+    sim = Simulator(cfg, None, None, 0)
+    sim.state.pos[:2] = [(50, 50), (52, 50)]
+    sim.state.pos[2:] = [(60, 50), (150, 10)]
+    sim.state.target[2:] = [1, 0]
+    v = sim.explorer_view()
+    assert v.perceived.tolist() == [[True, False], [True, False]]
+    assert v.alien_perceived.tolist() == [True, False]
+    assert v.alien_hp.tolist() == [100.0, 0.0]
+    assert v.alien_positions[1].tolist() == [0.0, 0.0]
+    assert v.alien_target is not None and v.alien_target.tolist() == [1, -1]
+    assert v.observation.tolist() == [[False, True], [True, False]]
+    assert v.hp_asc == 0.0
+    assert not v.positions.flags.writeable

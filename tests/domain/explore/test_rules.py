@@ -19,7 +19,7 @@ def duel(formation: int = PATROL, **overrides: object):  # type: ignore[no-untyp
 
 def test_one_exchange_costs_exactly_the_paper_figures() -> None:
     sim = duel()
-    sim.step(1)
+    sim.step(1, stop_at_decision=False)
     s = sim.state
     assert s.hp[0] == 100.0 - 0.15
     assert s.hp[1] == 100.0 - 0.05
@@ -33,9 +33,9 @@ def test_one_exchange_costs_exactly_the_paper_figures() -> None:
 
 def test_one_attack_per_attack_period_and_abilities_fall_with_energy() -> None:
     sim = duel(attack_period=5)
-    sim.step(5)
+    sim.step(5, stop_at_decision=False)
     assert sim.result().explorer_attacks == 1  # ticks 1..4 are the cooldown
-    sim.step(1)
+    sim.step(1, stop_at_decision=False)
     s = sim.state
     assert sim.result().explorer_attacks == 2
     second = hit_damage(0.15, 100.0 - 0.03, 1.0, 100.0 - 0.01, 1.0, 100.0, 0.1)
@@ -49,7 +49,7 @@ def test_one_attack_per_attack_period_and_abilities_fall_with_energy() -> None:
 def test_movement_step_costs_its_energy() -> None:
     sim = make_crafted([(14.0, 56.0)], [(0.0, 0.0)], alien_sensing_range=5.0)
     order(sim, [-1], move=ADVANCE)
-    sim.step(10)
+    sim.step(10, stop_at_decision=False)
     s = sim.state
     assert s.moves[0] == pytest.approx(10.0, rel=1e-12)
     assert s.energy[0] == pytest.approx(100.0 - 10 * 0.015, rel=1e-12)
@@ -67,7 +67,7 @@ def test_communication_rounds_are_charged_per_round() -> None:
 def test_death_at_hp_zero_and_hp_spent_is_capped() -> None:
     sim = duel()
     sim.state.hp[1] = 0.04
-    sim.step(1)
+    sim.step(1, stop_at_decision=False)
     r = sim.result()
     assert not sim.state.alive[1]
     assert sim.state.hp[1] == 0.0
@@ -78,13 +78,13 @@ def test_death_at_hp_zero_and_hp_spent_is_capped() -> None:
 def test_no_energy_no_move_no_attack() -> None:
     sim = duel()
     sim.state.energy[0] = 0.0
-    sim.step(3)
+    sim.step(3, stop_at_decision=False)
     assert sim.result().explorer_attacks == 0
     assert sim.state.hp[1] == 100.0
     sim2 = make_crafted([(14.0, 56.0)], [(0.0, 0.0)])
     order(sim2, [-1], move=ADVANCE)
     sim2.state.energy[0] = 0.0
-    sim2.step(5)
+    sim2.step(5, stop_at_decision=False)
     assert sim2.state.pos[0].tolist() == [14.0, 56.0]
 
 
@@ -92,7 +92,7 @@ def test_attack_formation_deals_more_and_takes_more_than_defend() -> None:
     lost = {}
     for formation in (ATTACK, DEFEND):
         sim = duel(formation=formation)
-        sim.step(1)
+        sim.step(1, stop_at_decision=False)
         lost[formation] = (100.0 - sim.state.hp[1], 100.0 - sim.state.hp[0])
     dealt_a, taken_a = lost[ATTACK]
     dealt_d, taken_d = lost[DEFEND]
@@ -108,7 +108,7 @@ def first_kill_tick(targets: list[int]) -> int:
     order(sim, targets, move=HOLD)
     alien_order(sim, [-1, -1])
     while sim.state.alive[6:].all():
-        sim.step(1)
+        sim.step(1, stop_at_decision=False)
     return sim.tick
 
 

@@ -15,6 +15,12 @@ group's frame (x forward, y to the left), ``spacing`` apart:
 
 The offsets are relative to the formation's *front point* (largest x); the kernels place
 that point at a stand-off from the target (see ``docs/explore-domain.md``).
+
+Formation units (:func:`formation_units`): a formation is laid out per *unit*, not per
+group index: the living ADVANCE explorers that share their group, their target and their
+cluster of the observation graph (explorers within sensing range, transitively) at the
+decision. Explorers of different clusters or with different targets never share one
+formation centre, even when a policy gives them the same group index.
 """
 
 from __future__ import annotations
@@ -24,7 +30,7 @@ import math
 import numpy as np
 from numba import njit
 
-from gutree.domain.explore.state import ATTACK, DEFEND, BoolArray, FloatArray, IntArray
+from gutree.domain.explore.state import ADVANCE, ATTACK, DEFEND, BoolArray, FloatArray, IntArray
 
 _SQRT3_2 = math.sqrt(3.0) / 2.0
 _COS45 = math.sqrt(0.5)
@@ -113,3 +119,51 @@ def assign_groups(positions: FloatArray, alive: BoolArray, targets: FloatArray) 
         group[free[take]] = i
         free = np.delete(free, take)
     return group
+
+
+@njit(cache=True)
+def _root(parent: IntArray, i: int) -> int:
+    while parent[i] != i:
+        parent[i] = parent[parent[i]]
+        i = parent[i]
+    return i
+
+
+@njit(cache=True)
+def formation_units(  # type: ignore[no-untyped-def]
+    pos, alive, group, target, move, n_e, sense_range, unit
+):  # fmt: skip
+    """Fill ``unit[:n_e]`` with the explorers' formation units (module docstring).
+
+    Living ADVANCE explorers with equal ``group`` and ``target`` that are connected in
+    the observation graph (pairs within ``sense_range``, transitively, among those
+    explorers) form one unit; units are numbered 0, 1, ... in order of their lowest
+    member index. Other explorers (dead, RETREAT, HOLD) get -1.
+    """
+    parent = np.arange(n_e)
+    r2 = sense_range * sense_range
+    for i in range(n_e):
+        if not alive[i] or move[i] != ADVANCE:
+            continue
+        for k in range(i + 1, n_e):
+            if not alive[k] or move[k] != ADVANCE:
+                continue
+            if group[k] != group[i] or target[k] != target[i]:
+                continue
+            if (pos[i, 0] - pos[k, 0]) ** 2 + (pos[i, 1] - pos[k, 1]) ** 2 <= r2:
+                a = _root(parent, i)
+                b = _root(parent, k)
+                if a != b:
+                    parent[max(a, b)] = min(a, b)
+    label = np.full(n_e, -1, dtype=np.int64)
+    n_units = 0
+    for i in range(n_e):
+        unit[i] = -1
+        if not alive[i] or move[i] != ADVANCE:
+            continue
+        r = _root(parent, i)
+        if label[r] < 0:
+            label[r] = n_units
+            n_units += 1
+        unit[i] = label[r]
+    return n_units

@@ -16,6 +16,7 @@ from numba import njit
 from gutree.domain.explore import combat, movement
 from gutree.domain.explore.config import ExploreConfig
 from gutree.domain.explore.state import (
+    ADVANCE,
     C_A_EVENT,
     C_DONE,
     C_E_EVENT,
@@ -25,6 +26,7 @@ from gutree.domain.explore.state import (
     C_WIN_TICK,
     C_WON,
     CIRCLE,
+    RETREAT,
     ExploreState,
     FloatArray,
 )
@@ -61,12 +63,22 @@ def pack_params(c: ExploreConfig) -> FloatArray:
 
 
 @njit(cache=True)
-def sense(s_pos, alive, target, known, new_pending, counters, p, n_e):  # type: ignore[no-untyped-def]
-    """Algorithm 1 triggers; returns event bits (EV_EXPLORER, EV_ALIEN)."""
+def sense(s_pos, alive, target, move, sees, known, new_pending, counters, p, n_e):  # type: ignore[no-untyped-def]
+    """Algorithm 1 triggers; returns event bits (EV_EXPLORER, EV_ALIEN).
+
+    Explorer events: an alien perceived for the first time; a pending target death
+    (``C_E_EVENT``); the optional re-decision period; and two per-explorer edge triggers
+    on ``sees`` (perceives at least one living alien): a RETREAT explorer that stops
+    perceiving any alien (its retreat is over: Algorithm 1's ``beta == 0`` branch), and
+    an ADVANCE explorer without a living target that starts perceiving one (``beta != 0``
+    again, e.g. a known alien met after a retreat). Edge triggers fire once per change,
+    so they cannot repeat while nothing changes.
+    """
     n = s_pos.shape[0]
     ev = 0
     es2 = p[P_E_SENSE] ** 2
     as2 = p[P_A_SENSE] ** 2
+    now = np.zeros(max(n_e, 1), dtype=np.bool_)
     for j in range(n_e, n):
         if not alive[j]:
             continue
@@ -78,6 +90,7 @@ def sense(s_pos, alive, target, known, new_pending, counters, p, n_e):  # type: 
             d2 = (s_pos[i, 0] - s_pos[j, 0]) ** 2 + (s_pos[i, 1] - s_pos[j, 1]) ** 2
             if d2 <= es2:
                 seen_by_e = True
+                now[i] = True
             if d2 <= as2:
                 sees_e = True
         if seen_by_e and not known[j - n_e]:
@@ -94,6 +107,15 @@ def sense(s_pos, alive, target, known, new_pending, counters, p, n_e):  # type: 
                 ev |= EV_ALIEN
             else:
                 target[j] = -1
+    for i in range(n_e):
+        if alive[i]:
+            if move[i] == RETREAT and sees[i] and not now[i]:
+                ev |= EV_EXPLORER
+            t = target[i]
+            free = t < 0 or not alive[t + n_e]
+            if move[i] == ADVANCE and free and now[i] and not sees[i]:
+                ev |= EV_EXPLORER
+        sees[i] = now[i]
     if counters[C_E_EVENT] > 0:
         ev |= EV_EXPLORER
     if counters[C_A_EVENT] > 0:
@@ -106,7 +128,7 @@ def sense(s_pos, alive, target, known, new_pending, counters, p, n_e):  # type: 
 
 @njit(cache=True)
 def act(  # type: ignore[no-untyped-def]
-    pos, heading, hp, energy, alive, group, target, formation, slot, move, cooldown,
+    pos, heading, hp, energy, alive, unit, target, formation, slot, move, cooldown,
     edge_dir, edge_wait, moves, hits, attacks, died_pending, hp_uc, counters, p,
     polys_e, polys_a, n_e,
 ):  # fmt: skip
@@ -116,7 +138,7 @@ def act(  # type: ignore[no-untyped-def]
         heading,
         energy,
         alive,
-        group,
+        unit,
         target,
         formation,
         slot,
@@ -160,8 +182,8 @@ def _outcome(pos, alive, formation, counters, p, n_e):  # type: ignore[no-untype
 
 @njit(cache=True)
 def run_ticks(  # type: ignore[no-untyped-def]
-    pos, heading, hp, energy, alive, group, target, formation, slot, move, cooldown,
-    edge_dir, edge_wait, moves, hits, attacks, known, new_pending, died_pending, hp_uc,
+    pos, heading, hp, energy, alive, unit, target, formation, slot, move, cooldown,
+    edge_dir, edge_wait, moves, hits, attacks, sees, known, new_pending, died_pending, hp_uc,
     counters, p, polys_e, polys_a, n_e, max_ticks, skip_sense, stop_mask,
 ):  # fmt: skip
     """Run up to ``max_ticks`` ticks; return at an event in ``stop_mask`` (before acting
@@ -173,11 +195,11 @@ def run_ticks(  # type: ignore[no-untyped-def]
         if counters[C_DONE] > 0:
             return EV_DONE, ran
         if not skip:
-            ev = sense(pos, alive, target, known, new_pending, counters, p, n_e)
+            ev = sense(pos, alive, target, move, sees, known, new_pending, counters, p, n_e)
             if ev & stop_mask:
                 return ev, ran
         skip = False
-        act(pos, heading, hp, energy, alive, group, target, formation, slot, move, cooldown,
+        act(pos, heading, hp, energy, alive, unit, target, formation, slot, move, cooldown,
             edge_dir, edge_wait, moves, hits, attacks, died_pending, hp_uc, counters, p,
             polys_e, polys_a, n_e)  # fmt: skip
         ran += 1
@@ -197,9 +219,9 @@ def run_state(
 ) -> tuple[int, int]:
     """:func:`run_ticks` on the arrays of ``s`` (in place)."""
     ev, ran = run_ticks(
-        s.pos, s.heading, s.hp, s.energy, s.alive, s.group, s.target, s.formation, s.slot,
+        s.pos, s.heading, s.hp, s.energy, s.alive, s.unit, s.target, s.formation, s.slot,
         s.move, s.cooldown, s.edge_dir, s.edge_wait, s.moves, s.hits_received, s.attacks,
-        s.known, s.new_pending, s.died_pending, s.hp_uc, s.counters, p, polys_e, polys_a,
+        s.sees, s.known, s.new_pending, s.died_pending, s.hp_uc, s.counters, p, polys_e, polys_a,
         s.n_explorers, max_ticks, skip_sense, stop_mask,
     )  # fmt: skip
     return int(ev), int(ran)

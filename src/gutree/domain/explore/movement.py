@@ -2,16 +2,21 @@
 
 Explorers (per order ``move``):
 
+Formations are laid out per *formation unit* (:func:`formations.formation_units`: living
+ADVANCE explorers sharing group, target and observation-graph cluster at the decision);
+a unit's slots and centroid count only members that can still move (energy left), so a
+member without energy never stalls the others.
+
 - ADVANCE with a living target: an explorer within attack range of its target holds its
-  position and fights; one out of range closes in on its slot. The group's formation is
-  laid out towards the target (forward axis from the group centroid to the target), its
+  position and fights; one out of range closes in on its slot. The unit's formation is
+  laid out towards the target (forward axis from the unit centroid to the target), its
   front point at a stand-off of ``0.75 * explorer_attack_range`` from the target; a slot
   farther than
   ``0.9 * explorer_attack_range`` from the target is pulled radially into that disc
   (everyone in the group can reach the target) and one nearer than the two body radii
   is pushed out.
 - ADVANCE without a living target: shortest path to the treasure in formation: the
-  group's slots are laid around its centroid (mean offset removed), facing the treasure,
+  unit's slots are laid around its centroid (mean offset removed), facing the treasure,
   and shifted ``formation_spacing`` ahead, so the formation advances and re-forms.
 - RETREAT: straight back towards the start, no attacks. HOLD: stay.
 
@@ -56,20 +61,23 @@ def _unit(x: float, y: float) -> tuple[float, float, float]:
 
 
 @njit(cache=True)
-def _group_stats(pos, alive, group, slot, n_e):  # type: ignore[no-untyped-def]
-    cnt = np.zeros(3, dtype=np.int64)
-    cen = np.zeros((3, 2))
+def _group_stats(pos, alive, energy, unit, slot, n_e):  # type: ignore[no-untyped-def]
+    """Members, slots and centroid of every formation unit, counting only explorers that
+    can still move (alive, energy left, in a unit): a stalled member neither holds a slot
+    nor drags the centre, so the others never wait for it."""
+    cnt = np.zeros(max(n_e, 1), dtype=np.int64)
+    cen = np.zeros((max(n_e, 1), 2))
     for i in range(n_e):
-        if alive[i]:
-            g = group[i]
-            slot[i] = cnt[g]
-            cnt[g] += 1
-            cen[g, 0] += pos[i, 0]
-            cen[g, 1] += pos[i, 1]
-    for g in range(3):
-        if cnt[g] > 0:
-            cen[g, 0] /= cnt[g]
-            cen[g, 1] /= cnt[g]
+        u = unit[i]
+        if alive[i] and energy[i] > 0.0 and u >= 0:
+            slot[i] = cnt[u]
+            cnt[u] += 1
+            cen[u, 0] += pos[i, 0]
+            cen[u, 1] += pos[i, 1]
+    for u in range(cnt.shape[0]):
+        if cnt[u] > 0:
+            cen[u, 0] /= cnt[u]
+            cen[u, 1] /= cnt[u]
     return cnt, cen
 
 
@@ -85,13 +93,15 @@ def _mean_offset(formation: int, n: int, spacing: float) -> tuple[float, float]:
 
 
 @njit(cache=True)
-def _desired(i, pos, alive, group, target, formation, slot, move, cnt, cen, p, n_e):  # type: ignore[no-untyped-def]
+def _desired(i, pos, alive, unit, target, formation, slot, move, cnt, cen, p, n_e):  # type: ignore[no-untyped-def]
     """Point explorer i heads for and the route length checked for mountains."""
     if move[i] == HOLD:
         return pos[i, 0], pos[i, 1], 0.0
     if move[i] == RETREAT:
         return p[_SX], p[_SY], p[_E_SENSE]
-    g = group[i]
+    g = unit[i]
+    if g < 0:
+        return pos[i, 0], pos[i, 1], 0.0
     sp = p[_SPACING]
     ox, oy = slot_offset(formation[i], slot[i], cnt[g], sp)
     t = target[i]
@@ -133,11 +143,11 @@ def _desired(i, pos, alive, group, target, formation, slot, move, cnt, cen, p, n
 
 @njit(cache=True)
 def move_explorers(  # type: ignore[no-untyped-def]
-    pos, heading, energy, alive, group, target, formation, slot, move, edge_dir, edge_wait,
+    pos, heading, energy, alive, unit, target, formation, slot, move, edge_dir, edge_wait,
     moves, counters, p, polys, n_e,
 ):  # fmt: skip
     """Move every living explorer with energy one tick (Adapting The Edge included)."""
-    cnt, cen = _group_stats(pos, alive, group, slot, n_e)
+    cnt, cen = _group_stats(pos, alive, energy, unit, slot, n_e)
     step = p[_STEP]
     want = np.zeros(n_e, dtype=np.bool_)
     clear = np.zeros(n_e, dtype=np.bool_)
@@ -150,7 +160,7 @@ def move_explorers(  # type: ignore[no-untyped-def]
         clear[i] = True
         if energy[i] <= 0.0:
             continue
-        dx, dy, route = _desired(i, pos, alive, group, target, formation, slot, move, cnt,
+        dx, dy, route = _desired(i, pos, alive, unit, target, formation, slot, move, cnt,
                                  cen, p, n_e)  # fmt: skip
         ux, uy, d = _unit(dx - pos[i, 0], dy - pos[i, 1])
         if d < 1e-9:

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Protocol, runtime_checkable
 
 import numpy as np
+from numba import njit
 
 from gutree.domain.explore.formations import assign_groups
 from gutree.domain.explore.state import (
@@ -75,6 +76,10 @@ class ExplorerView:
         Living explorers within communication range of each other (no self loops).
     treasure : (2,)
         Treasure position.
+    alien_target, alien_mode : (n_a,) int or None
+        Truth for perceived aliens: the explorer each one attacks (-1 none) and its mode
+        (INDEPENDENT / DEPENDENT); -1 / 0 for the others. Optional (``None`` when a view
+        is built by hand); the simulator always fills them.
     """
 
     tick: int
@@ -105,6 +110,8 @@ class ExplorerView:
     observation: BoolArray
     communication: BoolArray
     treasure: FloatArray
+    alien_target: IntArray | None = None
+    alien_mode: IntArray | None = None
 
     @property
     def n_explorers(self) -> int:
@@ -115,6 +122,27 @@ class ExplorerView:
     def n_aliens(self) -> int:
         """Number of aliens (living or dead)."""
         return int(self.alien_hp.shape[0])
+
+
+_ORDER_FIELDS = ("formation", "target", "group", "comm_rounds", "move")
+_MAX_ROUNDS = 1_000_000
+
+
+def _order_limits(n_aliens: int) -> tuple[tuple[int, int], ...]:
+    return ((0, 2), (-1, n_aliens - 1), (0, 2), (0, _MAX_ROUNDS), (0, 2))
+
+
+@njit(cache=True)
+def _orders_in_range(formation, target, group, comm, move, n_aliens):  # type: ignore[no-untyped-def]
+    """Every order value in range (the fast path of :meth:`ExplorerOrders.validate`)."""
+    for i in range(formation.shape[0]):
+        if formation[i] < 0 or formation[i] > 2 or group[i] < 0 or group[i] > 2:
+            return False
+        if target[i] < -1 or target[i] >= n_aliens or move[i] < 0 or move[i] > 2:
+            return False
+        if comm[i] < 0 or comm[i] > _MAX_ROUNDS:
+            return False
+    return True
 
 
 @dataclass(frozen=True)
@@ -144,15 +172,18 @@ class ExplorerOrders:
     move: IntArray
 
     def validate(self, n_explorers: int, n_aliens: int) -> None:
-        """Raise ValueError naming the field if a shape or a value is out of range."""
-        limits = {
-            "formation": (0, 2),
-            "target": (-1, n_aliens - 1),
-            "group": (0, 2),
-            "comm_rounds": (0, 1_000_000),
-            "move": (0, 2),
-        }
-        for name, (low, high) in limits.items():
+        """Raise ValueError naming the field if a shape or a value is out of range.
+
+        One vectorised check (the five arrays stacked, one min and one max per row); only
+        when it fails are the fields checked one by one for the message.
+        """
+        arrays = (self.formation, self.target, self.group, self.comm_rounds, self.move)
+        if all(
+            type(a) is np.ndarray and a.shape == (n_explorers,) and a.dtype == np.int64
+            for a in arrays
+        ) and _orders_in_range(*arrays, n_aliens):
+            return
+        for name, (low, high) in zip(_ORDER_FIELDS, _order_limits(n_aliens), strict=True):
             _check_int_array(f"ExplorerOrders.{name}", getattr(self, name), n_explorers,
                              low, high)  # fmt: skip
 

@@ -78,6 +78,8 @@ def explorer_view(s: ExploreState, c: ExploreConfig) -> ExplorerView:
         observation=_ro(graph(s.pos[e], s.alive[e], c.explorer_sensing_range)),
         communication=_ro(graph(s.pos[e], s.alive[e], c.communication_range)),
         treasure=_ro(np.array([c.treasure_x, c.treasure_y])),
+        alien_target=_ro(np.where(seen, s.target[a], -1)),
+        alien_mode=_ro(np.where(seen, s.mode[a], 0)),
     )
 
 

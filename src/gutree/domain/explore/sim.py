@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from gutree.domain.explore.config import ExploreConfig
+from gutree.domain.explore.formations import formation_units
 from gutree.domain.explore.kernels import EV_ALIEN, EV_DONE, EV_EXPLORER, pack_params, run_state
 from gutree.domain.explore.mountains import mountain_polygons
 from gutree.domain.explore.policy import (
@@ -129,8 +130,16 @@ class Simulator:
         return self.state.tick
 
     # -------------------------------------------------------------------- running
-    def step(self, n_ticks: int = 1) -> int:
-        """Advance up to ``n_ticks`` ticks (fewer if the trial ends); return ticks run."""
+    def step(self, n_ticks: int = 1, stop_at_decision: bool = True) -> int:
+        """Advance up to ``n_ticks`` ticks; return the ticks run.
+
+        Fewer ticks run if the trial ends, or (``stop_at_decision``, the default) when a
+        side without a policy has a pending decision: the simulator then returns with
+        :attr:`needs_explorer_decision` / :attr:`needs_alien_decision` set, before acting
+        on that tick, so an external driver can loop ``apply_*_orders`` + ``step(n)``.
+        The next call resumes from there whether or not orders were applied. With
+        ``stop_at_decision=False`` the flag is only set and the ticks keep running.
+        """
         if n_ticks < 0:
             raise ValueError(f"n_ticks: must be >= 0, got {n_ticks}")
         done_ticks = 0
@@ -148,8 +157,10 @@ class Simulator:
             if ev & EV_DONE or self.done:
                 break
             if ev & (EV_EXPLORER | EV_ALIEN):
-                self._handle(ev)
+                external = self._handle(ev)
                 self._skip_sense = True
+                if external and stop_at_decision:
+                    break
         return done_ticks
 
     def run(self) -> TrialResult:
@@ -158,12 +169,15 @@ class Simulator:
             self.step(self.config.step_limit)
         return self.result()
 
-    def _handle(self, ev: int) -> None:
+    def _handle(self, ev: int) -> bool:
+        """Serve the events; return True if one waits for an external decision."""
         s = self.state
+        external = False
         if ev & EV_EXPLORER:
             s.counters[C_E_EVENT] = 0.0
             if self.explorer_policy is None:
                 self.needs_explorer_decision = True
+                external = True
             else:
                 orders = self.explorer_policy.decide(self.explorer_view(), self.rng)
                 self.apply_explorer_orders(orders)
@@ -171,8 +185,10 @@ class Simulator:
             s.counters[C_A_EVENT] = 0.0
             if self.alien_policy is None:
                 self.needs_alien_decision = True
+                external = True
             else:
                 self.apply_alien_orders(self.alien_policy.decide(self.alien_view(), self.rng))
+        return external
 
     # -------------------------------------------------------------- views, orders
     def explorer_view(self) -> ExplorerView:
@@ -184,7 +200,11 @@ class Simulator:
         return alien_view(self.state, self.config)
 
     def apply_explorer_orders(self, orders: ExplorerOrders) -> None:
-        """Put explorer orders in force; charge their communication rounds (one decision)."""
+        """Put explorer orders in force; charge their communication rounds (one decision).
+
+        The formation units are fixed here (:func:`formations.formation_units`): living
+        ADVANCE explorers sharing group, target and observation-graph cluster.
+        """
         s, c = self.state, self.config
         n_e = s.n_explorers
         orders.validate(n_e, s.n_aliens)
@@ -192,6 +212,8 @@ class Simulator:
         s.target[:n_e] = orders.target
         s.group[:n_e] = orders.group
         s.move[:n_e] = orders.move
+        formation_units(s.pos, s.alive, s.group, s.target, s.move, n_e,
+                        c.explorer_sensing_range, s.unit)  # fmt: skip
         talk = s.alive[:n_e] & (s.energy[:n_e] > 0)
         rounds = np.where(talk, orders.comm_rounds, 0)
         new_e = np.maximum(0.0, s.energy[:n_e] - rounds * c.communication_cost)

@@ -63,8 +63,12 @@ class ExploreState:
         Opposing-side local index or -1.
     formation : (n,) int64
         PATROL, ATTACK, DEFEND or CIRCLE (explorers).
+    unit : (n,) int64
+        Formation unit of an explorer (-1: not in a formation: dead, RETREAT or HOLD),
+        fixed at each explorer decision by :func:`formations.formation_units`: the living
+        ADVANCE explorers sharing group, target and observation-graph cluster.
     slot : (n,) int64
-        Slot of the agent inside its group's formation.
+        Slot of the agent inside its unit's formation.
     move : (n,) int64
         ADVANCE, RETREAT or HOLD (explorers' orders).
     mode : (n,) int64
@@ -77,6 +81,9 @@ class ExploreState:
         Ticks spent stopped on an Edge tie.
     moves, hits_received, attacks : (n,) float64
         Per-agent movement steps (fractional), hits received and attacks made.
+    sees : (n_e,) bool
+        Explorer i perceived at least one living alien at the last sense (edge triggers
+        of the retreat / contact decision events, see :mod:`kernels`).
     known : (n_a,) bool
         Aliens perceived at least once by some explorer (Algorithm 1's "new alien").
     new_pending : (n_a,) bool
@@ -100,6 +107,7 @@ class ExploreState:
     group: IntArray
     target: IntArray
     formation: IntArray
+    unit: IntArray
     slot: IntArray
     move: IntArray
     mode: IntArray
@@ -109,6 +117,7 @@ class ExploreState:
     moves: FloatArray
     hits_received: FloatArray
     attacks: FloatArray
+    sees: BoolArray
     known: BoolArray
     new_pending: BoolArray
     died_pending: BoolArray
@@ -159,6 +168,7 @@ def empty_state(n_explorers: int, n_aliens: int) -> ExploreState:
         group=np.zeros(n, dtype=np.int64),
         target=np.full(n, -1, dtype=np.int64),
         formation=np.zeros(n, dtype=np.int64),
+        unit=np.where(side == ALIEN, -1, 0).astype(np.int64),
         slot=np.zeros(n, dtype=np.int64),
         move=np.zeros(n, dtype=np.int64),
         mode=np.zeros(n, dtype=np.int64),
@@ -168,6 +178,7 @@ def empty_state(n_explorers: int, n_aliens: int) -> ExploreState:
         moves=np.zeros(n),
         hits_received=np.zeros(n),
         attacks=np.zeros(n),
+        sees=np.zeros(n_explorers, dtype=np.bool_),
         known=np.zeros(n_aliens, dtype=np.bool_),
         new_pending=np.zeros(n_aliens, dtype=np.bool_),
         died_pending=np.zeros(n_aliens, dtype=np.bool_),
