@@ -14,6 +14,7 @@ value); and the acceptance figures of issue 2.
 from __future__ import annotations
 
 import argparse
+import functools
 import time
 import warnings
 from collections.abc import Callable
@@ -26,21 +27,22 @@ from scipy.optimize import linprog
 
 from gutree.games import solve, solve_batch
 
+print = functools.partial(print, flush=True)  # progress visible when piped
+
 SIZES = [(2, 2), (2, 3), (3, 3), (10, 10), (50, 50)]
 # Combinations skipped as absurdly slow (exponential in the size):
 SKIP = {
     ("nashpy support_enumeration", (10, 10)): "exponential: 184,755 support pairs",
     ("nashpy support_enumeration", (50, 50)): "exponential",
     ("pygambit enummixed_solve", (50, 50)): "vertex enumeration of a 50-d polytope",
-    ("nashpy lemke_howson", (50, 50)): "pure-python pivoting, minutes per game",
+    ("nashpy lemke_howson", (10, 10)): "nashpy 0.0.41 pivoting overflows and does not end",
+    ("nashpy lemke_howson", (50, 50)): "as at 10x10",
+    ("pygambit lp_solve(rational)", (50, 50)): "exact rationals of float entries: ~40 s a game",
 }
 
 
 def _gambit_game(a: np.ndarray, rational: bool) -> object:
-    if rational:
-        m = np.array([[Fraction(float(v)) for v in row] for row in a], dtype=object)
-    else:
-        m = a
+    m = np.array([[Fraction(float(v)) for v in row] for row in a], dtype=object) if rational else a
     return pygambit.StrategicGame.from_arrays(m, -m)
 
 
@@ -85,10 +87,13 @@ def solvers() -> dict[str, Callable[[np.ndarray], object]]:
 
 def time_per_game(f: Callable[[np.ndarray], object], games: np.ndarray, budget: float) -> float:
     """Median over games of the microseconds per call (calls repeated for fast solvers)."""
-    f(games[0])
     t0 = time.perf_counter()
     f(games[0])
     one = time.perf_counter() - t0
+    if one < 0.05:  # warm caches of fast solvers again, then time
+        t0 = time.perf_counter()
+        f(games[0])
+        one = time.perf_counter() - t0
     reps = max(1, min(200, int(2e-3 / max(one, 1e-9))))
     out = []
     start = time.perf_counter()
@@ -135,6 +140,7 @@ def mixed_games(rng: np.random.Generator, shape: tuple[int, int], n: int) -> np.
 
 
 def main() -> None:
+    warnings.simplefilter("ignore", RuntimeWarning)  # nashpy's tableau overflows
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--quick", action="store_true", help="fewer games, shorter budgets")
     args = ap.parse_args()

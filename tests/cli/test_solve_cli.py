@@ -85,3 +85,13 @@ def test_bad_csv(tmp_path: Path) -> None:
     f.write_text("1,2\n3,x\n")
     with pytest.raises(ValueError, match=r"--file: line 2 is not comma-separated numbers"):
         solve_cli.run_solve(None, f, None, None, "auto", False)
+
+
+def test_through_gutree_main(capsys: pytest.CaptureFixture[str]) -> None:
+    from gutree.cli.main import main
+
+    assert main(["solve", "[[3,-1],[-2,4]]", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["value"] == pytest.approx(1.0)
+    assert main(["solve", "[[3,-1],[-2]]"]) == 2
+    err = capsys.readouterr().err
+    assert err == "error: payoffs: rows have different lengths [1, 2]\n"

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from gutree.errors import SolverError
 from gutree.games.equilibrium import BatchEquilibrium
 from gutree.games.small import MAX_KERNELS, n_kernels, solve_small_batch
 from gutree.games.solver import canonical_lp
@@ -55,5 +56,7 @@ def solve_batch(payoffs: object) -> BatchEquilibrium:
     for k in todo:
         x, y, v, code = canonical_lp(p[k])
         xs[k], ys[k], vs[k], codes[k] = x, y, v, code
-        pure[k] = x.max() == 1.0 and y.max() == 1.0
+        pure[k] = code == 0 or (x.max() == 1.0 and y.max() == 1.0)
+    if not (np.isfinite(vs).all() and np.isfinite(xs).all() and np.isfinite(ys).all()):
+        raise SolverError("solve_batch: a non-finite result (please report the payoffs)")
     return BatchEquilibrium(xs, ys, vs, pure, codes)

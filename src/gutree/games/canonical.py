@@ -25,8 +25,7 @@ import numpy as np
 from scipy.optimize import linprog
 
 from gutree.errors import SolverError
-from gutree.games.game import FloatArray, tolerance
-from gutree.games.small import PTOL
+from gutree.games.game import PTOL, FloatArray, tolerance
 
 #: Work limits of the search for large degenerate games (numbers of LPs / linear solves).
 MAX_SUPPORT_LPS = 5000

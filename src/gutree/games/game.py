@@ -16,6 +16,8 @@ FloatArray = npt.NDArray[np.float64]
 
 #: Relative tolerance factor: every tolerance in the engine is ``RTOL * max(1, max|A|)``.
 RTOL = 1e-9
+#: A probability below this is treated as zero when a support is read off a solution.
+PTOL = 1e-10
 
 
 def tolerance(payoffs: FloatArray) -> float:

@@ -8,8 +8,7 @@ from scipy.optimize import linprog
 
 from gutree.errors import SolverError
 from gutree.games.checks import regret_values
-from gutree.games.game import FloatArray, tolerance
-from gutree.games.small import PTOL
+from gutree.games.game import PTOL, FloatArray, tolerance
 
 
 def _lp_row(a: FloatArray) -> tuple[FloatArray, FloatArray, float]:

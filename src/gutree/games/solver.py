@@ -2,15 +2,19 @@
 
 from __future__ import annotations
 
+import math
 from typing import Literal
 
 import numpy as np
 
+from gutree.errors import SolverError
 from gutree.games.canonical import certified_unique, first_face
+from gutree.games.checks import regret_values
 from gutree.games.equilibrium import METHODS, Equilibrium
 from gutree.games.game import FloatArray, ZeroSumGame, check_game, tolerance
 from gutree.games.lp import solve_lp
-from gutree.games.small import MAX_KERNELS, n_kernels, quick, solve_small
+from gutree.games.pure import quick
+from gutree.games.small import MAX_KERNELS, n_kernels, solve_small
 
 Method = Literal["auto", "pure", "2x2", "support", "lp", "gambit"]
 _METHODS = ("auto", "pure", "2x2", "support", "lp", "gambit")
@@ -44,7 +48,11 @@ def _small(a: FloatArray) -> tuple[FloatArray, FloatArray, float, int, int]:
 
 
 def _pack(x: FloatArray, y: FloatArray, v: float, code: int) -> Equilibrium:
-    return Equilibrium(x, y, v, bool(x.max() == 1.0 and y.max() == 1.0), METHODS[code])
+    # same is_pure rule as solve_small_batch: a saddle point, or two pure strategies
+    if not math.isfinite(v):
+        raise SolverError(f"{METHODS[code]}: non-finite value {v}")
+    pure = code == 0 or (code != 1 and bool(x.max() == 1.0 and y.max() == 1.0))
+    return Equilibrium(x, y, v, pure, METHODS[code])
 
 
 def canonical_lp(a: FloatArray) -> tuple[FloatArray, FloatArray, float, int]:
@@ -75,6 +83,8 @@ def canonical_lp(a: FloatArray) -> tuple[FloatArray, FloatArray, float, int]:
     yc = np.zeros(a.shape[1])
     xc[rows] = _reduced(np.ascontiguousarray(a[rows]), v, row=True)
     yc[cols] = _reduced(np.ascontiguousarray(a[:, cols]), v, row=False)
+    if max(regret_values(a, xc, yc)) > tol:  # never observed; keep the valid LP answer
+        return x, y, v, 3
     return xc, yc, float(xc @ a @ yc), 3
 
 
