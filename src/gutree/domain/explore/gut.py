@@ -129,10 +129,14 @@ class _How:
         return np.asarray(out, dtype=np.float64)
 
 
+#: The default coefficients, built (and validated) once: configs are frozen.
+DEFAULT_CONFIG = NeedsConfig()
+
+
 @functools.lru_cache(maxsize=32)
 def build_explore_gut(config: NeedsConfig | None = None) -> GUT:
     """The three-level Explore GUT for ``config`` (cached per config: configs are frozen)."""
-    cfg = NeedsConfig() if config is None else config
+    cfg = DEFAULT_CONFIG if config is None else config
     return GUT(
         [
             Level("what", LEVEL1_LABELS, LEVEL1_LABELS, _What()),
@@ -153,7 +157,7 @@ def decide_explore(
     A summary without any known alien gives Patrol with one group and no tree call
     (Algorithm 1, last lines).
     """
-    cfg = NeedsConfig() if config is None else config
+    cfg = DEFAULT_CONFIG if config is None else config
     items = [summaries] if isinstance(summaries, KnowledgeSummary) else list(summaries)
     for i, s in enumerate(items):
         if not isinstance(s, KnowledgeSummary):
