@@ -44,10 +44,12 @@ def test_a_lone_explorer_head_on_stops_on_the_tie_then_breaks_it() -> None:
     while sim.state.edge_wait[0] == 0:
         sim.step(1, stop_at_decision=False)
     stopped_at = sim.state.pos[0].copy()
-    sim.step(29, stop_at_decision=False)  # waiting out the tie (n = m = 0 collision-free agents on each side)
+    # waiting out the tie (n = m = 0 collision-free agents on each side)
+    sim.step(29, stop_at_decision=False)
     assert np.array_equal(sim.state.pos[0], stopped_at)
     assert sim.state.edge_wait[0] == 30
-    sim.step(1, stop_at_decision=False)  # the tie-break: +tangent when both sides are equally close to the goal
+    # the tie-break: +tangent when both sides are equally close to the goal
+    sim.step(1, stop_at_decision=False)
     assert sim.state.edge_dir[0] == 1
     assert not np.array_equal(sim.state.pos[0], stopped_at)
     while not sim.done:

@@ -57,6 +57,7 @@ class Recorder:
     calls: list[tuple[int, bool, bool, bool]] = dataclasses.field(default_factory=list)
     inner: NearestExplorers = dataclasses.field(default_factory=NearestExplorers)
     last_targets: np.ndarray | None = None
+    last_alive: np.ndarray | None = None
 
     @property
     def name(self) -> str:
@@ -70,21 +71,28 @@ class Recorder:
             self.last_targets is not None
             and any(view.died[t] for t in set(self.last_targets.tolist()) if t >= 0)
         )
-        self.calls.append((view.tick, bool(view.new_aliens.any()), target_died,
-                           bool(view.died.any())))  # fmt: skip
+        # an explorer died, or one without a living target started perceiving an alien
+        other = False
+        if self.last_targets is not None and self.last_alive is not None:
+            lt = self.last_targets
+            free = (lt < 0) | ~view.alien_alive[np.maximum(lt, 0)]
+            contact = view.alive & free & view.perceived.any(axis=1)
+            other = bool((self.last_alive & ~view.alive).any() or contact.any())
+        self.calls.append((view.tick, bool(view.new_aliens.any()), target_died, other))
         orders = self.inner.decide(view, rng)
         self.last_targets = orders.target.copy()
+        self.last_alive = view.alive.copy()
         return orders
 
 
-def test_decisions_only_on_new_aliens_or_target_deaths() -> None:
+def test_decisions_only_on_algorithm_1_events() -> None:
     cfg = ExploreConfig.from_dict({"n_explorers": 12, "n_aliens": 12})
     pol = Recorder()
     sim = Simulator(cfg, pol, SelfInterestedAliens(), 4)
     r = sim.run()
     assert r.decisions == len(pol.calls) >= 2
-    for tick, new, target_died, _ in pol.calls:
-        assert new or target_died, f"decision at tick {tick} with nothing new"
+    for tick, new, target_died, other in pol.calls:
+        assert new or target_died or other, f"decision at tick {tick} with nothing new"
     ticks = [c[0] for c in pol.calls]
     assert ticks == sorted(set(ticks))  # never twice in one tick
 

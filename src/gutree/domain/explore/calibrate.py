@@ -1,33 +1,38 @@
 """Reprint the calibration figures (``docs/calibration.md``).
 
-Scenario: 25 vs 25, no mountains, the default explorer policy (:class:`NearestExplorers`:
-one team, Attack formation, one group, one round of full communication a decision; the
-stand-in for GUT (FC) with complete information) against self-interested aliens. The
-figures are the paper's cost-per-win definitions (authors' spreadsheets): total explorer
-energy (HP) spent over all trials divided by the number of wins; plus movement steps and
-hits received per explorer. Win rates are printed but never calibrated on.
+Scenario: 25 vs 25, no mountains, the paper's GUT (FC) with complete information
+(``make_explorer_policy("gut-fc", info="complete")``) against self-interested aliens
+(``make_alien_policy("self")``), seeds ``0 .. n - 1``. Two definitions of cost per win are
+printed: the paper's (authors' spreadsheets: total explorer energy (HP) over all trials
+divided by the number of wins) and the mean over won trials (the one calibrated on); plus
+movement steps and hits received per explorer in won trials. Win rates are printed for
+information but never calibrated on.
 
-Usage: ``python -m gutree.domain.explore.calibrate [n_trials]``.
+Only the free scales are calibrated (the paper gives no map size, time step or hit rate):
+the map scale (the Unity layout below times ``map_scale``), ``step_length`` (map units an
+explorer moves a tick) and ``attack_period`` (ticks between two attacks of an agent).
+
+Usage: ``python -m gutree.domain.explore.calibrate [n_trials] [scale,step,period ...]``
+(each extra argument is one candidate to measure besides "before" and "after").
 """
 
 from __future__ import annotations
 
 import sys
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
 from gutree.domain.explore.config import ExploreConfig
-from gutree.domain.explore.policy import NearestExplorers, SelfInterestedAliens
+from gutree.domain.explore.policy import AlienPolicy, ExplorerPolicy
 from gutree.domain.explore.sim import run_trial
 
-#: The paper's GUT (FC), complete information, 25:25: energy and HP per win.
+#: The paper's GUT (FC), complete information, 25:25 (Com): energy and HP per win.
 PAPER_ENERGY_PER_WIN = 1211.09
 PAPER_HP_PER_WIN = 1772.00
-#: The free scales before calibration: the Unity prototype's layout (start about 200 units
-#: from the treasure, map 240 x 160) and a first guess of its time scale (speed 10 units/s
-#: and about one attack a second at 50 frames a second).
-BEFORE: dict[str, float | int] = {
+#: The Unity prototype's layout at scale 1 (start about 200 units from the treasure).
+LAYOUT: dict[str, float] = {
     "map_width": 240.0,
     "map_height": 160.0,
     "start_x": 20.0,
@@ -37,12 +42,20 @@ BEFORE: dict[str, float | int] = {
     "alien_zone_x_min": 60.0,
     "alien_zone_x_max": 190.0,
     "alien_zone_margin": 15.0,
-    "step_length": 0.2,
-    "attack_period": 50,
 }
-#: The calibrated free scales (the defaults of ExploreConfig): the layout above scaled by
-#: MAP_SCALE, and the step length and attack period.
-MAP_SCALE = 0.7
+#: Before: helper H4's calibration with the stand-in policy NearestExplorers
+#: (map scale, step length, attack period).
+BEFORE = (0.7, 0.065, 8)
+#: The calibrated free scales; ExploreConfig's defaults are ``scaled(*AFTER)``.
+AFTER = (0.7, 0.075, 8)
+
+
+def scaled(map_scale: float, step_length: float, attack_period: int) -> dict[str, float | int]:
+    """The free-scale fields of ExploreConfig for one candidate."""
+    out: dict[str, float | int] = {k: round(v * map_scale, 6) for k, v in LAYOUT.items()}
+    out["step_length"] = step_length
+    out["attack_period"] = attack_period
+    return out
 
 
 @dataclass(frozen=True)
@@ -62,52 +75,67 @@ class Figures:
     def line(self) -> str:
         """One printable line."""
         return (
-            f"trials {self.trials:3d}  wins {self.wins:3d}  energy/win {self.energy_per_win:8.1f}"
-            f"  HP/win {self.hp_per_win:8.1f}  won trials: energy {self.energy_per_won_trial:7.1f}"
-            f"  HP {self.hp_per_won_trial:7.1f}  moves/explorer {self.moves_per_explorer:7.0f}"
-            f"  hits received/explorer {self.hits_received_per_explorer:6.0f}"
-            f"  ticks {self.steps_mean:7.0f}"
+            f"trials {self.trials:3d}  wins {self.wins:3d}  paper def. energy/win "
+            f"{self.energy_per_win:7.1f} HP/win {self.hp_per_win:7.1f} | won trials: energy "
+            f"{self.energy_per_won_trial:7.1f}  HP {self.hp_per_won_trial:7.1f}  moves/explorer "
+            f"{self.moves_per_explorer:6.0f}  hits received/explorer "
+            f"{self.hits_received_per_explorer:5.0f}  ticks {self.steps_mean:6.0f}"
         )
 
 
-def figures(config: ExploreConfig, n_trials: int = 40, seed0: int = 0) -> Figures:
+Factory = Callable[[], tuple[ExplorerPolicy, AlienPolicy]]
+
+
+def gut_fc_complete() -> tuple[ExplorerPolicy, AlienPolicy]:
+    """GUT (FC), complete information, vs self-interested aliens: the calibration teams.
+
+    ``gutree.policies`` sits below the domain layer; it is imported here, at run time
+    only, because this script is the one place of the domain that plays the real policy.
+    """
+    from gutree.policies import make_alien_policy, make_explorer_policy
+
+    return make_explorer_policy("gut-fc", info="complete"), make_alien_policy("self")
+
+
+def figures(
+    config: ExploreConfig, n_trials: int = 40, seed0: int = 0, teams: Factory = gut_fc_complete
+) -> Figures:
     """Run ``n_trials`` trials (seeds ``seed0 ..``) and return the cost figures."""
-    res = [
-        run_trial(config, NearestExplorers(), SelfInterestedAliens(), seed0 + k)
-        for k in range(n_trials)
-    ]
-    wins = sum(r.won for r in res)
-    per = max(wins, 1)
+    res = [run_trial(config, *teams(), seed0 + k) for k in range(n_trials)]
     won = [r for r in res if r.won]
-    n_e = config.n_explorers * n_trials
+    per = max(len(won), 1)
+    n_e = config.n_explorers * per
     return Figures(
         trials=n_trials,
-        wins=wins,
+        wins=len(won),
         energy_per_win=sum(r.explorer_energy_spent for r in res) / per,
         hp_per_win=sum(r.explorer_hp_spent for r in res) / per,
         energy_per_won_trial=sum(r.explorer_energy_spent for r in won) / per,
         hp_per_won_trial=sum(r.explorer_hp_spent for r in won) / per,
-        moves_per_explorer=sum(r.explorer_move_steps for r in res) / n_e,
-        hits_received_per_explorer=sum(r.alien_attacks for r in res) / n_e,
-        steps_mean=float(np.mean([r.steps for r in res])),
+        moves_per_explorer=sum(r.explorer_move_steps for r in won) / n_e,
+        hits_received_per_explorer=sum(r.alien_attacks for r in won) / n_e,
+        steps_mean=float(np.mean([r.steps for r in won])) if won else 0.0,
     )
 
 
+def _parse(arg: str) -> tuple[float, float, int]:
+    scale, step, period = arg.split(",")
+    return float(scale), float(step), int(period)
+
+
 def main(argv: list[str] | None = None) -> None:
-    """Print the figures before and after calibration, and the paper's."""
+    """Print the figures before and after calibration (and of any extra candidate)."""
     args = sys.argv[1:] if argv is None else argv
     n = int(args[0]) if args else 40
-    print(f"paper (GUT (FC), complete, 25:25): energy/win {PAPER_ENERGY_PER_WIN}"
+    print(f"paper (GUT (FC), complete, 25:25 Com): energy/win {PAPER_ENERGY_PER_WIN}"
           f"  HP/win {PAPER_HP_PER_WIN}")  # fmt: skip
-    print("before", BEFORE)
-    print("      ", figures(ExploreConfig().replace(**BEFORE), n).line())
-    cfg = ExploreConfig()
-    after = {
-        "map_scale": MAP_SCALE,
-        "step_length": cfg.step_length,
-        "attack_period": cfg.attack_period,
-    }
-    print("after ", after, figures(cfg, n).line())
+    base = ExploreConfig()
+    candidates = [("before", BEFORE), ("after", AFTER)]
+    candidates += [("cand", _parse(a)) for a in args[1:]]
+    for label, cand in candidates:
+        cfg = base.replace(**scaled(*cand))
+        print(f"{label:6s} scale {cand[0]} step {cand[1]} period {cand[2]}  "
+              f"{figures(cfg, n).line()}", flush=True)  # fmt: skip
 
 
 if __name__ == "__main__":

@@ -115,6 +115,9 @@ def _on_death(d, alive, target, died_pending, counters, n_e):  # type: ignore[no
             if alive[i] and target[i] == d - n_e:
                 counters[C_E_EVENT] = 1.0
     else:
+        # an explorer's death changes the team GUT decides for (level 1's members): the
+        # explorers decide again (this also ends the retreat of a lone survivor)
+        counters[C_E_EVENT] = 1.0
         for j in range(n_e, n):
             if alive[j] and target[j] == d:
                 counters[C_A_EVENT] = 1.0

@@ -83,7 +83,7 @@ class ExploreConfig:
     # agents
     initial_hp: float = 100.0
     initial_energy: float = 100.0
-    step_length: float = 0.065
+    step_length: float = 0.075
     explorer_sensing_range: float = 15.0
     alien_sensing_range: float = 30.0
     communication_range: float = 40.0

@@ -155,17 +155,21 @@ def act(  # type: ignore[no-untyped-def]
     combat.fight(pos, hp, energy, alive, target, formation, move, cooldown, hits, attacks,
                  died_pending, hp_uc, counters, p, n_e)  # fmt: skip
     counters[C_TICK] += 1
-    _outcome(pos, alive, formation, counters, p, n_e)
+    _outcome(pos, energy, alive, formation, counters, p, n_e)
 
 
 @njit(cache=True)
-def _outcome(pos, alive, formation, counters, p, n_e):  # type: ignore[no-untyped-def]
+def _outcome(pos, energy, alive, formation, counters, p, n_e):  # type: ignore[no-untyped-def]
+    """Won at the first tick a living explorer is within the circling radius; lost when
+    no living explorer can move any more (all dead, or the survivors out of energy: the
+    treasure is out of reach for good); timed out at the step limit."""
     r2 = p[P_CIRCLE] ** 2
     any_alive = False
     for i in range(n_e):
         if not alive[i]:
             continue
-        any_alive = True
+        if energy[i] > 0.0:
+            any_alive = True
         if (pos[i, 0] - p[P_TX]) ** 2 + (pos[i, 1] - p[P_TY]) ** 2 <= r2:
             counters[C_WON] = 1.0
     if counters[C_WON] > 0:
