@@ -24,13 +24,16 @@ from gutree.experiments.tables import Table
 REFERENCE_ENV = "GUTREE_REFERENCE_FIGURES"
 
 
+#: The paper's result figures shipped with gutree (authors' repository, MIT licence).
+PACKAGED_FIGURES = Path(__file__).resolve().parent / "paper_figures"
+
+
 def reference_figures_dir() -> Path | None:
-    """The paper's figures: ``$GUTREE_REFERENCE_FIGURES`` or ``../shared/reference/figures``
-    next to the repository; ``None`` when neither exists."""
+    """The paper's figures: ``$GUTREE_REFERENCE_FIGURES`` if set, else the copies shipped
+    in ``gutree/experiments/paper_figures``; ``None`` when neither exists."""
     env = os.environ.get(REFERENCE_ENV)
     candidates = [Path(env)] if env else []
-    candidates.append(Path(__file__).resolve().parents[4] / "shared" / "reference" / "figures")
-    candidates.append(Path.cwd().parent / "shared" / "reference" / "figures")
+    candidates.append(PACKAGED_FIGURES)
     for c in candidates:
         if c.is_dir():
             return c
