@@ -12,6 +12,7 @@ from crafted import make_crafted, order
 
 from gutree.domain.explore import ADVANCE, HOLD, PATROL, RETREAT, ExplorerOrders
 from gutree.domain.explore.formations import formation_units
+from gutree.domain.explore.kernels import retreat_clear_ticks
 
 FAR_ALIEN = [(160.0, 5.0)]  # out of everybody's sensing range
 QUIET = {"alien_sensing_range": 5.0}  # aliens never see the explorers
@@ -40,7 +41,11 @@ def test_a_retreat_ends_when_the_explorer_no_longer_perceives_an_alien() -> None
     assert 0 < ran < 5000
     assert sim.needs_explorer_decision  # the retreat is over: the explorers decide again
     gap = float(np.hypot(*(sim.state.pos[0] - sim.state.pos[1])))
-    assert sim.config.explorer_sensing_range < gap < sim.config.explorer_sensing_range + 0.1
+    # it lost sight at the sensing range and then retreated for retreat_clear_ticks more
+    # ticks (the time to cross its own sensing range) before the retreat counted as over
+    cfg = sim.config
+    expected = cfg.explorer_sensing_range + (retreat_clear_ticks(cfg) - 1) * cfg.step_length
+    assert abs(gap - expected) <= 2 * cfg.step_length
     # back on Patrol towards the treasure, meeting the (already known) alien again is a
     # decision event too (Algorithm 1: beta != 0), so it can engage on its way
     order(sim, [-1], formation=PATROL, move=ADVANCE)
@@ -48,6 +53,27 @@ def test_a_retreat_ends_when_the_explorer_no_longer_perceives_an_alien() -> None
     assert 0 < ran < 5000 and sim.needs_explorer_decision
     gap = float(np.hypot(*(sim.state.pos[0] - sim.state.pos[1])))
     assert gap <= sim.config.explorer_sensing_range
+
+
+def test_a_retreat_at_the_edge_of_sensing_range_does_not_chatter() -> None:
+    # the policy the needs hierarchy implies for an explorer whose safety need is unmet:
+    # retreat while an alien is perceived, advance (Patrol) once the retreat is over. Seen
+    # in real trials without the retreat hysteresis: a decision every tick, 5,000 a trial.
+    sim = make_crafted([(60.0, 56.0)], [(70.0, 56.0)], **QUIET)
+    ticks, decisions = 0, 0
+    while ticks < 20_000:
+        ran = sim.step(20_000 - ticks)
+        ticks += ran
+        if not sim.needs_explorer_decision:
+            break
+        decisions += 1
+        sees = bool(sim.explorer_view().perceived.any())
+        order(sim, [-1], formation=PATROL, move=RETREAT if sees else ADVANCE)
+    # one cycle: advance to contact, retreat out of range, then retreat_clear_ticks more
+    # (2 decisions); at most about 2 decisions per 2 * retreat_clear_ticks ticks
+    cycle = 2 * retreat_clear_ticks(sim.config)
+    assert decisions <= 2 * (20_000 // cycle) + 2
+    assert decisions >= 4  # it did cycle (the test exercises the edge)
 
 
 def test_edge_triggers_do_not_repeat_while_nothing_changes() -> None:

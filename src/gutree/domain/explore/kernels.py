@@ -10,6 +10,8 @@ does not depend on agent order.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numba import njit
 
@@ -36,11 +38,17 @@ P_STEP, P_E_SENSE, P_A_SENSE, P_E_RANGE, P_A_RANGE, P_E_BODY, P_A_BODY = 0, 1, 2
 P_E_MOVE, P_A_MOVE, P_E_ATT, P_A_ATT, P_E_HIT, P_A_HIT, P_E0 = 7, 8, 9, 10, 11, 12, 13
 P_MIN_DEF, P_PERIOD, P_STRONG, P_WEAK, P_SPACING, P_CIRCLE = 14, 15, 16, 17, 18, 19
 P_TX, P_TY, P_SX, P_SY, P_TIE_WAIT, P_STEP_LIMIT, P_REDECIDE = 20, 21, 22, 23, 24, 25, 26
-P_W, P_H = 27, 28
-N_PARAMS = 29
+P_W, P_H, P_CLEAR = 27, 28, 29
+N_PARAMS = 30
 
 #: Event bits returned by :func:`run_ticks`.
 EV_EXPLORER, EV_ALIEN, EV_DONE = 1, 2, 4
+
+
+def retreat_clear_ticks(c: ExploreConfig) -> int:
+    """Ticks without perceiving any living alien after which a retreat is over: the time
+    an explorer needs to cross its own sensing range (a hysteresis, no free constant)."""
+    return max(1, math.ceil(c.explorer_sensing_range / c.step_length))
 
 
 def pack_params(c: ExploreConfig) -> FloatArray:
@@ -59,20 +67,23 @@ def pack_params(c: ExploreConfig) -> FloatArray:
     p[P_TX], p[P_TY], p[P_SX], p[P_SY] = c.treasure_x, c.treasure_y, c.start_x, c.start_y
     p[P_TIE_WAIT], p[P_STEP_LIMIT] = c.edge_tie_wait, c.step_limit
     p[P_REDECIDE], p[P_W], p[P_H] = c.redecision_period, c.map_width, c.map_height
+    p[P_CLEAR] = retreat_clear_ticks(c)
     return p
 
 
 @njit(cache=True)
-def sense(s_pos, alive, target, move, sees, known, new_pending, counters, p, n_e):  # type: ignore[no-untyped-def]
+def sense(s_pos, alive, target, move, unseen, known, new_pending, counters, p, n_e):  # type: ignore[no-untyped-def]
     """Algorithm 1 triggers; returns event bits (EV_EXPLORER, EV_ALIEN).
 
     Explorer events: an alien perceived for the first time; a pending target death
     (``C_E_EVENT``); the optional re-decision period; and two per-explorer edge triggers
-    on ``sees`` (perceives at least one living alien): a RETREAT explorer that stops
-    perceiving any alien (its retreat is over: Algorithm 1's ``beta == 0`` branch), and
-    an ADVANCE explorer without a living target that starts perceiving one (``beta != 0``
-    again, e.g. a known alien met after a retreat). Edge triggers fire once per change,
-    so they cannot repeat while nothing changes.
+    on ``unseen`` (consecutive ticks without perceiving a living alien): a RETREAT
+    explorer that has perceived no alien for ``P_CLEAR`` ticks (its retreat is over:
+    Algorithm 1's ``beta == 0`` branch; the delay is the time to cross its own sensing
+    range, so that it does not chatter at the edge of that range), and an ADVANCE
+    explorer without a living target that starts perceiving one (``beta != 0`` again,
+    e.g. a known alien met after a retreat). Edge triggers fire once per change, so they
+    cannot repeat while nothing changes.
     """
     n = s_pos.shape[0]
     ev = 0
@@ -109,13 +120,13 @@ def sense(s_pos, alive, target, move, sees, known, new_pending, counters, p, n_e
                 target[j] = -1
     for i in range(n_e):
         if alive[i]:
-            if move[i] == RETREAT and sees[i] and not now[i]:
+            if move[i] == RETREAT and not now[i] and unseen[i] + 1 == p[P_CLEAR]:
                 ev |= EV_EXPLORER
             t = target[i]
             free = t < 0 or not alive[t + n_e]
-            if move[i] == ADVANCE and free and now[i] and not sees[i]:
+            if move[i] == ADVANCE and free and now[i] and unseen[i] > 0:
                 ev |= EV_EXPLORER
-        sees[i] = now[i]
+        unseen[i] = 0 if now[i] else unseen[i] + 1
     if counters[C_E_EVENT] > 0:
         ev |= EV_EXPLORER
     if counters[C_A_EVENT] > 0:
@@ -187,7 +198,7 @@ def _outcome(pos, energy, alive, formation, counters, p, n_e):  # type: ignore[n
 @njit(cache=True)
 def run_ticks(  # type: ignore[no-untyped-def]
     pos, heading, hp, energy, alive, unit, target, formation, slot, move, cooldown,
-    edge_dir, edge_wait, moves, hits, attacks, sees, known, new_pending, died_pending, hp_uc,
+    edge_dir, edge_wait, moves, hits, attacks, unseen, known, new_pending, died_pending, hp_uc,
     counters, p, polys_e, polys_a, n_e, max_ticks, skip_sense, stop_mask,
 ):  # fmt: skip
     """Run up to ``max_ticks`` ticks; return at an event in ``stop_mask`` (before acting
@@ -199,7 +210,7 @@ def run_ticks(  # type: ignore[no-untyped-def]
         if counters[C_DONE] > 0:
             return EV_DONE, ran
         if not skip:
-            ev = sense(pos, alive, target, move, sees, known, new_pending, counters, p, n_e)
+            ev = sense(pos, alive, target, move, unseen, known, new_pending, counters, p, n_e)
             if ev & stop_mask:
                 return ev, ran
         skip = False
@@ -225,10 +236,10 @@ def run_state(
     ev, ran = run_ticks(
         s.pos, s.heading, s.hp, s.energy, s.alive, s.unit, s.target, s.formation, s.slot,
         s.move, s.cooldown, s.edge_dir, s.edge_wait, s.moves, s.hits_received, s.attacks,
-        s.sees, s.known, s.new_pending, s.died_pending, s.hp_uc, s.counters, p, polys_e, polys_a,
+        s.unseen, s.known, s.new_pending, s.died_pending, s.hp_uc, s.counters, p, polys_e, polys_a,
         s.n_explorers, max_ticks, skip_sense, stop_mask,
     )  # fmt: skip
     return int(ev), int(ran)
 
 
-__all__ = ["EV_ALIEN", "EV_DONE", "EV_EXPLORER", "pack_params", "run_state"]
+__all__ = ["EV_ALIEN", "EV_DONE", "EV_EXPLORER", "pack_params", "retreat_clear_ticks", "run_state"]

@@ -81,9 +81,10 @@ class ExploreState:
         Ticks spent stopped on an Edge tie.
     moves, hits_received, attacks : (n,) float64
         Per-agent movement steps (fractional), hits received and attacks made.
-    sees : (n_e,) bool
-        Explorer i perceived at least one living alien at the last sense (edge triggers
-        of the retreat / contact decision events, see :mod:`kernels`).
+    unseen : (n_e,) int64
+        Consecutive ticks in which explorer i perceived no living alien (0 = it perceived
+        one at the last sense; 1 at the start): the retreat-over and contact decision
+        events, see :mod:`kernels`.
     known : (n_a,) bool
         Aliens perceived at least once by some explorer (Algorithm 1's "new alien").
     new_pending : (n_a,) bool
@@ -117,7 +118,7 @@ class ExploreState:
     moves: FloatArray
     hits_received: FloatArray
     attacks: FloatArray
-    sees: BoolArray
+    unseen: IntArray
     known: BoolArray
     new_pending: BoolArray
     died_pending: BoolArray
@@ -178,7 +179,7 @@ def empty_state(n_explorers: int, n_aliens: int) -> ExploreState:
         moves=np.zeros(n),
         hits_received=np.zeros(n),
         attacks=np.zeros(n),
-        sees=np.zeros(n_explorers, dtype=np.bool_),
+        unseen=np.ones(n_explorers, dtype=np.int64),
         known=np.zeros(n_aliens, dtype=np.bool_),
         new_pending=np.zeros(n_aliens, dtype=np.bool_),
         died_pending=np.zeros(n_aliens, dtype=np.bool_),
