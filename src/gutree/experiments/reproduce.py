@@ -3,15 +3,13 @@
 from __future__ import annotations
 
 import datetime as _dt
-from dataclasses import dataclass
 from pathlib import Path
 
-from gutree.experiments.analysis import analyse
-from gutree.experiments.backends import Backend, LocalBackend
+from gutree.experiments.backends import Backend
 from gutree.experiments.grids import paper_cells
-from gutree.experiments.runner import RunStats, run_specs
 from gutree.experiments.seeds import check_root_seed
-from gutree.experiments.spec import Scalar, expand_specs, freeze_overrides
+from gutree.experiments.spec import Scalar, freeze_overrides
+from gutree.experiments.sweep import RunResult, sweep
 from gutree.experiments.trial import TrialFn
 
 #: Trials per cell by default: a Wilson 95% interval of at most about +-10 points.
@@ -24,15 +22,6 @@ DEFAULT_SEED = 20230101
 def default_out_dir(prefix: str = "results") -> Path:
     """``results/<UTC timestamp>/``."""
     return Path(prefix) / _dt.datetime.now(_dt.UTC).strftime("%Y%m%d-%H%M%S")
-
-
-@dataclass(frozen=True)
-class RunResult:
-    """Where the outputs went and what the run did."""
-
-    out_dir: Path
-    stats: RunStats
-    files: tuple[Path, ...]
 
 
 def reproduce(
@@ -53,15 +42,4 @@ def reproduce(
         from dataclasses import replace
 
         cells = [replace(c, overrides=frozen) for c in cells]
-    specs = expand_specs(cells, trials, seed)
-    manifest = {
-        "kind": "reproduce",
-        "root_seed": seed,
-        "trials": trials,
-        "cells": [c.cell_id for c in cells],
-    }
-    records, stats = run_specs(
-        specs, out_dir, backend or LocalBackend(), manifest, trial_fn, progress
-    )
-    files = analyse(records, out_dir, seed, kind="reproduce", stats=stats)
-    return RunResult(out_dir, stats, tuple(files))
+    return sweep(cells, out_dir, trials, seed, backend, trial_fn, progress, kind="reproduce")

@@ -3,15 +3,24 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 from gutree.experiments.analysis import analyse
 from gutree.experiments.backends import Backend, LocalBackend
-from gutree.experiments.reproduce import RunResult
-from gutree.experiments.runner import run_specs
+from gutree.experiments.runner import RunStats, run_specs
 from gutree.experiments.seeds import check_root_seed
 from gutree.experiments.spec import Cell, expand_specs
 from gutree.experiments.trial import TrialFn
+
+
+@dataclass(frozen=True)
+class RunResult:
+    """Where the outputs went and what the run did."""
+
+    out_dir: Path
+    stats: RunStats
+    files: tuple[Path, ...]
 
 
 def sweep(
@@ -22,12 +31,17 @@ def sweep(
     backend: Backend | None = None,
     trial_fn: TrialFn | None = None,
     progress: bool = True,
+    kind: str = "sweep",
 ) -> RunResult:
-    """Run (or resume) the cells and write records, the cell table, figures and reports."""
+    """Run (or resume) the cells and write records, tables, figures and reports.
+
+    ``kind`` is ``"sweep"`` (the cell table) or ``"reproduce"`` (also the paper's tables,
+    figures and claims: :func:`gutree.experiments.reproduce.reproduce`).
+    """
     check_root_seed(seed)
     specs = expand_specs(cells, trials, seed)
     manifest = {
-        "kind": "sweep",
+        "kind": kind,
         "root_seed": seed,
         "trials": trials,
         "cells": [c.cell_id for c in cells],
@@ -35,5 +49,5 @@ def sweep(
     records, stats = run_specs(
         specs, out_dir, backend or LocalBackend(), manifest, trial_fn, progress
     )
-    files = analyse(records, out_dir, seed, kind="sweep", stats=stats)
+    files = analyse(records, out_dir, seed, kind=kind, stats=stats)
     return RunResult(out_dir, stats, tuple(files))
