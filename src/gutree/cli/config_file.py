@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from gutree.domain.explore.config import ExploreConfig
 from gutree.errors import ConfigError
 
 MAX_SEED = 2**63 - 1
@@ -118,11 +119,7 @@ def check_explore_overrides(values: Mapping[str, Any]) -> dict[str, Any]:
             raise ConfigError(
                 f"config key explore.{name}: set by the cells; use --explorers/--aliens/--mountains"
             )
-    try:
-        from gutree.domain.explore import config as explore_config
-    except ImportError as exc:
-        raise ConfigError(f"config key explore: the simulator is not available ({exc})") from exc
-    cls = explore_config.ExploreConfig
+    cls = ExploreConfig
     known = {f.name for f in dataclasses.fields(cls)}
     for name, value in values.items():
         if name not in known:

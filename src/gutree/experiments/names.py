@@ -1,35 +1,22 @@
-"""The registry names the CLI accepts: from ``gutree.policies`` when it is importable,
-otherwise the paper's names (the trial then reports what is missing)."""
+"""The registry names the CLI accepts, read from the registries of ``gutree.policies``."""
 
 from __future__ import annotations
 
-import importlib
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 from gutree.errors import ConfigError
+from gutree.policies import ALIEN_POLICIES, EXPLORER_POLICIES, INFO_MODELS
 
-EXPLORER_POLICIES: tuple[str, ...] = ("gut-nc", "qmix-greedy", "gut-pc", "gut-fc")
-ALIEN_POLICIES: tuple[str, ...] = ("self", "qmix-greedy")
-INFO_MODELS: tuple[str, ...] = ("complete", "linear", "poly", "learned")
-
-_REGISTRY_ATTRS = {
-    "policy": ("EXPLORER_POLICIES", EXPLORER_POLICIES),
-    "alien_policy": ("ALIEN_POLICIES", ALIEN_POLICIES),
-    "info": ("INFO_MODELS", INFO_MODELS),
+_REGISTRIES: dict[str, Mapping[str, object]] = {
+    "policy": EXPLORER_POLICIES,
+    "alien_policy": ALIEN_POLICIES,
+    "info": INFO_MODELS,
 }
 
 
 def allowed(kind: str) -> tuple[str, ...]:
     """Names allowed for ``policy``, ``alien_policy`` or ``info``."""
-    attr, default = _REGISTRY_ATTRS[kind]
-    try:
-        module = importlib.import_module("gutree.policies")
-    except ImportError:
-        return default
-    registry = getattr(module, attr, None)
-    if registry is None:
-        return default
-    return tuple(registry)
+    return tuple(_REGISTRIES[kind])
 
 
 def check_names(kind: str, values: Sequence[str]) -> None:
