@@ -26,6 +26,27 @@ def _env(delay: str) -> dict[str, str]:
     return env
 
 
+def _children(pid: int) -> list[int]:
+    """Pids of the live processes whose parent is ``pid`` (Linux /proc)."""
+    kids = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[1]) == pid:
+            kids.append(int(stat.parent.name))
+    return kids
+
+
+def _alive(pid: int) -> bool:
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return False
+    return state != "Z"
+
+
 def _cmd(out: Path, workers: int) -> list[str]:
     return [sys.executable, str(HERE / "kill_run_script.py"), str(out), str(workers)]
 
@@ -40,8 +61,15 @@ def test_sigkill_then_resume(tmp_path: Path) -> None:
         if (killed / LOG_NAME).exists() and len(read_log(killed / LOG_NAME)) >= 8:
             break
         time.sleep(0.02)
+    workers = _children(proc.pid)
+    assert workers, "the run must have started its worker processes"
     proc.send_signal(signal.SIGKILL)
     proc.wait()
+    # the orphaned pool workers notice and exit (none lingers holding the run's pipes)
+    deadline = time.monotonic() + 10
+    while any(_alive(w) for w in workers) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert not any(_alive(w) for w in workers)
     partial = len(read_log(killed / LOG_NAME))
     assert 8 <= partial < total, "the kill must land in the middle of the run"
     assert not (killed / "trials.parquet").exists()

@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import threading
+import time
 from collections.abc import Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
@@ -22,6 +24,26 @@ from gutree.experiments.spec import TrialSpec
 from gutree.experiments.trial import Record, TrialFn
 
 BACKENDS: tuple[str, ...] = ("local", "ray")
+
+
+#: How often a pool worker checks that the run that started it is still alive (seconds).
+PARENT_POLL_SECONDS = 0.5
+
+
+def _exit_with_parent(parent_pid: int) -> None:
+    """Pool-worker initializer: exit when the parent run dies.
+
+    A run killed with SIGKILL cannot shut its pool down, and a worker blocked on the task
+    queue never sees end-of-file (every worker holds that queue's write end too), so
+    without this it would linger for ever. A daemon thread polls the parent's pid.
+    """
+
+    def watch() -> None:
+        while os.getppid() == parent_pid:
+            time.sleep(PARENT_POLL_SECONDS)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="gutree-parent-watch", daemon=True).start()
 
 
 def run_chunk(trial_fn: TrialFn, specs: Sequence[TrialSpec]) -> list[Record]:
@@ -96,7 +118,12 @@ class LocalBackend:
                 yield run_chunk(trial_fn, chunk)
             return
         context = multiprocessing.get_context(self.start_method)
-        with ProcessPoolExecutor(max_workers=self.workers, mp_context=context) as pool:
+        with ProcessPoolExecutor(
+            max_workers=self.workers,
+            mp_context=context,
+            initializer=_exit_with_parent,
+            initargs=(os.getpid(),),
+        ) as pool:
             pending: set[Future[list[Record]]] = {
                 pool.submit(run_chunk, trial_fn, chunk) for chunk in chunks
             }

@@ -48,15 +48,16 @@ def solve_batch(payoffs: object) -> BatchEquilibrium:
     vs = np.empty(n)
     codes = np.empty(n, dtype=np.int8)
     if n_kernels(r, c) <= MAX_KERNELS:
+        # the compiled path returns only finite answers (status 1 routes a game to the LP)
         status, pure = solve_small_batch(p, xs, ys, vs, codes)
-        todo = np.flatnonzero(status)
+        todo = np.flatnonzero(status) if status.any() else ()
     else:
         pure = np.zeros(n, dtype=np.bool_)
         todo = np.arange(n)
     for k in todo:
         x, y, v, code = canonical_lp(p[k])
+        if not (np.isfinite(v) and np.isfinite(x).all() and np.isfinite(y).all()):
+            raise SolverError(f"solve_batch: a non-finite result in game {k} (please report it)")
         xs[k], ys[k], vs[k], codes[k] = x, y, v, code
         pure[k] = code == 0 or (x.max() == 1.0 and y.max() == 1.0)
-    if not (np.isfinite(vs).all() and np.isfinite(xs).all() and np.isfinite(ys).all()):
-        raise SolverError("solve_batch: a non-finite result (please report the payoffs)")
     return BatchEquilibrium(xs, ys, vs, pure, codes)

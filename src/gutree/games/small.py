@@ -238,16 +238,20 @@ def solve_small_batch(
                 x[:] = 0.0
                 y[:] = 0.0
                 v, meth, st = _enumerate(aw, x, y, tol, amax, cx, cy, mx, my, m, b, xw, yw, ii, jj)
-        vs[k] = v
-        codes[k] = meth
-        status[k] = st
+        finite = np.isfinite(v)
         xmax = 0.0
         for i in range(r):
             xs[k, i] = x[i]
             xmax = max(xmax, x[i])
+            finite = finite and np.isfinite(x[i])
         ymax = 0.0
         for j in range(c):
             ys[k, j] = y[j]
             ymax = max(ymax, y[j])
+            finite = finite and np.isfinite(y[j])
+        vs[k] = v
+        codes[k] = meth
+        # a non-finite answer never leaves: the game goes to the checked LP path instead
+        status[k] = st if finite else 1
         pure[k] = meth == 0 or (meth != 1 and xmax == 1.0 and ymax == 1.0)
     return status, pure

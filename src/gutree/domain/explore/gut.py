@@ -52,8 +52,8 @@ class _What:
     """Level 1: W per (explorers', aliens') Attack/Defend."""
 
     def __call__(self, states: object, batch_size: int, paths: npt.NDArray[np.int64]) -> FloatArray:
-        f = _features(states)
-        return np.broadcast_to(f.w[:, None], (batch_size, paths.shape[0], 2, 2))
+        w = _features(states).w[:, None]  # (B, 1, 2, 2): level 1 has one unit
+        return w if paths.shape[0] == 1 else np.repeat(w, paths.shape[0], axis=1)
 
 
 class _Whom:
