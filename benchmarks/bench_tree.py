@@ -189,10 +189,19 @@ def main() -> None:
         f"    flat 18x12 solve alone, pygambit lp_solve:                "
         f"{t_flat_gambit * us:9.1f} us"
     )
+    print("acceptance (issue 3, point 2)")
+    print(f"  one decision with map, end to end: {t_one * 1e6:7.1f} us (target <= 200)")
+    print(f"  25 individual decisions, batched:  {t_nc * 1e3:7.3f} ms (target <= 2)")
+    print(
+        f"  per-unit pygambit vs the tree, same inputs (features) and the same 41 "
+        f"equilibria: {t_naive_u / t_tree:.1f}x (target >= 50; the tree also runs MAP); "
+        f"end to end from the summary: {t_naive_u / t_one:.1f}x"
+    )
     print("ratios")
     print(f"  naive pygambit / one GUT decision:        {t_naive / t_one:7.1f}x")
     print(f"  naive pygambit / the tree call alone:     {t_naive / t_tree:7.1f}x")
     print(f"  naive with utilities / one GUT decision:  {t_naive_u / t_one:7.1f}x")
+    print(f"  naive with utilities / the tree call:     {t_naive_u / t_tree:7.1f}x")
     print(f"  25 single calls / one batched call (est): {25 * t_one / t_nc:7.1f}x")
     print(f"  flat (gutree) / tree decision:            {t_flat / t_one:7.2f}x")
     print(f"  flat pygambit solve / tree decision:      {t_flat_gambit / t_one:7.2f}x")
