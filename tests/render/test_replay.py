@@ -62,14 +62,31 @@ def test_frame_indices() -> None:
         frame_indices(10, 1)
 
 
-def test_bad_paths_and_mp4_backend(trace: Trace, tmp_path: Path) -> None:
+def test_bad_paths(trace: Trace, tmp_path: Path) -> None:
     with pytest.raises(ValueError, match=r"\.gif or \.mp4"):
         render_replay(trace, tmp_path / "replay.avi")
     with pytest.raises(ValueError, match="fps"):
         render_replay(trace, tmp_path / "replay.gif", fps=0)
-    mp4 = tmp_path / "replay.mp4"
-    if importlib.util.find_spec("imageio_ffmpeg") is None:
-        with pytest.raises(BackendUnavailableError, match="imageio-ffmpeg"):
-            render_replay(trace, mp4, max_frames=5)
-    else:
-        assert render_replay(trace, mp4, max_frames=5).stat().st_size > 0
+
+
+def test_mp4_replay(trace: Trace, tmp_path: Path) -> None:
+    import imageio.v2 as imageio  # the test extra installs gutree[video]
+
+    path = render_replay(trace, tmp_path / "replay.mp4", max_frames=5)
+    with imageio.get_reader(str(path), format="FFMPEG") as reader:
+        frames = [np.asarray(f) for f in reader]
+    assert len(frames) == 5
+    assert frames[2].std() > 0  # not a blank frame
+
+
+def test_mp4_without_ffmpeg_names_the_package(
+    trace: Trace, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    real = importlib.util.find_spec
+
+    def find_spec(name: str, *args: object) -> object:
+        return None if name == "imageio_ffmpeg" else real(name, *args)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(importlib.util, "find_spec", find_spec)
+    with pytest.raises(BackendUnavailableError, match=r"imageio-ffmpeg.*gutree\[video\]"):
+        render_replay(trace, tmp_path / "replay.mp4", max_frames=5)

@@ -132,8 +132,8 @@ def _require_ffmpeg() -> None:
     for module, package in (("imageio", "imageio"), ("imageio_ffmpeg", "imageio-ffmpeg")):
         if importlib.util.find_spec(module) is None:
             raise BackendUnavailableError(
-                f"MP4 replays need the package {package!r} (pip install imageio "
-                f"imageio-ffmpeg); write a .gif instead"
+                f"MP4 replays need the package {package!r} (the extra gutree[video]: "
+                f"pip install imageio imageio-ffmpeg); write a .gif instead"
             )
 
 
