@@ -36,7 +36,7 @@ ALIEN_LINE: RGB = (235, 150, 150)
 CAPTION_BG: RGB = (30, 30, 30)
 CAPTION_FG: RGB = (245, 245, 245)
 FORMATION_WORDS = ("patrol", "attack", "defend", "circle")
-CAPTION_HEIGHT = 40
+CAPTION_HEIGHT = 58  # three lines: caption, counts, decision in force
 
 
 @dataclass(frozen=True)
@@ -191,11 +191,11 @@ def _draw_caption(d: ImageDraw.ImageDraw, scene: Scene, frame: FrameData, width:
     d.rectangle((0, 0, width, CAPTION_HEIGHT - 1), fill=CAPTION_BG)
     head = (f"tick {frame.tick}   explorers {int(alive[:n_e].sum())}/{n_e}   "
             f"aliens {int(alive[n_e:].sum())}/{len(alive) - n_e}")  # fmt: skip
-    if caption:
-        head = f"{caption}   {head}"
     font = _font(13)
-    d.text((6, 3), head, fill=CAPTION_FG, font=font)
-    d.text((6, 21), f"decision: {frame.decision}" if frame.decision else "", fill=GOLD, font=font)
+    # the caption gets a line of its own, so the counts are never pushed off the frame
+    d.text((6, 3), caption, fill=CAPTION_FG, font=font)
+    d.text((6, 21), head, fill=CAPTION_FG, font=font)
+    d.text((6, 39), f"decision: {frame.decision}" if frame.decision else "", fill=GOLD, font=font)
 
 
 def render_state(
