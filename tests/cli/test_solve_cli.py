@@ -95,3 +95,33 @@ def test_through_gutree_main(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["solve", "[[3,-1],[-2]]"]) == 2
     err = capsys.readouterr().err
     assert err == "error: payoffs: rows have different lengths [1, 2]\n"
+
+
+def test_config_file_gives_payoffs_labels_and_method(tmp_path: Path) -> None:
+    cfg = tmp_path / "game.yaml"
+    cfg.write_text(
+        "payoffs: [[3, -1], [-2, 4]]\nrow_labels: [A, B]\ncol_labels: [X, Y]\nmethod: lp\n"
+    )
+    code, out = _run(["--config", str(cfg), "--json"])
+    assert code == 0
+    data = json.loads(out)
+    assert data["row_strategy"] == pytest.approx([0.6, 0.4])
+    assert data["row_labels"] == ["A", "B"] and data["col_labels"] == ["X", "Y"]
+    # the command line wins over the file
+    code, out = _run(["[[1,0],[0,1]]", "--config", str(cfg), "--row-labels", "P,Q"])
+    assert code == 0 and "P: 0.5" in out and "X: 0.5" in out
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("payoff: [[1]]\n", "config key payoff: unknown; allowed keys: col_labels"),
+        ("payoffs: [[1, 2], [3]]\n", "config key payoffs: must be a non-empty list of equal"),
+        ("method: simplex\n", "config key method: must be one of auto, pure"),
+    ],
+)
+def test_config_file_errors_name_the_key(tmp_path: Path, text: str, message: str) -> None:
+    cfg = tmp_path / "bad.yaml"
+    cfg.write_text(text)
+    with pytest.raises(ValueError, match=message):
+        solve_cli.run_solve(None, None, None, None, None, False, cfg)

@@ -27,7 +27,7 @@ CELL_FIELDS = ("n_explorers", "n_aliens", "n_mountains")
 class Key:
     """The type and range of one config key."""
 
-    kind: str  # int, bool, str, choice, int_list, str_list, explore
+    kind: str  # int, bool, str, choice, int_list, str_list, matrix, explore
     low: int | None = None
     high: int | None = None
     choices: tuple[str, ...] = ()
@@ -46,6 +46,7 @@ class Key:
         return {
             "bool": "true or false",
             "str": "a string",
+            "matrix": "a non-empty list of equal-length rows of numbers",
             "explore": "a table of ExploreConfig fields",
         }[self.kind]
 
@@ -69,6 +70,7 @@ class Key:
                 and v != []
                 and all(isinstance(x, str) and (not self.choices or x in self.choices) for x in v)
             ),
+            "matrix": lambda v: _is_matrix(v),
             "explore": lambda v: isinstance(v, dict),
         }[self.kind](value)
         if not ok:
@@ -76,6 +78,14 @@ class Key:
         if self.kind == "explore":
             return check_explore_overrides(value)
         return value
+
+
+def _is_matrix(value: Any) -> bool:
+    if not isinstance(value, list) or not value or not all(isinstance(r, list) for r in value):
+        return False
+    if len({len(r) for r in value}) != 1 or not value[0]:
+        return False
+    return all(isinstance(v, int | float) and not isinstance(v, bool) for r in value for v in r)
 
 
 COMMON: dict[str, Key] = {
@@ -109,6 +119,16 @@ SIMULATE = {
     "alien_policy": Key("str"),
     "info": Key("str"),
     "mountains": Key("int", 0, 16),
+}
+
+
+SOLVE = {
+    "payoffs": Key("matrix"),
+    "file": Key("str"),
+    "row_labels": Key("str_list"),
+    "col_labels": Key("str_list"),
+    "method": Key("choice", choices=("auto", "pure", "2x2", "support", "lp", "gambit")),
+    "json": Key("bool"),
 }
 
 

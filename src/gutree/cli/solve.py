@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 import typer
 
+from gutree.cli.config_file import SOLVE, load_config, pick
 from gutree.games import ZeroSumGame, solve
 from gutree.games.equilibrium import Equilibrium
 
@@ -90,16 +91,38 @@ def run_solve(
     file: Path | None,
     row_labels: str | None,
     col_labels: str | None,
-    method: str,
+    method: str | None,
     as_json: bool,
+    config: Path | None = None,
 ) -> str:
-    """Parse, solve and format; the testable body of the command."""
-    if (matrix is None) == (file is None):
+    """Parse, solve and format; the testable body of the command.
+
+    ``config`` (YAML or TOML) may give ``payoffs`` (a list of rows), ``file``,
+    ``row_labels``, ``col_labels`` (lists), ``method`` and ``json``; the command line wins.
+    """
+    cfg = load_config(config, SOLVE)
+    if matrix is None and file is None:
+        rows_cfg, file_cfg = cfg.get("payoffs"), cfg.get("file")
+        if rows_cfg is not None and file_cfg is not None:
+            raise ValueError("config: give one of the keys payoffs and file, not both")
+        file = Path(file_cfg) if file_cfg is not None else None
+    else:
+        rows_cfg = None
+    if rows_cfg is None and (matrix is None) == (file is None):
         raise ValueError("payoffs: give exactly one of MATRIX or --file")
+    method = pick(method, cfg, "method", "auto")
     if method not in _METHODS:
         raise ValueError(f"--method: must be one of {', '.join(_METHODS)}, got {method!r}")
-    rows = parse_matrix(matrix) if matrix is not None else read_csv(file)  # type: ignore[arg-type]
-    game = ZeroSumGame(np.array(rows, dtype=np.float64), _labels(row_labels), _labels(col_labels))
+    as_json = as_json or bool(cfg.get("json", False))
+    if rows_cfg is not None:
+        rows = [[float(v) for v in row] for row in rows_cfg]
+    elif matrix is not None:
+        rows = parse_matrix(matrix)
+    else:
+        rows = read_csv(file)  # type: ignore[arg-type]
+    rl = _labels(row_labels) if row_labels is not None else cfg.get("row_labels")
+    cl = _labels(col_labels) if col_labels is not None else cfg.get("col_labels")
+    game = ZeroSumGame(np.array(rows, dtype=np.float64), rl, cl)
     eq = solve(game, method=method)  # type: ignore[arg-type]
     return to_json(game, eq) if as_json else format_text(game, eq)
 
@@ -115,8 +138,13 @@ def register(app: typer.Typer) -> None:
         file: Path | None = typer.Option(None, "--file", help="CSV file of the payoff matrix."),
         row_labels: str | None = typer.Option(None, "--row-labels", help="e.g. A,B"),
         col_labels: str | None = typer.Option(None, "--col-labels", help="e.g. X,Y"),
-        method: str = typer.Option("auto", "--method", help="auto|pure|2x2|support|lp|gambit"),
+        method: str | None = typer.Option(
+            None, "--method", help="auto|pure|2x2|support|lp|gambit (default auto)"
+        ),
         as_json: bool = typer.Option(False, "--json", help="Print JSON."),
+        config: Path | None = typer.Option(
+            None, "--config", help="YAML/TOML file: payoffs, file, labels, method, json."
+        ),
     ) -> None:
         """Solve a zero-sum game: both optimal strategies and the value."""
-        typer.echo(run_solve(matrix, file, row_labels, col_labels, method, as_json))
+        typer.echo(run_solve(matrix, file, row_labels, col_labels, method, as_json, config))
