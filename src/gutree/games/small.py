@@ -107,20 +107,34 @@ def _workspace(r: int, c: int):  # type: ignore[no-untyped-def]
 
 
 @nb.njit(cache=True)
+def _finite(v, x, y):  # type: ignore[no-untyped-def]
+    """True when the value and both strategies are finite."""
+    ok = np.isfinite(v)
+    for i in range(x.shape[0]):
+        ok = ok and np.isfinite(x[i])
+    for j in range(y.shape[0]):
+        ok = ok and np.isfinite(y[j])
+    return ok
+
+
+@nb.njit(cache=True)
 def solve_small(a: np.ndarray, x: np.ndarray, y: np.ndarray) -> tuple[float, int, int]:
-    """Solve one game; write the strategies into zeroed ``x``, ``y``; return (v, method, status)."""
+    """Solve one game; write the strategies into zeroed ``x``, ``y``; return (v, method, status).
+
+    A non-finite answer is reported as status 1, so the caller takes the checked LP path.
+    """
     r, c = a.shape
     done, v, code, tol, amax = quick(a, x, y)
     if done:
-        return float(v), int(code), 0
+        return float(v), int(code), 0 if _finite(v, x, y) else 1
     ok, v = fast(a, x, y, tol, amax)
     if ok:
-        return float(v), 2, 0
+        return float(v), 2, 0 if _finite(v, x, y) else 1
     x[:] = 0.0
     y[:] = 0.0
     cx, cy, mx, my, m, b, xs, ys, ii, jj = _workspace(r, c)
     v, code, status = _enumerate(a, x, y, tol, amax, cx, cy, mx, my, m, b, xs, ys, ii, jj)
-    return float(v), int(code), int(status)
+    return float(v), int(code), int(status) if _finite(v, x, y) else 1
 
 
 @nb.njit(cache=True)
@@ -238,20 +252,17 @@ def solve_small_batch(
                 x[:] = 0.0
                 y[:] = 0.0
                 v, meth, st = _enumerate(aw, x, y, tol, amax, cx, cy, mx, my, m, b, xw, yw, ii, jj)
-        finite = np.isfinite(v)
         xmax = 0.0
         for i in range(r):
             xs[k, i] = x[i]
             xmax = max(xmax, x[i])
-            finite = finite and np.isfinite(x[i])
         ymax = 0.0
         for j in range(c):
             ys[k, j] = y[j]
             ymax = max(ymax, y[j])
-            finite = finite and np.isfinite(y[j])
         vs[k] = v
         codes[k] = meth
         # a non-finite answer never leaves: the game goes to the checked LP path instead
-        status[k] = st if finite else 1
+        status[k] = st if _finite(v, x, y) else 1
         pure[k] = meth == 0 or (meth != 1 and xmax == 1.0 and ymax == 1.0)
     return status, pure

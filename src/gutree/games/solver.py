@@ -125,8 +125,7 @@ def solve(game_or_array: ZeroSumGame | object, *, method: Method = "auto") -> Eq
     if method == "auto":
         if n_kernels(*a.shape) <= MAX_KERNELS:
             x, y, v, code, status = _small(a)
-            # as in solve_batch: a non-finite small-path answer goes to the checked LP
-            if status == 0 and math.isfinite(v) and np.isfinite(x).all() and np.isfinite(y).all():
+            if status == 0:  # status 1 also flags a non-finite answer: the checked LP
                 return _pack(x, y, v, code)
         return _pack(*canonical_lp(a))
     if method not in _METHODS:
