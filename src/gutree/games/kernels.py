@@ -271,24 +271,31 @@ def _certified(
     k: int,
 ) -> bool:
     """True if the pair is strictly complementary with full supports ``I, J`` (unique)."""
-    r, c = a.shape
     for t in range(k):
         if xs[ii[t]] <= PTOL or ys[jj[t]] <= PTOL:
             return False
+    return bool(_strict_slack(a, xs, ys, v, tol))
+
+
+@nb.njit(cache=True, inline="always")
+def _strict_slack(a, x, y, v, tol):  # type: ignore[no-untyped-def]
+    """Every strategy outside a support is strictly worse than the value (by > ``tol``):
+    the optimal strategies are then unique (strict complementarity)."""
+    r, c = a.shape
     for j in range(c):
-        if ys[j] > 0.0:
+        if y[j] > 0.0:
             continue
         s = 0.0
         for i in range(r):
-            s += xs[i] * a[i, j]
+            s += x[i] * a[i, j]
         if s <= v + tol:
             return False
     for i in range(r):
-        if xs[i] > 0.0:
+        if x[i] > 0.0:
             continue
         s = 0.0
         for j in range(c):
-            s += a[i, j] * ys[j]
+            s += a[i, j] * y[j]
         if s >= v - tol:
             return False
     return True
@@ -308,23 +315,7 @@ def _certified_k(a, x, y, v, tol, k):  # type: ignore[no-untyped-def]
             ny += 1
     if nx != k or ny != k:
         return False
-    for j in range(c):
-        if y[j] > 0.0:
-            continue
-        s = 0.0
-        for i in range(r):
-            s += x[i] * a[i, j]
-        if s <= v + tol:
-            return False
-    for i in range(r):
-        if x[i] > 0.0:
-            continue
-        s = 0.0
-        for j in range(c):
-            s += a[i, j] * y[j]
-        if s >= v - tol:
-            return False
-    return True
+    return bool(_strict_slack(a, x, y, v, tol))
 
 
 @nb.njit(cache=True, inline="always")
