@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 
+import numpy as np
 import pytest
 
 from gutree.domain.explore import ExploreConfig
@@ -47,6 +48,7 @@ def test_unknown_key_is_an_error() -> None:
         ("attack_period", 0, r"attack_period: must be >= 1, got 0"),
         ("treasure_x", 1000.0, r"treasure_x: must be in \[0, map_width = 168.0\]"),
         ("n_mountains", 3, r"n_mountains: must be 0, 1 or 2"),
+        ("mountain_position", 1.0, r"mountain_position: must be in \(0, 1\)"),
         ("min_defence_fraction", 0.0, r"min_defence_fraction: must be in \(0, 1\]"),
     ],
 )
@@ -64,3 +66,17 @@ def test_config_is_frozen() -> None:
     cfg = ExploreConfig()
     with pytest.raises(dataclasses.FrozenInstanceError):
         cfg.n_explorers = 3  # type: ignore[misc]
+
+
+@pytest.mark.parametrize("fraction", [0.3, 0.5, 0.7])
+def test_mountains_stand_at_the_configured_fraction_of_the_route(fraction: float) -> None:
+    from gutree.domain.explore.mountains import mountain_centres
+
+    cfg = ExploreConfig.from_dict({"n_mountains": 2, "mountain_position": fraction})
+    centres = mountain_centres(cfg)
+    pass_centre = centres.mean(axis=0)  # the pass lies between the two mountains
+    start = np.array([cfg.start_x, cfg.start_y])
+    treasure = np.array([cfg.treasure_x, cfg.treasure_y])
+    np.testing.assert_allclose(pass_centre, start + fraction * (treasure - start))
+    gap = np.hypot(*(centres[0] - centres[1])) - 2 * cfg.mountain_radius
+    assert gap == pytest.approx(cfg.mountain_gap)

@@ -116,6 +116,7 @@ class ExploreConfig:
     mountain_radius: float = 22.0
     mountain_sides: int = 6
     mountain_gap: float = 24.0
+    mountain_position: float = 0.5
     edge_tie_wait: int = 20
     # timing
     step_limit: int = 60_000
@@ -228,6 +229,9 @@ def _validate_relations(cfg: ExploreConfig) -> None:
         raise _fail("mountain_sides", ">= 3", cfg.mountain_sides)
     if cfg.n_mountains > 2:
         raise _fail("n_mountains", "0, 1 or 2 (the paper's scenarios)", cfg.n_mountains)
+    if not (isinstance(cfg.mountain_position, float | int) and 0 < cfg.mountain_position < 1):
+        raise _fail("mountain_position", "in (0, 1) (a fraction of the start-to-treasure line)",
+                    cfg.mountain_position)  # fmt: skip
     dist = math.hypot(cfg.treasure_x - cfg.start_x, cfg.treasure_y - cfg.start_y)
     if dist <= cfg.circling_radius:
         raise _fail(

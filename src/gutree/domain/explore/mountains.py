@@ -1,9 +1,10 @@
 """Mountains: static convex obstacles (regular polygons) between start and treasure.
 
 Placement rule (the paper shows two mountains the explorers must pass between; it gives
-no coordinates): with ``n_mountains = 1`` one mountain centred on the start-treasure line
-at its midpoint; with ``n_mountains = 2`` two mountains side by side across that line at
-its midpoint, leaving a pass ``mountain_gap`` wide on the line. Each is a regular
+no coordinates): with ``n_mountains = 1`` one mountain centred on the start-treasure line;
+with ``n_mountains = 2`` two mountains side by side across that line, leaving a pass
+``mountain_gap`` wide on the line; in both cases at the fraction ``mountain_position`` of
+the way from the start to the treasure (0.5, the midpoint, by default). Each is a regular
 ``mountain_sides``-gon of circumradius ``mountain_radius`` with a flat edge facing the
 start. Vertices are counter-clockwise.
 
@@ -26,7 +27,8 @@ from gutree.domain.explore.state import FloatArray
 def mountain_centres(config: ExploreConfig) -> FloatArray:
     """Centres ``(n_mountains, 2)`` by the placement rule above."""
     sx, sy, tx, ty = config.start_x, config.start_y, config.treasure_x, config.treasure_y
-    mx, my = (sx + tx) / 2.0, (sy + ty) / 2.0
+    f = config.mountain_position
+    mx, my = sx + f * (tx - sx), sy + f * (ty - sy)
     if config.n_mountains == 0:
         return np.zeros((0, 2))
     if config.n_mountains == 1:
