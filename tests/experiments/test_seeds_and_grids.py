@@ -75,3 +75,16 @@ def test_sweep_cells_cross_product_and_errors() -> None:
         Cell("sweep", 0, 30, "gut-fc", "self", "complete")
     with pytest.raises(ConfigError, match="trials"):
         expand_specs(cells, 0, 1)
+
+
+def test_numpy_integer_root_seeds_are_accepted_and_bools_are_not() -> None:
+    import numpy as np
+
+    from gutree.errors import ConfigError
+    from gutree.experiments.seeds import check_root_seed, trial_seed
+
+    assert check_root_seed(np.int64(5)) == 5 and type(check_root_seed(np.int64(5))) is int
+    assert trial_seed(np.int64(5), "c", 0) == trial_seed(5, "c", 0)  # type: ignore[arg-type]
+    for bad in (True, np.bool_(True), 5.0, "5"):
+        with pytest.raises(ConfigError, match="seed: must be an integer"):
+            check_root_seed(bad)  # type: ignore[arg-type]

@@ -11,6 +11,7 @@ integer is recorded in the ``seed`` column; a trial is rerun exactly with
 from __future__ import annotations
 
 import hashlib
+import numbers
 
 import numpy as np
 
@@ -25,12 +26,13 @@ def cell_key(cell_id: str) -> int:
 
 
 def check_root_seed(root_seed: int) -> int:
-    """Validate a root seed: an integer in [0, 2**63 - 1]."""
-    if isinstance(root_seed, bool) or not isinstance(root_seed, int):
+    """Validate a root seed: an integer (Python or numpy, not bool) in [0, 2**63 - 1]."""
+    if isinstance(root_seed, bool | np.bool_) or not isinstance(root_seed, numbers.Integral):
         raise ConfigError(f"seed: must be an integer in [0, {MAX_ROOT_SEED}], got {root_seed!r}")
-    if not 0 <= root_seed <= MAX_ROOT_SEED:
-        raise ConfigError(f"seed: must be in [0, {MAX_ROOT_SEED}], got {root_seed}")
-    return root_seed
+    seed = int(root_seed)
+    if not 0 <= seed <= MAX_ROOT_SEED:
+        raise ConfigError(f"seed: must be in [0, {MAX_ROOT_SEED}], got {seed}")
+    return seed
 
 
 def trial_seed(root_seed: int, cell_id: str, trial: int) -> int:

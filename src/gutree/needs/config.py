@@ -82,8 +82,9 @@ class NeedsConfig:
     w_rule
         How a winning probability above 1 is handled (see :mod:`gutree.needs.winning`).
     pooled
-        If true, level 1 uses one W of the members' average abilities, times n
-        (an approximation: W is not linear). Default false: the sum of members' W.
+        If true, level 1 uses one W of the members' average abilities (an approximation:
+        W is not linear). Default false: the mean of the members' W (the sum divided by n,
+        the same strategies and decisions as the sum).
     utility_form
         ``"closed"`` (default; the exact limit) or ``"full"`` (integral and Poisson sums
         to ``poisson_tol``) for E and H inside the Explore GUT.
