@@ -6,18 +6,22 @@ VENV := .venv
 BIN := $(VENV)/bin
 RUN_ARGS ?=
 
-.PHONY: run test lint typecheck bench clean
+.PHONY: run test lint bench clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 
+# After installing, compile and cache the numba kernels once (python -m gutree.warmup),
+# so that the first run does not pay the compilation in every worker at once.
 $(VENV)/.installed-run: pyproject.toml | $(BIN)/python
 	$(BIN)/python -m pip install --quiet -e .
+	$(BIN)/python -m gutree.warmup
 	touch $@
 
 $(VENV)/.installed-test: pyproject.toml | $(BIN)/python
 	$(BIN)/python -m pip install --quiet -e ".[test,ray,dev]"
+	$(BIN)/python -m gutree.warmup
 	touch $@ $(VENV)/.installed-run
 
 run: $(VENV)/.installed-run
