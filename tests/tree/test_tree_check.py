@@ -130,7 +130,7 @@ def test_check_tree_rejects_broken_probabilities(
     monkeypatch: pytest.MonkeyPatch, row: list[float], col: list[float], message: str
 ) -> None:
     # the CP module's axioms are checked on whatever the game module returns
-    monkeypatch.setattr(evaluate_mod, "solve_batch", _fake_solver(row, col))
+    monkeypatch.setattr(evaluate_mod, "solve_valid_batch", _fake_solver(row, col))
     with pytest.raises(ValueError, match=re.escape(message)):
         check_tree([_good("a")], states=np.zeros(1))
 

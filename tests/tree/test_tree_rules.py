@@ -157,8 +157,8 @@ def _counting_gut(requested: list[tuple[int, int]]) -> GUT:
 
 def test_units_computed_only_when_needed(monkeypatch: pytest.MonkeyPatch) -> None:
     counter = _Counter()
-    monkeypatch.setattr(evaluate_mod, "solve_batch", counter.solve)
-    monkeypatch.setattr(decide_mod, "solve_batch", counter.solve)
+    monkeypatch.setattr(evaluate_mod, "solve_valid_batch", counter.solve)
+    monkeypatch.setattr(decide_mod, "solve_valid_batch", counter.solve)
     requested: list[tuple[int, int]] = []
     gut = _counting_gut(requested)
     assert gut.node_count() == 41

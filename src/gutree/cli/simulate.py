@@ -11,7 +11,7 @@ from gutree.cli.config_file import SIMULATE, load_config, pick
 from gutree.experiments.names import check_names
 from gutree.experiments.replay import check_replay_path, render_replay
 from gutree.experiments.seeds import check_root_seed
-from gutree.experiments.spec import Cell, TrialSpec, freeze_overrides
+from gutree.experiments.spec import Cell, TrialSpec, freeze_overrides, make_spec
 from gutree.experiments.trial import default_trial_fn
 
 
@@ -40,18 +40,7 @@ def simulate_spec(
         mountains,
         freeze_overrides(overrides),
     )
-    return TrialSpec(
-        cell.cell_id,
-        0,
-        seed,
-        explorers,
-        aliens,
-        policy,
-        alien_policy,
-        info,
-        mountains,
-        cell.overrides,
-    )
+    return make_spec(cell, 0, seed)
 
 
 def register(app: typer.Typer) -> None:

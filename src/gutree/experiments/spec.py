@@ -115,10 +115,15 @@ class TrialSpec:
 
 def spec_for(cell: Cell, trial: int, root_seed: int) -> TrialSpec:
     """The spec of trial ``trial`` of ``cell`` under ``root_seed``."""
+    return make_spec(cell, trial, trial_seed(root_seed, cell.cell_id, trial))
+
+
+def make_spec(cell: Cell, trial: int, seed: int) -> TrialSpec:
+    """The spec of trial ``trial`` of ``cell`` with the trial seed ``seed`` itself."""
     return TrialSpec(
         cell=cell.cell_id,
         trial=trial,
-        seed=trial_seed(root_seed, cell.cell_id, trial),
+        seed=seed,
         explorers=cell.explorers,
         aliens=cell.aliens,
         policy=cell.policy,

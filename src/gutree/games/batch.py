@@ -11,7 +11,7 @@ from gutree.games.solver import canonical_lp
 
 
 def check_batch(payoffs: object) -> np.ndarray:
-    """Validate an ``(N, r, c)`` stack of payoff matrices; return it as C-contiguous float64."""
+    """Validate an ``(N, r, c)`` stack of payoff matrices; return it as float64."""
     try:
         p = np.asarray(payoffs, dtype=np.float64)
     except (TypeError, ValueError) as exc:
@@ -23,8 +23,6 @@ def check_batch(payoffs: object) -> np.ndarray:
     if not np.isfinite(p).all():
         bad = int(np.flatnonzero(~np.isfinite(p).reshape(p.shape[0], -1).all(axis=1))[0])
         raise ValueError(f"payoffs: must be finite, got NaN or inf in game {bad}")
-    if not p.flags.writeable or not p.flags.c_contiguous:
-        p = np.array(p, order="C")
     return p
 
 
@@ -41,7 +39,16 @@ def solve_batch(payoffs: object) -> BatchEquilibrium:
     BatchEquilibrium
         Strategies ``(N, r)``, ``(N, c)``, values ``(N,)``, ``is_pure`` and method codes.
     """
-    p = check_batch(payoffs)
+    return solve_valid_batch(check_batch(payoffs))
+
+
+def solve_valid_batch(payoffs: np.ndarray) -> BatchEquilibrium:
+    """:func:`solve_batch` for a stack already validated: a float64 ``(N, r, c)`` array of
+    finite numbers (what :func:`check_batch` returns). The tree calls it on payoffs whose
+    utility output it has checked, so the finiteness test is not paid twice a level."""
+    p = payoffs
+    if not p.flags.writeable or not p.flags.c_contiguous:
+        p = np.array(p, order="C")
     n, r, c = p.shape
     xs = np.empty((n, r))
     ys = np.empty((n, c))

@@ -13,7 +13,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any, Literal
 
-from gutree.errors import ConfigError
+from gutree.errors import ConfigError, check_known_keys
 
 UtilitySign = Literal["paper", "authors-code"]
 AbilityModel = Literal["energy", "energy-hp"]
@@ -181,12 +181,7 @@ class NeedsConfig:
         """Build a config from a mapping; an unknown key raises `ConfigError`."""
         if not isinstance(data, Mapping):
             raise ConfigError(f"NeedsConfig: expected a mapping, got {type(data).__name__}")
-        known = {f.name for f in dataclasses.fields(cls)}
-        unknown = sorted(set(data) - known)
-        if unknown:
-            raise ConfigError(
-                f"NeedsConfig: unknown key(s) {unknown}; allowed keys are {sorted(known)}"
-            )
+        check_known_keys("NeedsConfig", data, (f.name for f in dataclasses.fields(cls)))
         kwargs: dict[str, Any] = {}
         for key, value in data.items():
             if key in ("w_bands", "area_bands"):

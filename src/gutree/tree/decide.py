@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import numpy.typing as npt
 
-from gutree.games import solve_batch
+from gutree.games.batch import solve_valid_batch
 from gutree.tree.cp import situation_probabilities
 from gutree.tree.decision import Decision, LevelStep, make_step
 from gutree.tree.evaluate import LevelSolution, compute_payoffs
@@ -133,7 +133,7 @@ def decide_path(
             needed = np.unique(unit)
             payoffs = compute_payoffs(level, states, batch_size, gut.paths(i)[needed])
             mats = payoffs[bidx, np.searchsorted(needed, unit)]
-        eq = solve_batch(mats)
+        eq = solve_valid_batch(mats)  # compute_payoffs has checked them
         x = np.asarray(eq.row_strategies, dtype=np.float64).reshape(batch_size, l_i)
         y = np.asarray(eq.col_strategies, dtype=np.float64).reshape(batch_size, m_i)
         probs = situation_probabilities(x, y)

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
-from gutree.games import solve_batch
+from gutree.games.batch import solve_valid_batch
 from gutree.tree.cp import situation_probabilities
 from gutree.tree.level import Level
 
@@ -57,7 +57,8 @@ def compute_payoffs(
 def solve_units(payoffs: npt.NDArray[np.float64]) -> LevelSolution:
     """Solve ``(B, U, l, m)`` unit games in one batch and apply the CP module."""
     b, u, l_i, m_i = payoffs.shape
-    eq = solve_batch(payoffs.reshape(b * u, l_i, m_i))
+    # compute_payoffs has checked the shape and finiteness: no second check here
+    eq = solve_valid_batch(payoffs.reshape(b * u, l_i, m_i))
     x = np.asarray(eq.row_strategies, dtype=np.float64).reshape(b, u, l_i)
     y = np.asarray(eq.col_strategies, dtype=np.float64).reshape(b, u, m_i)
     return LevelSolution(

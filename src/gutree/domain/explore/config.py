@@ -15,7 +15,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from gutree.errors import ConfigError
+from gutree.errors import ConfigError, check_known_keys
 
 #: Fields that must be integers >= 1.
 _POSITIVE_INT = ("n_explorers", "n_aliens", "attack_period", "step_limit", "mountain_sides")
@@ -141,12 +141,7 @@ class ExploreConfig:
             Naming the field and the allowed range, e.g.
             ``ExploreConfig.explorer_sensing_range: must be > 0, got -1``.
         """
-        names = {f.name for f in dataclasses.fields(cls)}
-        unknown = sorted(set(mapping) - names)
-        if unknown:
-            raise ConfigError(
-                f"ExploreConfig: unknown key(s) {unknown}; allowed keys are {sorted(names)}"
-            )
+        check_known_keys("ExploreConfig", mapping, (f.name for f in dataclasses.fields(cls)))
         return cls(**dict(mapping))
 
     def to_dict(self) -> dict[str, Any]:

@@ -30,7 +30,7 @@ import numpy as np
 from gymnasium import spaces
 
 from gutree.domain.explore.config import ExploreConfig
-from gutree.errors import ConfigError
+from gutree.errors import ConfigError, check_known_keys
 
 #: Rule order shared by both sides' targeting actions (``targeting.RULES``).
 RULE_NAMES = ("nearest", "lowest", "highest", "lowest-hp")
@@ -123,11 +123,7 @@ class EnvConfig:
     @classmethod
     def from_dict(cls, mapping: Mapping[str, Any]) -> EnvConfig:
         """Build from a mapping; an unknown key is a :class:`ConfigError`."""
-        names = {f.name for f in dataclasses.fields(cls)}
-        unknown = sorted(set(mapping) - names)
-        if unknown:
-            raise ConfigError(f"EnvConfig: unknown key(s) {unknown}; allowed keys are "
-                              f"{sorted(names)}")  # fmt: skip
+        check_known_keys("EnvConfig", mapping, (f.name for f in dataclasses.fields(cls)))
         return cls(**dict(mapping))
 
     @property
