@@ -26,6 +26,7 @@ import pygambit
 from scipy.optimize import linprog
 
 from gutree.games import solve, solve_batch
+from gutree.games.lp import maxmin_lp
 
 print = functools.partial(print, flush=True)  # progress visible when piped
 
@@ -47,21 +48,8 @@ def _gambit_game(a: np.ndarray, rational: bool) -> object:
 
 
 def _linprog(a: np.ndarray) -> float:
-    r, c = a.shape
-    cost = np.zeros(r + 1)
-    cost[-1] = -1.0
-    a_ub = np.hstack([-a.T, np.ones((c, 1))])
-    a_eq = np.ones((1, r + 1))
-    a_eq[0, -1] = 0.0
-    res = linprog(
-        cost,
-        A_ub=a_ub,
-        b_ub=np.zeros(c),
-        A_eq=a_eq,
-        b_eq=[1.0],
-        bounds=[(0, None)] * r + [(None, None)],
-        method="highs",
-    )
+    # the raw peer: scipy's HiGHS on the same LP formulation, without gutree's polishing
+    res = linprog(**maxmin_lp(a), method="highs")
     assert res.status == 0
     return float(res.x[-1])
 

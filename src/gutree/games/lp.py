@@ -3,6 +3,8 @@ answer polished on its support."""
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 from scipy.optimize import linprog
 
@@ -11,21 +13,31 @@ from gutree.games.checks import regret_values
 from gutree.games.game import PTOL, FloatArray, tolerance
 
 
+def maxmin_lp(a: FloatArray) -> dict[str, Any]:
+    """The row player's LP as ``scipy.optimize.linprog`` keyword arguments: variables
+    ``(x, v)``, minimise ``-v`` subject to ``x^T A >= v`` and ``x`` in the simplex."""
+    r, c = a.shape
+    cost = np.zeros(r + 1)
+    cost[-1] = -1.0
+    a_eq = np.ones((1, r + 1))
+    a_eq[0, -1] = 0.0
+    return {
+        "c": cost,
+        "A_ub": np.hstack([-a.T, np.ones((c, 1))]),
+        "b_ub": np.zeros(c),
+        "A_eq": a_eq,
+        "b_eq": [1.0],
+        "bounds": [(0.0, None)] * r + [(None, None)],
+    }
+
+
 def _lp_row(a: FloatArray) -> tuple[FloatArray, FloatArray, float]:
     """Maximise v subject to ``x^T A >= v``, ``x`` in the simplex; return (x, y, v).
 
     ``y`` is read from the duals of the column constraints.
     """
-    r, c = a.shape
-    cost = np.zeros(r + 1)
-    cost[-1] = -1.0
-    a_ub = np.hstack([-a.T, np.ones((c, 1))])
-    a_eq = np.ones((1, r + 1))
-    a_eq[0, -1] = 0.0
-    bounds = [(0.0, None)] * r + [(None, None)]
-    res = linprog(
-        cost, A_ub=a_ub, b_ub=np.zeros(c), A_eq=a_eq, b_eq=[1.0], bounds=bounds, method="highs"
-    )
+    r = a.shape[0]
+    res = linprog(**maxmin_lp(a), method="highs")
     if res.status != 0:
         raise SolverError(
             f"LP: HiGHS did not reach an optimum (status {res.status}: {res.message})"
