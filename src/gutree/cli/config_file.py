@@ -17,6 +17,7 @@ from typing import Any
 
 from gutree.domain.explore.config import ExploreConfig
 from gutree.errors import ConfigError
+from gutree.experiments.backends import Backend, make_backend
 
 MAX_SEED = 2**63 - 1
 #: Explore fields that come from the cells, not from a config file.
@@ -202,3 +203,14 @@ def pick(cli: Any, config: Mapping[str, Any], name: str, default: Any) -> Any:
     if cli is not None:
         return cli
     return config.get(name, default)
+
+
+def backend_from(
+    config: Mapping[str, Any], backend: str | None, workers: int | None, address: str | None
+) -> Backend:
+    """The run's backend from the command line, else the config file, else local."""
+    return make_backend(
+        pick(backend, config, "backend", "local"),
+        workers=pick(workers, config, "workers", None),
+        address=pick(address, config, "address", None),
+    )

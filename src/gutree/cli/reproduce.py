@@ -6,8 +6,7 @@ from pathlib import Path
 
 import typer
 
-from gutree.cli.config_file import REPRODUCE, load_config, pick
-from gutree.experiments.backends import make_backend
+from gutree.cli.config_file import REPRODUCE, backend_from, load_config, pick
 from gutree.experiments.reproduce import (
     DEFAULT_SEED,
     DEFAULT_TRIALS,
@@ -48,11 +47,7 @@ def register(app: typer.Typer) -> None:
         is_quick = bool(pick(quick, cfg, "quick", False))
         n = pick(trials, cfg, "trials", QUICK_TRIALS if is_quick else DEFAULT_TRIALS)
         out_dir = Path(pick(out, cfg, "out", None) or default_out_dir())
-        runner = make_backend(
-            pick(backend, cfg, "backend", "local"),
-            workers=pick(workers, cfg, "workers", None),
-            address=pick(address, cfg, "address", None),
-        )
+        runner = backend_from(cfg, backend, workers, address)
         result = reproduce(
             out_dir,
             trials=n,

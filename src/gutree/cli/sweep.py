@@ -6,9 +6,8 @@ from pathlib import Path
 
 import typer
 
-from gutree.cli.config_file import SWEEP, load_config, pick
+from gutree.cli.config_file import SWEEP, backend_from, load_config, pick
 from gutree.errors import ConfigError
-from gutree.experiments.backends import make_backend
 from gutree.experiments.grids import sweep_cells
 from gutree.experiments.names import check_names
 from gutree.experiments.reproduce import DEFAULT_SEED, DEFAULT_TRIALS, default_out_dir
@@ -89,11 +88,7 @@ def register(app: typer.Typer) -> None:
             ints(mountains, "mountains", 0, [0]),
             overrides=cfg.get("explore"),
         )
-        runner = make_backend(
-            pick(backend, cfg, "backend", "local"),
-            workers=pick(workers, cfg, "workers", None),
-            address=pick(address, cfg, "address", None),
-        )
+        runner = backend_from(cfg, backend, workers, address)
         result = sweep(
             cells,
             Path(pick(out, cfg, "out", None) or default_out_dir()),
