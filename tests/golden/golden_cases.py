@@ -1,0 +1,110 @@
+"""The golden cases: whole trials, a trace and an env rollout, reduced to JSON-able values.
+
+``python tests/golden/golden_cases.py`` rewrites ``golden.json`` from the current code. Do
+that only in a commit that changes a rule or a fitted value on purpose, and say which and
+why in the commit message (``docs/architecture.md``, "Golden records").
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from gutree.domain.explore import ExploreConfig, run_trial, trace_trial
+from gutree.domain.explore.env import parallel_env
+from gutree.policies import make_alien_policy, make_explorer_policy
+
+GOLDEN = Path(__file__).with_name("golden.json")
+
+#: (explorer policy, alien policy, mountains, seed): the paper's 25v25 reference cell.
+TRIAL_CASES: tuple[tuple[str, str, int, int], ...] = (
+    ("nearest", "self", 0, 3),
+    ("nearest", "self", 2, 4),
+    ("gut-fc", "self", 0, 5),
+    ("gut-fc", "self", 2, 6),
+    ("gut-nc", "self", 0, 7),
+    ("gut-nc", "qmix-greedy", 2, 8),
+    ("qmix-greedy", "self", 0, 9),
+    ("qmix-greedy", "self", 2, 10),
+)
+TRACE_CASE = ("gut-fc", "self", 2, 11)
+ENV_STEPS = 50
+
+
+def _config(mountains: int) -> ExploreConfig:
+    return ExploreConfig.from_dict({"n_explorers": 25, "n_aliens": 25, "n_mountains": mountains})
+
+
+def _explorer(name: str) -> Any:
+    if name == "nearest":
+        from gutree.domain.explore import NearestExplorers
+
+        return NearestExplorers()
+    return make_explorer_policy(name)
+
+
+def _sha(arrays: dict[str, np.ndarray]) -> str:
+    h = hashlib.sha256()
+    for key in sorted(arrays):
+        a = np.ascontiguousarray(arrays[key])
+        h.update(key.encode())
+        h.update(str(a.dtype).encode())
+        h.update(str(a.shape).encode())
+        h.update(a.tobytes())
+    return h.hexdigest()
+
+
+def trial_records() -> dict[str, dict[str, Any]]:
+    out = {}
+    for pol, alien, mountains, seed in TRIAL_CASES:
+        result = run_trial(_config(mountains), _explorer(pol), make_alien_policy(alien), seed)
+        out[f"{pol}/{alien}/m{mountains}/s{seed}"] = result.to_record()
+    return out
+
+
+def trace_record() -> dict[str, Any]:
+    pol, alien, mountains, seed = TRACE_CASE
+    result, trace = trace_trial(
+        _config(mountains), _explorer(pol), make_alien_policy(alien), seed, trace_every=5
+    )
+    arrays = {
+        name: np.asarray(value)
+        for name, value in vars(trace).items()
+        if isinstance(value, np.ndarray)
+    }
+    return {"result": result.to_record(), "sha256": _sha(arrays), "frames": trace.n_frames}
+
+
+def env_record() -> dict[str, Any]:
+    env = parallel_env(learnable="both", config={"n_explorers": 25, "n_aliens": 25})
+    obs, _ = env.reset(seed=12)
+    rng = np.random.default_rng(12)
+    steps = [{"obs": _sha(obs), "state": _sha({"s": env.state()})}]
+    for _ in range(ENV_STEPS):
+        if not env.agents:
+            break
+        actions = {a: int(rng.integers(env.action_space(a).n)) for a in env.agents}
+        obs, rewards, terms, truncs, _ = env.step(actions)
+        steps.append(
+            {
+                "obs": _sha(obs),
+                "state": _sha({"s": env.state()}),
+                "rewards": rewards,
+                "terminated": sorted(a for a, t in terms.items() if t),
+                "truncated": sorted(a for a, t in truncs.items() if t),
+            }
+        )
+    return {"steps": steps}
+
+
+def compute() -> dict[str, Any]:
+    return {"trials": trial_records(), "trace": trace_record(), "env": env_record()}
+
+
+if __name__ == "__main__":
+    GOLDEN.write_text(json.dumps(compute(), indent=1, sort_keys=True) + "\n")
+    print(f"wrote {GOLDEN}")
