@@ -35,7 +35,7 @@ from collections.abc import Callable
 import numpy as np
 
 from gutree.domain.explore import ExploreConfig, NearestExplorers, SelfInterestedAliens, Simulator
-from gutree.domain.explore.env import parallel_env
+from gutree.domain.explore.env.parallel import parallel_env
 
 Runner = Callable[[float], tuple[int, float]]  # seconds -> (world steps, elapsed)
 N_SIDE = 25

@@ -25,9 +25,9 @@ from pathlib import Path
 
 import numpy as np
 
-from gutree.domain.explore.features import explore_features
-from gutree.domain.explore.gut import build_explore_gut, decide_explore
-from gutree.domain.explore.summary import KnowledgeSummary, load_summaries, stack
+from gutree.domain.explore.gut.features import explore_features
+from gutree.domain.explore.gut.levels import build_explore_gut, decide_explore
+from gutree.domain.explore.gut.summary import KnowledgeSummary, load_summaries, stack
 from gutree.games import solve
 from gutree.needs import NeedsConfig
 

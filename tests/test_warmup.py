@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
-from gutree.domain.explore import _kernel, formations, kernels
+from gutree.domain.explore.gut import features_kernel
+from gutree.domain.explore.sim import loop
+from gutree.domain.explore.sim.rules import formations
 from gutree.games import small
 from gutree.warmup import warm_up
 
@@ -10,8 +12,8 @@ from gutree.warmup import warm_up
 def test_warm_up_compiles_the_trial_kernels() -> None:
     assert warm_up() >= 0.0
     for dispatcher in (
-        kernels.run_ticks,
-        _kernel.features_kernel,
+        loop.run_ticks,
+        features_kernel.features_kernel,
         formations.formation_units,
         small.solve_small_batch,
         small.solve_small,

@@ -10,7 +10,7 @@ import typer
 from typer.testing import CliRunner
 
 from gutree.cli import decide
-from gutree.domain.explore.decision import ExploreDecision
+from gutree.domain.explore.gut.decision import ExploreDecision
 from gutree.errors import ConfigError
 
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "summary.json"

@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 from gutree.domain.explore import ExploreConfig, run_trial, trace_trial
-from gutree.domain.explore.env import parallel_env
+from gutree.domain.explore.env.parallel import parallel_env
 from gutree.policies import make_alien_policy, make_explorer_policy
 
 GOLDEN = Path(__file__).with_name("golden.json")

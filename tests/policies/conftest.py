@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from gutree.domain.explore import ExploreConfig, ExplorerView
-from gutree.domain.explore.sensing import graph, within
+from gutree.domain.explore.sim.perception import graph, within
 
 CFG = ExploreConfig()
 

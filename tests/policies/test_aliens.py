@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from gutree.domain.explore import INDEPENDENT, AlienView, ExploreConfig
-from gutree.domain.explore.sensing import graph, within
+from gutree.domain.explore.sim.perception import graph, within
 from gutree.needs import NeedsConfig, winning_probability
 from gutree.policies import QmixGreedyAliens
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from gutree.domain.explore.gut import decide_explore
-from gutree.domain.explore.summary import AgentTable, KnowledgeSummary
+from gutree.domain.explore.gut.levels import decide_explore
+from gutree.domain.explore.gut.summary import AgentTable, KnowledgeSummary
 from gutree.policies import CompleteInfo, GutFC, PaperRegressor, make_info_model
 from gutree.policies.info import B_ASC, B_UC
 from gutree.policies.knowledge import build_summaries

@@ -49,8 +49,8 @@ def run_decide(
     summary: Path, rule: str, as_json: bool, config: Path | None, seed: int | None
 ) -> str:
     """The text ``gutree decide`` prints."""
-    from gutree.domain.explore.gut import decide_explore
-    from gutree.domain.explore.summary import load_summaries
+    from gutree.domain.explore.gut.levels import decide_explore
+    from gutree.domain.explore.gut.summary import load_summaries
 
     if rule not in ("map", "greedy", "sample"):
         raise ValueError(f"--rule: must be one of map, greedy, sample, got {rule!r}")

@@ -18,7 +18,7 @@ from gutree.cli.decide import load_needs_config
 
 def run_landscape(out: Path, as_json: bool, config: Path | None) -> str:
     """The text ``gutree landscape`` prints."""
-    from gutree.domain.explore.landscape import write_landscape
+    from gutree.domain.explore.gut.landscape import write_landscape
 
     if out.exists() and not out.is_dir():
         raise ValueError(f"--out: {out} exists and is not a directory")

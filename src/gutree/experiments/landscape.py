@@ -1,7 +1,7 @@
 """The decision-landscape section of the report.
 
 The landscape (``gutree.tree.landscape``, applied to the Explore GUT by
-``gutree.domain.explore.landscape.write_landscape``) shows which decisions the tree
+``gutree.domain.explore.gut.landscape.write_landscape``) shows which decisions the tree
 actually varied over a grid of states.
 """
 
@@ -9,9 +9,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from gutree.domain.explore.landscape import write_landscape
+from gutree.domain.explore.gut.landscape import write_landscape
 
-LANDSCAPE_MODULE = "gutree.domain.explore.landscape"
+LANDSCAPE_MODULE = "gutree.domain.explore.gut.landscape"
 
 
 def landscape_section(out_dir: Path) -> tuple[list[str], list[Path]]:

@@ -23,8 +23,9 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from gutree.domain.explore.policy import AlienOrders, AlienView, SelfInterestedAliens
-from gutree.domain.explore.state import INDEPENDENT
+from gutree.domain.explore.baselines import SelfInterestedAliens
+from gutree.domain.explore.codes import INDEPENDENT
+from gutree.domain.explore.contract import AlienOrders, AlienView
 from gutree.needs.config import NeedsConfig
 from gutree.needs.winning import winning_probability
 from gutree.policies.knowledge import ENERGY_FLOOR

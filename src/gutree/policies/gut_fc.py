@@ -24,8 +24,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gutree.domain.explore.gut import decide_explore
-from gutree.domain.explore.policy import ExplorerOrders, ExplorerView
+from gutree.domain.explore.contract import ExplorerOrders, ExplorerView
+from gutree.domain.explore.gut.levels import decide_explore
 from gutree.policies.base import PolicyBase
 from gutree.policies.communication import complete_graph, flooding
 from gutree.policies.knowledge import build_summaries, local_aliens

@@ -30,7 +30,7 @@ import numpy.typing as npt
 
 if TYPE_CHECKING:
     from gutree.domain.explore.config import ExploreConfig
-    from gutree.domain.explore.policy import ExplorerView
+    from gutree.domain.explore.contract import ExplorerView
 
 FloatArray = npt.NDArray[np.float64]
 #: The paper's full energy level (percent) in the E_el regressors.

@@ -14,8 +14,8 @@ from __future__ import annotations
 import numpy as np
 import numpy.typing as npt
 
-from gutree.domain.explore.policy import ExplorerView
-from gutree.domain.explore.summary import AgentTable, KnowledgeSummary
+from gutree.domain.explore.contract import ExplorerView
+from gutree.domain.explore.gut.summary import AgentTable, KnowledgeSummary
 from gutree.policies.info import AlienEstimates, InfoModel
 from gutree.policies.learned import team_hp_uc
 

@@ -35,7 +35,7 @@ from gutree.policies.info import AlienEstimates, PaperRegressor
 
 if TYPE_CHECKING:
     from gutree.domain.explore.config import ExploreConfig
-    from gutree.domain.explore.policy import ExplorerView
+    from gutree.domain.explore.contract import ExplorerView
 
 FloatArray = npt.NDArray[np.float64]
 #: Scale of the E_el regressor (HP_asc / 100 keeps the normal equations well conditioned).

@@ -12,9 +12,9 @@ from __future__ import annotations
 import numpy as np
 import numpy.typing as npt
 
-from gutree.domain.explore.formations import assign_groups
-from gutree.domain.explore.policy import ExplorerOrders, ExplorerView
-from gutree.domain.explore.state import ADVANCE, ATTACK, DEFEND, PATROL, RETREAT
+from gutree.domain.explore.codes import ADVANCE, ATTACK, DEFEND, PATROL, RETREAT
+from gutree.domain.explore.contract import ExplorerOrders, ExplorerView
+from gutree.domain.explore.sim.rules.formations import assign_groups
 from gutree.needs.config import NeedsConfig
 from gutree.needs.hierarchy import BASIC_UNMET, SAFETY_UNMET, needs_levels
 

@@ -20,8 +20,8 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
-from gutree.domain.explore.policy import ExplorerOrders, ExplorerView
-from gutree.domain.explore.state import ATTACK, DEFEND
+from gutree.domain.explore.codes import ATTACK, DEFEND
+from gutree.domain.explore.contract import ExplorerOrders, ExplorerView
 from gutree.needs.winning import winning_probability
 from gutree.policies.base import PolicyBase
 from gutree.policies.communication import closed_neighbourhood

@@ -8,7 +8,8 @@ from functools import partial
 from types import MappingProxyType
 from typing import Any
 
-from gutree.domain.explore.policy import AlienPolicy, ExplorerPolicy, SelfInterestedAliens
+from gutree.domain.explore.baselines import SelfInterestedAliens
+from gutree.domain.explore.contract import AlienPolicy, ExplorerPolicy
 from gutree.needs.config import NeedsConfig
 from gutree.policies.aliens import QmixGreedyAliens
 from gutree.policies.gut_fc import GutFC

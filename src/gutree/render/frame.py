@@ -20,8 +20,8 @@ from numpy.typing import NDArray
 from PIL import Image, ImageDraw, ImageFont
 
 from gutree.domain.explore.config import ExploreConfig
-from gutree.domain.explore.mountains import mountain_polygons
-from gutree.domain.explore.state import ExploreState
+from gutree.domain.explore.sim.mountains import mountain_polygons
+from gutree.domain.explore.sim.state import ExploreState
 
 RGB = tuple[int, int, int]
 SAND: RGB = (240, 234, 214)

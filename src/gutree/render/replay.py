@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
-from gutree.domain.explore.trace import Trace
+from gutree.domain.explore.sim.trace import Trace
 from gutree.errors import BackendUnavailableError
 from gutree.render import frame as frame_module
 from gutree.render.frame import FrameData, Scene, describe_orders, draw_frame

@@ -70,7 +70,7 @@ def test_config_is_frozen() -> None:
 
 @pytest.mark.parametrize("fraction", [0.3, 0.5, 0.7])
 def test_mountains_stand_at_the_configured_fraction_of_the_route(fraction: float) -> None:
-    from gutree.domain.explore.mountains import mountain_centres
+    from gutree.domain.explore.sim.mountains import mountain_centres
 
     cfg = ExploreConfig.from_dict({"n_mountains": 2, "mountain_position": fraction})
     centres = mountain_centres(cfg)

@@ -6,8 +6,8 @@ import numpy as np
 from crafted import make_crafted, order
 
 from gutree.domain.explore import ADVANCE, ExploreConfig, Simulator
-from gutree.domain.explore.edge import edge_side, inside, ray_hit
-from gutree.domain.explore.mountains import mountain_polygons
+from gutree.domain.explore.sim.mountains import mountain_polygons
+from gutree.domain.explore.sim.rules.edge import edge_side, inside, ray_hit
 
 
 def no_collision(sim: Simulator) -> bool:

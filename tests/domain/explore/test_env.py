@@ -9,9 +9,9 @@ import pytest
 from pettingzoo.test import api_test, parallel_api_test, parallel_seed_test
 
 from gutree.domain.explore import ATTACK, DEFEND, PATROL, RETREAT
-from gutree.domain.explore.env import env as aec_env
-from gutree.domain.explore.env import parallel_env
-from gutree.domain.explore.env_spaces import N_ALLY, N_ENEMY, N_OWN, EnvConfig
+from gutree.domain.explore.env.parallel import env as aec_env
+from gutree.domain.explore.env.parallel import parallel_env
+from gutree.domain.explore.env.spaces import N_ALLY, N_ENEMY, N_OWN, EnvConfig
 from gutree.errors import ConfigError
 
 SMALL = {"n_explorers": 6, "n_aliens": 6}

@@ -11,8 +11,8 @@ import pytest
 from crafted import make_crafted, order
 
 from gutree.domain.explore import ADVANCE, HOLD, PATROL, RETREAT, ExplorerOrders
-from gutree.domain.explore.formations import formation_units
-from gutree.domain.explore.kernels import retreat_clear_ticks
+from gutree.domain.explore.sim.loop import retreat_clear_ticks
+from gutree.domain.explore.sim.rules.formations import formation_units
 
 FAR_ALIEN = [(160.0, 5.0)]  # out of everybody's sensing range
 QUIET = {"alien_sensing_range": 5.0}  # aliens never see the explorers
@@ -151,7 +151,7 @@ def test_order_check_accepts_valid_orders_of_any_integer_dtype() -> None:
 
 def test_the_config_defaults_are_the_calibrated_scales() -> None:
     from gutree.domain.explore import ExploreConfig
-    from gutree.domain.explore.calibrate import AFTER, scaled
+    from gutree.experiments.calibrate import AFTER, scaled
 
     cfg = ExploreConfig()
     for name, value in scaled(*AFTER).items():

@@ -9,10 +9,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from gutree.domain.explore.decision import ExploreDecision
-from gutree.domain.explore.features import explore_features
-from gutree.domain.explore.gut import build_explore_gut, decide_explore
-from gutree.domain.explore.summary import KnowledgeSummary, load_summaries, stack
+from gutree.domain.explore.gut.decision import ExploreDecision
+from gutree.domain.explore.gut.features import explore_features
+from gutree.domain.explore.gut.levels import build_explore_gut, decide_explore
+from gutree.domain.explore.gut.summary import KnowledgeSummary, load_summaries, stack
 from gutree.needs import NeedsConfig, area_scale, energy_cost_closed, hp_cost_closed
 from gutree.tree import check_tree, node_count_formula
 

@@ -18,7 +18,7 @@ from gutree.domain.explore import (
     SelfInterestedAliens,
     Simulator,
 )
-from gutree.domain.explore.formations import assign_groups, formation_offsets
+from gutree.domain.explore.sim.rules.formations import assign_groups, formation_offsets
 
 
 def test_default_policies_satisfy_the_protocols() -> None:

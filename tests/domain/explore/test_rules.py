@@ -6,7 +6,7 @@ import pytest
 from crafted import alien_order, make_crafted, order
 
 from gutree.domain.explore import ADVANCE, ATTACK, DEFEND, HOLD, PATROL
-from gutree.domain.explore.combat import hit_damage
+from gutree.domain.explore.sim.rules.combat import hit_damage
 
 
 def duel(formation: int = PATROL, **overrides: object):  # type: ignore[no-untyped-def]

@@ -118,8 +118,8 @@ def test_bad_orders_name_the_field() -> None:
 
 
 def test_a_two_mountain_trial_runs_to_the_end_outside_the_mountains() -> None:
-    from gutree.domain.explore.edge import inside
-    from gutree.domain.explore.mountains import mountain_polygons
+    from gutree.domain.explore.sim.mountains import mountain_polygons
+    from gutree.domain.explore.sim.rules.edge import inside
 
     cfg = ExploreConfig.from_dict({"n_mountains": 2})
     sim = Simulator(cfg, NearestExplorers(), SelfInterestedAliens(), 8)

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from gutree.domain.explore.summary import (
+from gutree.domain.explore.gut.summary import (
     KnowledgeSummary,
     dump_summaries,
     load_summaries,

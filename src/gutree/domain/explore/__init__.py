@@ -1,24 +1,22 @@
 """The Explore domain: Explorers vs Aliens (paper, "Explore Domain Problem Statement").
 
-Public API (see ``docs/explore-domain.md``): :class:`ExploreConfig`,
-:class:`ExploreState`, :class:`Simulator`, :func:`run_trial`, :func:`trace_trial`,
-:class:`TrialResult`, :class:`Trace`, the policy interfaces and the default policies.
+The house (``docs/architecture.md`` draws it):
+
+- :mod:`config` - :class:`ExploreConfig`, shared by the simulator, the env, the renderer
+  and the CLI; :mod:`codes` - formation / move / mode codes; :mod:`contract` - the views,
+  the orders and the policy protocols; :mod:`targeting` - the targeting rules;
+  :mod:`baselines` - the two simple policies;
+- :mod:`sim` - the simulator (:class:`Simulator`, :func:`run_trial`, :func:`trace_trial`);
+- :mod:`gut` - the Explore GUT (:func:`decide_explore`, :class:`KnowledgeSummary`);
+- :mod:`env` - the PettingZoo env (:func:`parallel_env`), imported on first use.
 """
 
-from gutree.domain.explore.config import ExploreConfig
-from gutree.domain.explore.policy import (
-    AlienOrders,
-    AlienPolicy,
-    AlienView,
-    ExplorerOrders,
-    ExplorerPolicy,
-    ExplorerView,
-    NearestExplorers,
-    SelfInterestedAliens,
-)
-from gutree.domain.explore.result import TrialResult
-from gutree.domain.explore.sim import Simulator, make_rng, run_trial, trace_trial
-from gutree.domain.explore.state import (
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+from gutree.domain.explore.baselines import NearestExplorers, SelfInterestedAliens
+from gutree.domain.explore.codes import (
     ADVANCE,
     ATTACK,
     CIRCLE,
@@ -28,9 +26,45 @@ from gutree.domain.explore.state import (
     INDEPENDENT,
     PATROL,
     RETREAT,
-    ExploreState,
 )
-from gutree.domain.explore.trace import Trace
+from gutree.domain.explore.config import ExploreConfig
+from gutree.domain.explore.contract import (
+    AlienOrders,
+    AlienPolicy,
+    AlienView,
+    ExplorerOrders,
+    ExplorerPolicy,
+    ExplorerView,
+)
+from gutree.domain.explore.sim import (
+    ExploreState,
+    Simulator,
+    Trace,
+    TrialResult,
+    make_rng,
+    run_trial,
+    trace_trial,
+)
+
+if TYPE_CHECKING:
+    from gutree.domain.explore.env import parallel_env
+    from gutree.domain.explore.gut import KnowledgeSummary, decide_explore
+
+_LAZY = {
+    "decide_explore": "gutree.domain.explore.gut",
+    "KnowledgeSummary": "gutree.domain.explore.gut",
+    "parallel_env": "gutree.domain.explore.env",
+}
+
+
+def __getattr__(name: str) -> Any:
+    """The GUT and the env load on first use (the env pulls in PettingZoo)."""
+    if name in _LAZY:
+        import importlib
+
+        return getattr(importlib.import_module(_LAZY[name]), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
 
 __all__ = [
     "ADVANCE",
@@ -50,12 +84,15 @@ __all__ = [
     "ExplorerOrders",
     "ExplorerPolicy",
     "ExplorerView",
+    "KnowledgeSummary",
     "NearestExplorers",
     "SelfInterestedAliens",
     "Simulator",
     "Trace",
     "TrialResult",
+    "decide_explore",
     "make_rng",
+    "parallel_env",
     "run_trial",
     "trace_trial",
 ]

@@ -18,20 +18,11 @@ from typing import TYPE_CHECKING, Protocol, runtime_checkable
 import numpy as np
 from numba import njit
 
-from gutree.domain.explore.formations import assign_groups
-from gutree.domain.explore.state import (
-    ADVANCE,
-    ATTACK,
-    DEPENDENT,
-    HOLD,
-    INDEPENDENT,
-    PATROL,
-    RETREAT,
+from gutree.domain.explore.codes import (
     BoolArray,
     FloatArray,
     IntArray,
 )
-from gutree.domain.explore.targeting import RULES, rank_targets_single
 
 if TYPE_CHECKING:
     from gutree.domain.explore.config import ExploreConfig
@@ -295,142 +286,11 @@ def _check_int_array(name: str, arr: object, n: int, low: int, high: int) -> Non
         )
 
 
-@dataclass(frozen=True)
-class NearestExplorers:
-    """Default explorer policy: the whole team engages the perceived alien ranked first by
-    ``rule`` (default "nearest": smallest mean distance to the living explorers; also
-    "lowest", "highest" attack ability, "lowest-hp"; ranking by
-    :mod:`gutree.domain.explore.targeting`), one group, in one formation; Patrol when no
-    living alien is perceived (Algorithm 1's ``beta == 0`` branch).
-
-    With ``n_groups`` = 2 or 3 the ``n_groups`` first-ranked perceived aliens are engaged, one
-    a group, members assigned by :func:`gutree.domain.explore.formations.assign_groups`.
-    Every living explorer spends ``comm_rounds`` communication rounds a decision (one
-    round of full communication shares every perception, as GUT (FC) assumes).
-
-    This is the simulator's stand-in for a cooperative, fully communicating team and the
-    team used by the calibration (``docs/calibration.md``).
-    """
-
-    formation: int = ATTACK
-    n_groups: int = 1
-    comm_rounds: int = 1
-    rule: str = "nearest"
-
-    def __post_init__(self) -> None:
-        if self.formation not in (PATROL, ATTACK, 2):
-            raise ValueError(f"NearestExplorers.formation: must be 0, 1 or 2, got {self.formation}")
-        if self.n_groups not in (1, 2, 3):
-            raise ValueError(f"NearestExplorers.n_groups: must be 1, 2 or 3, got {self.n_groups}")
-        if self.rule not in RULES:
-            raise ValueError(f"NearestExplorers.rule: must be one of {RULES}, got {self.rule!r}")
-        if self.comm_rounds < 0:
-            raise ValueError(f"NearestExplorers.comm_rounds: must be >= 0, got {self.comm_rounds}")
-
-    @property
-    def name(self) -> str:
-        """The targeting rule (``"nearest"`` by default)."""
-        return self.rule
-
-    def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
-        """Stateless: nothing to prepare."""
-        del config, rng
-
-    def decide(self, view: ExplorerView, rng: np.random.Generator) -> ExplorerOrders:
-        """Nearest perceived alien(s) to the team centroid; Patrol if none."""
-        del rng
-        n_e = view.n_explorers
-        orders = ExplorerOrders.patrol(n_e)
-        comm = np.where(view.alive, self.comm_rounds, 0).astype(np.int64)
-        candidates = np.flatnonzero(view.alien_alive)
-        if candidates.size == 0 or not view.alive.any():
-            return ExplorerOrders(orders.formation, orders.target, orders.group, comm,
-                                  orders.move)  # fmt: skip
-        order = rank_targets_single(
-            self.rule,
-            view.positions[view.alive],
-            view.alien_positions[candidates],
-            view.alien_attack_ability[candidates],
-            view.alien_hp[candidates],
-        )
-        ranked = candidates[order][: self.n_groups]
-        group = assign_groups(view.positions, view.alive, view.alien_positions[ranked])
-        target = np.where(view.alive, ranked[np.minimum(group, ranked.size - 1)], -1)
-        formation = np.full(n_e, self.formation, dtype=np.int64)
-        return ExplorerOrders(formation, target.astype(np.int64), group, comm,
-                              np.full(n_e, ADVANCE, dtype=np.int64))  # fmt: skip
-
-
-@dataclass(frozen=True)
-class SelfInterestedAliens:
-    """Default alien policy ("self"): self-interested, no communication.
-
-    An alien keeps a valid target (alive and within its sensing range). An alien that
-    needs one draws its mode: DEPENDENT with probability ``dependent_prob`` (follow the
-    neighbours: the most common target among the aliens it perceives, ties to the lower
-    explorer index, provided it perceives that explorer), else INDEPENDENT (its own
-    nearest perceived explorer). A Dependent alien with no usable neighbour target falls
-    back to its nearest explorer. The draw is the random element (paper: aliens choose
-    Independent or Dependent; level 3 column strategies).
-    """
-
-    dependent_prob: float = 0.5
-
-    def __post_init__(self) -> None:
-        if not 0.0 <= self.dependent_prob <= 1.0:
-            raise ValueError(
-                f"SelfInterestedAliens.dependent_prob: must be in [0, 1], got {self.dependent_prob}"
-            )
-
-    @property
-    def name(self) -> str:
-        """``"self"``."""
-        return "self"
-
-    def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
-        """Stateless: nothing to prepare."""
-        del config, rng
-
-    def decide(self, view: AlienView, rng: np.random.Generator) -> AlienOrders:
-        """Keep valid targets; otherwise nearest (Independent) or neighbours' (Dependent)."""
-        target = view.target.copy()
-        mode = view.mode.copy()
-        needing = np.flatnonzero(view.needs_target)
-        draws = rng.random(needing.size)
-        n_e = view.explorer_hp.shape[0]
-        for k, j in enumerate(needing):
-            seen = np.flatnonzero(view.perceived[j])
-            if seen.size == 0:
-                target[j] = -1
-                continue
-            d = np.hypot(*(view.explorer_positions[seen] - view.positions[j]).T)
-            nearest = int(seen[int(np.argmin(d))])
-            choice = nearest
-            mode[j] = INDEPENDENT
-            if draws[k] < self.dependent_prob:
-                mode[j] = DEPENDENT
-                theirs = view.target[view.neighbours[j] & (view.target >= 0)]
-                theirs = theirs[view.perceived[j][theirs]] if theirs.size else theirs
-                if theirs.size:
-                    choice = int(np.argmax(np.bincount(theirs, minlength=n_e)))
-            target[j] = choice
-        return AlienOrders(target.astype(np.int64), mode.astype(np.int64))
-
-
 __all__ = [
-    "ADVANCE",
-    "ATTACK",
-    "DEPENDENT",
-    "HOLD",
-    "INDEPENDENT",
-    "PATROL",
-    "RETREAT",
     "AlienOrders",
     "AlienPolicy",
     "AlienView",
     "ExplorerOrders",
     "ExplorerPolicy",
     "ExplorerView",
-    "NearestExplorers",
-    "SelfInterestedAliens",
 ]

@@ -20,8 +20,8 @@ import math
 
 import numpy as np
 
+from gutree.domain.explore.codes import FloatArray
 from gutree.domain.explore.config import ExploreConfig
-from gutree.domain.explore.state import FloatArray
 
 
 def mountain_centres(config: ExploreConfig) -> FloatArray:

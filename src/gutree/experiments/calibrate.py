@@ -12,7 +12,7 @@ Only the free scales are calibrated (the paper gives no map size, time step or h
 the map scale (the Unity layout below times ``map_scale``), ``step_length`` (map units an
 explorer moves a tick) and ``attack_period`` (ticks between two attacks of an agent).
 
-Usage: ``python -m gutree.domain.explore.calibrate [n_trials] [scale,step,period ...]``
+Usage: ``python -m gutree.experiments.calibrate [n_trials] [scale,step,period ...]``
 (each extra argument is one candidate to measure besides "before" and "after").
 """
 
@@ -25,8 +25,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from gutree.domain.explore.config import ExploreConfig
-from gutree.domain.explore.policy import AlienPolicy, ExplorerPolicy
-from gutree.domain.explore.sim import run_trial
+from gutree.domain.explore.contract import AlienPolicy, ExplorerPolicy
+from gutree.domain.explore.sim.simulator import run_trial
 
 #: The paper's GUT (FC), complete information, 25:25 (Com): energy and HP per win.
 PAPER_ENERGY_PER_WIN = 1211.09

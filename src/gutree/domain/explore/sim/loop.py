@@ -15,10 +15,10 @@ import math
 import numpy as np
 from numba import njit
 
-from gutree.domain.explore import combat, movement
+from gutree.domain.explore.codes import ADVANCE, CIRCLE, RETREAT, FloatArray
 from gutree.domain.explore.config import ExploreConfig
-from gutree.domain.explore.state import (
-    ADVANCE,
+from gutree.domain.explore.sim.rules import combat, movement
+from gutree.domain.explore.sim.state import (
     C_A_EVENT,
     C_DONE,
     C_E_EVENT,
@@ -27,10 +27,7 @@ from gutree.domain.explore.state import (
     C_TIMED_OUT,
     C_WIN_TICK,
     C_WON,
-    CIRCLE,
-    RETREAT,
     ExploreState,
-    FloatArray,
 )
 
 # indices of the parameter vector

@@ -40,8 +40,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from gutree.domain.explore.config import ExploreConfig
-from gutree.domain.explore.mountains import mountain_polygons
-from gutree.domain.explore.state import ExploreState
+from gutree.domain.explore.sim.mountains import mountain_polygons
+from gutree.domain.explore.sim.state import ExploreState
 
 
 @dataclass(frozen=True)

@@ -30,8 +30,8 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from gutree.domain.explore._kernel import W_RULES, features_kernel
-from gutree.domain.explore.summary import BatchedSummary
+from gutree.domain.explore.gut.features_kernel import W_RULES, features_kernel
+from gutree.domain.explore.gut.summary import BatchedSummary
 from gutree.needs.config import NeedsConfig
 
 #: The explorers' (and aliens') level-2 rules, in the order of the level's strategies.

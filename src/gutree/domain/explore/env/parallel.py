@@ -7,7 +7,7 @@ reads observations, rewards and terminations off the simulator's arrays. No rule
 game is coded here. Spaces, the action table, the observation layout and the reward are
 in :mod:`env_spaces` and ``docs/env.md``.
 
->>> from gutree.domain.explore.env import parallel_env
+>>> from gutree.domain.explore.env.parallel import parallel_env
 >>> env = parallel_env(learnable="both", config={"n_explorers": 5, "n_aliens": 5})
 >>> obs, infos = env.reset(seed=0)
 """
@@ -22,8 +22,10 @@ from gymnasium import spaces
 from pettingzoo import AECEnv, ParallelEnv
 from pettingzoo.utils.conversions import parallel_to_aec, parallel_to_aec_wrapper
 
+from gutree.domain.explore.baselines import NearestExplorers, SelfInterestedAliens
 from gutree.domain.explore.config import ExploreConfig
-from gutree.domain.explore.env_obs import (
+from gutree.domain.explore.contract import AlienOrders, ExplorerOrders
+from gutree.domain.explore.env.observations import (
     N_Q,
     Q_A_SENSE,
     Q_E0,
@@ -39,20 +41,14 @@ from gutree.domain.explore.env_obs import (
     explorer_orders,
     step_report,
 )
-from gutree.domain.explore.env_spaces import (
+from gutree.domain.explore.env.spaces import (
     N_ALIEN_ACTIONS,
     N_EXPLORER_ACTIONS,
     EnvConfig,
     make_spaces,
 )
-from gutree.domain.explore.policy import (
-    AlienOrders,
-    ExplorerOrders,
-    NearestExplorers,
-    SelfInterestedAliens,
-)
-from gutree.domain.explore.sim import Simulator
-from gutree.domain.explore.state import C_TIMED_OUT
+from gutree.domain.explore.sim.simulator import Simulator
+from gutree.domain.explore.sim.state import C_TIMED_OUT
 
 ObsDict = dict[str, np.ndarray]
 

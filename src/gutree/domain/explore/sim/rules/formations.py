@@ -30,7 +30,7 @@ import math
 import numpy as np
 from numba import njit
 
-from gutree.domain.explore.state import ADVANCE, ATTACK, DEFEND, BoolArray, FloatArray, IntArray
+from gutree.domain.explore.codes import ADVANCE, ATTACK, DEFEND, BoolArray, FloatArray, IntArray
 
 _SQRT3_2 = math.sqrt(3.0) / 2.0
 _COS45 = math.sqrt(0.5)

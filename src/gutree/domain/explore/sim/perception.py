@@ -15,9 +15,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from gutree.domain.explore.codes import BoolArray, FloatArray
 from gutree.domain.explore.config import ExploreConfig
-from gutree.domain.explore.policy import AlienView, ExplorerView
-from gutree.domain.explore.state import BoolArray, ExploreState, FloatArray
+from gutree.domain.explore.contract import AlienView, ExplorerView
+from gutree.domain.explore.sim.state import ExploreState
 
 
 def within(a: FloatArray, alive_a: BoolArray, b: FloatArray, alive_b: BoolArray,

@@ -16,9 +16,9 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from gutree.domain.explore.features import explore_features
-from gutree.domain.explore.gut import build_explore_gut
-from gutree.domain.explore.summary import KnowledgeSummary, stack
+from gutree.domain.explore.gut.features import explore_features
+from gutree.domain.explore.gut.levels import build_explore_gut
+from gutree.domain.explore.gut.summary import KnowledgeSummary, stack
 from gutree.needs.config import NeedsConfig
 from gutree.tree.landscape import landscape_rows, plot_landscape, sensitivity, to_csv, to_markdown
 

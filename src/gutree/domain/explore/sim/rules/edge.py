@@ -25,7 +25,7 @@ import math
 import numpy as np
 from numba import njit
 
-from gutree.domain.explore.state import FloatArray
+from gutree.domain.explore.codes import FloatArray
 
 
 @njit(cache=True)

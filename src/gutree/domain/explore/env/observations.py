@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from gutree.domain.explore.state import (
+from gutree.domain.explore.codes import (
     ADVANCE,
     ATTACK,
     DEFEND,

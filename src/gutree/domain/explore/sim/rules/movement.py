@@ -36,16 +36,10 @@ import math
 import numpy as np
 from numba import njit
 
-from gutree.domain.explore.edge import edge_side, push_out, ray_hit, tie_break
-from gutree.domain.explore.formations import slot_offset
-from gutree.domain.explore.state import (
-    C_A_ENERGY,
-    C_A_MOVES,
-    C_E_ENERGY,
-    C_E_MOVES,
-    HOLD,
-    RETREAT,
-)
+from gutree.domain.explore.codes import HOLD, RETREAT
+from gutree.domain.explore.sim.rules.edge import edge_side, push_out, ray_hit, tie_break
+from gutree.domain.explore.sim.rules.formations import slot_offset
+from gutree.domain.explore.sim.state import C_A_ENERGY, C_A_MOVES, C_E_ENERGY, C_E_MOVES
 
 _STEP, _E_SENSE, _E_RANGE, _A_RANGE, _E_BODY, _A_BODY = 0, 1, 3, 4, 5, 6
 _E_MOVE, _A_MOVE, _SPACING = 7, 8, 18

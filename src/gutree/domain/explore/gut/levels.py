@@ -23,9 +23,9 @@ from collections.abc import Sequence
 import numpy as np
 import numpy.typing as npt
 
-from gutree.domain.explore.decision import ExploreDecision, patrol_decision, to_explore_decision
-from gutree.domain.explore.features import ExploreFeatures, explore_features
-from gutree.domain.explore.summary import KnowledgeSummary, stack
+from gutree.domain.explore.gut.decision import ExploreDecision, patrol_decision, to_explore_decision
+from gutree.domain.explore.gut.features import ExploreFeatures, explore_features
+from gutree.domain.explore.gut.summary import KnowledgeSummary, stack
 from gutree.needs.config import NeedsConfig
 from gutree.needs.energy import energy_cost
 from gutree.needs.hierarchy import needs_levels

@@ -19,8 +19,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from gutree.domain.explore.state import (
-    ATTACK,
+from gutree.domain.explore.codes import ATTACK, DEFEND, RETREAT
+from gutree.domain.explore.sim.state import (
     C_A_ATTACKS,
     C_A_ENERGY,
     C_A_EVENT,
@@ -29,8 +29,6 @@ from gutree.domain.explore.state import (
     C_E_ENERGY,
     C_E_EVENT,
     C_E_HP,
-    DEFEND,
-    RETREAT,
 )
 
 # parameter indices (kept in sync with kernels.P_*)

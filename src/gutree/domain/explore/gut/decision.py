@@ -14,8 +14,8 @@ from typing import Any
 
 import numpy as np
 
-from gutree.domain.explore.features import TARGET_RULES, ExploreFeatures
-from gutree.domain.explore.summary import KnowledgeSummary
+from gutree.domain.explore.gut.features import TARGET_RULES, ExploreFeatures
+from gutree.domain.explore.gut.summary import KnowledgeSummary
 from gutree.needs.config import NeedsConfig
 from gutree.needs.hierarchy import LEVEL_NAMES, gate_formation, needs_levels
 from gutree.tree import Decision

@@ -13,23 +13,8 @@ import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.typing import NDArray
 
-FloatArray = NDArray[np.float64]
-IntArray = NDArray[np.int64]
-BoolArray = NDArray[np.bool_]
-
-#: Formation codes (explorers; aliens always hold PATROL = "no formation").
-PATROL, ATTACK, DEFEND, CIRCLE = 0, 1, 2, 3
-FORMATION_NAMES = ("patrol", "attack", "defend", "circle")
-#: Movement codes of the explorers' orders.
-ADVANCE, RETREAT, HOLD = 0, 1, 2
-MOVE_NAMES = ("advance", "retreat", "hold")
-#: Alien modes (paper, level 3 column strategies).
-INDEPENDENT, DEPENDENT = 0, 1
-MODE_NAMES = ("independent", "dependent")
-#: Side codes.
-EXPLORER, ALIEN = 0, 1
+from gutree.domain.explore.codes import ALIEN, BoolArray, FloatArray, IntArray
 
 #: Indices of the counters vector ``ExploreState.counters``.
 C_TICK = 0

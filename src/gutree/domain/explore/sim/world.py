@@ -16,11 +16,12 @@ import math
 
 import numpy as np
 
+from gutree.domain.explore.codes import PATROL
 from gutree.domain.explore.config import ExploreConfig
-from gutree.domain.explore.edge import inside, push_out
-from gutree.domain.explore.formations import formation_offsets
-from gutree.domain.explore.mountains import mountain_polygons
-from gutree.domain.explore.state import PATROL, ExploreState, empty_state
+from gutree.domain.explore.sim.mountains import mountain_polygons
+from gutree.domain.explore.sim.rules.edge import inside, push_out
+from gutree.domain.explore.sim.rules.formations import formation_offsets
+from gutree.domain.explore.sim.state import ExploreState, empty_state
 
 
 def initial_state(config: ExploreConfig, rng: np.random.Generator) -> ExploreState:

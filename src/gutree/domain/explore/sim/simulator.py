@@ -11,10 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from gutree.domain.explore.config import ExploreConfig
-from gutree.domain.explore.formations import formation_units
-from gutree.domain.explore.kernels import EV_ALIEN, EV_DONE, EV_EXPLORER, pack_params, run_state
-from gutree.domain.explore.mountains import mountain_polygons
-from gutree.domain.explore.policy import (
+from gutree.domain.explore.contract import (
     AlienOrders,
     AlienPolicy,
     AlienView,
@@ -22,9 +19,12 @@ from gutree.domain.explore.policy import (
     ExplorerPolicy,
     ExplorerView,
 )
-from gutree.domain.explore.result import TrialResult
-from gutree.domain.explore.sensing import alien_view, explorer_view
-from gutree.domain.explore.state import (
+from gutree.domain.explore.sim.loop import EV_ALIEN, EV_DONE, EV_EXPLORER, pack_params, run_state
+from gutree.domain.explore.sim.mountains import mountain_polygons
+from gutree.domain.explore.sim.perception import alien_view, explorer_view
+from gutree.domain.explore.sim.result import TrialResult
+from gutree.domain.explore.sim.rules.formations import formation_units
+from gutree.domain.explore.sim.state import (
     C_A_ATTACKS,
     C_A_DECISIONS,
     C_A_ENERGY,
@@ -44,8 +44,8 @@ from gutree.domain.explore.state import (
     C_WON,
     ExploreState,
 )
-from gutree.domain.explore.trace import Trace, TraceRecorder
-from gutree.domain.explore.world import initial_state
+from gutree.domain.explore.sim.trace import Trace, TraceRecorder
+from gutree.domain.explore.sim.world import initial_state
 
 RngLike = int | np.random.SeedSequence | np.random.Generator
 
