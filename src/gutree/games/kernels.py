@@ -7,13 +7,13 @@ the strategies (zero off the kernel) into ``xs`` and ``ys``.
 
 from __future__ import annotations
 
-import numba as nb
 import numpy as np
 
+from gutree._jit import compiled
 from gutree.games.game import PTOL
 
 
-@nb.njit(cache=True)
+@compiled
 def _popcount(m: int) -> int:
     n = 0
     while m:
@@ -22,11 +22,11 @@ def _popcount(m: int) -> int:
     return n
 
 
-@nb.njit(cache=True)
+@compiled
 def support_less(a: int, b: int) -> bool:
     """True if support bitmask ``a`` precedes ``b``: smaller size, then lexicographic."""
-    pa = _popcount(a)
-    pb = _popcount(b)
+    pa: int = _popcount(a)
+    pb: int = _popcount(b)
     if pa != pb:
         return pa < pb
     d = a ^ b
@@ -36,7 +36,7 @@ def support_less(a: int, b: int) -> bool:
     return (a & low) != 0
 
 
-@nb.njit(cache=True, inline="always")
+@compiled(inline="always")
 def _next_comb(idx: np.ndarray, k: int, n: int) -> bool:
     i = k - 1
     while i >= 0 and idx[i] == n - k + i:
@@ -49,7 +49,7 @@ def _next_comb(idx: np.ndarray, k: int, n: int) -> bool:
     return True
 
 
-@nb.njit(cache=True)
+@compiled
 def _ncomb(n: int, k: int) -> int:
     out = 1
     for t in range(k):
@@ -57,7 +57,7 @@ def _ncomb(n: int, k: int) -> int:
     return out
 
 
-@nb.njit(cache=True)
+@compiled
 def _gauss(m: np.ndarray, b: np.ndarray, n: int, thresh: float) -> bool:
     """Solve ``m[:n,:n] z = b[:n]`` in place (partial pivoting); False if singular."""
     for col in range(n):
@@ -91,7 +91,7 @@ def _gauss(m: np.ndarray, b: np.ndarray, n: int, thresh: float) -> bool:
     return True
 
 
-@nb.njit(cache=True, inline="always")
+@compiled(inline="always")
 def _kernel_side(a, ii, jj, k, m, b, z, thresh, row):  # type: ignore[no-untyped-def]
     """Solve one player's indifference system on the kernel ``a[I, J]`` into ``z``.
 
@@ -138,7 +138,7 @@ def _kernel_side(a, ii, jj, k, m, b, z, thresh, row):  # type: ignore[no-untyped
     return True, b[k]
 
 
-@nb.njit(cache=True)
+@compiled
 def _pass2(a, i0, i1, j0, j1, tol, thresh, xs, ys):  # type: ignore[no-untyped-def]
     """Closed-form 2x2 kernel ``a[{i0,i1}, {j0,j1}]``; (optimal?, v), strategies in xs, ys."""
     p = a[i0, j0]
@@ -173,7 +173,7 @@ def _pass2(a, i0, i1, j0, j1, tol, thresh, xs, ys):  # type: ignore[no-untyped-d
     return True, v
 
 
-@nb.njit(cache=True)
+@compiled
 def _pass3(a, i0, i1, i2, j0, j1, j2, tol, thresh, xs, ys):  # type: ignore[no-untyped-def]
     """3x3 kernel by the Shapley-Snow formulas (adjugate); (optimal?, v)."""
     m00, m01, m02 = a[i0, j0], a[i0, j1], a[i0, j2]
@@ -225,7 +225,7 @@ def _pass3(a, i0, i1, i2, j0, j1, j2, tol, thresh, xs, ys):  # type: ignore[no-u
     return True, v
 
 
-@nb.njit(cache=True)
+@compiled
 def _general(a, ii, jj, k, m, b, xs, ys, tol, thresh):  # type: ignore[no-untyped-def]
     """A k x k kernel by Gaussian elimination; (optimal?, v), strategies in xs, ys."""
     r, c = a.shape
@@ -250,7 +250,7 @@ def _general(a, ii, jj, k, m, b, xs, ys, tol, thresh):  # type: ignore[no-untype
     return True, vx
 
 
-@nb.njit(cache=True, inline="always")
+@compiled(inline="always")
 def _mask(z: np.ndarray) -> int:
     m = 0
     for i in range(z.shape[0]):
@@ -259,7 +259,7 @@ def _mask(z: np.ndarray) -> int:
     return m
 
 
-@nb.njit(cache=True, inline="always")
+@compiled(inline="always")
 def _certified(
     a: np.ndarray,
     xs: np.ndarray,
@@ -277,7 +277,7 @@ def _certified(
     return bool(_strict_slack(a, xs, ys, v, tol))
 
 
-@nb.njit(cache=True, inline="always")
+@compiled(inline="always")
 def _strict_slack(a, x, y, v, tol):  # type: ignore[no-untyped-def]
     """Every strategy outside a support is strictly worse than the value (by > ``tol``):
     the optimal strategies are then unique (strict complementarity)."""
@@ -301,7 +301,7 @@ def _strict_slack(a, x, y, v, tol):  # type: ignore[no-untyped-def]
     return True
 
 
-@nb.njit(cache=True)
+@compiled
 def _certified_k(a, x, y, v, tol, k):  # type: ignore[no-untyped-def]
     """Scalar form of :func:`_certified` for a kernel of size ``k`` written into x, y."""
     r, c = a.shape
@@ -318,7 +318,7 @@ def _certified_k(a, x, y, v, tol, k):  # type: ignore[no-untyped-def]
     return bool(_strict_slack(a, x, y, v, tol))
 
 
-@nb.njit(cache=True, inline="always")
+@compiled(inline="always")
 def _normalise(z: np.ndarray) -> None:
     s = 0.0
     for i in range(z.shape[0]):
@@ -329,7 +329,7 @@ def _normalise(z: np.ndarray) -> None:
         z[i] /= s
 
 
-@nb.njit(cache=True)
+@compiled
 def _regret_ok(a: np.ndarray, x: np.ndarray, y: np.ndarray, tol: float) -> tuple[bool, float]:
     r, c = a.shape
     v = 0.0
@@ -349,7 +349,7 @@ def _regret_ok(a: np.ndarray, x: np.ndarray, y: np.ndarray, tol: float) -> tuple
     return (ay_max - v <= tol) and (v - xa_min <= tol), v
 
 
-@nb.njit(cache=True)
+@compiled
 def _finish(a, x, y, tol):  # type: ignore[no-untyped-def]
     _normalise(x)
     _normalise(y)

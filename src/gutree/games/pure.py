@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-import numba as nb
 import numpy as np
 
+from gutree._jit import compiled
 from gutree.games.game import RTOL
 
 
-@nb.njit(cache=True)
+@compiled
 def _absmax(a: np.ndarray) -> float:
     r, c = a.shape
     m = 0.0
@@ -18,7 +18,7 @@ def _absmax(a: np.ndarray) -> float:
     return m
 
 
-@nb.njit(cache=True)
+@compiled
 def _pure(a: np.ndarray, x: np.ndarray, y: np.ndarray, tol: float) -> tuple[bool, float]:
     r, c = a.shape
     lo = -np.inf
@@ -46,7 +46,7 @@ def _pure(a: np.ndarray, x: np.ndarray, y: np.ndarray, tol: float) -> tuple[bool
     return False, 0.0
 
 
-@nb.njit(cache=True)
+@compiled
 def quick(a: np.ndarray, x: np.ndarray, y: np.ndarray) -> tuple[bool, float, int, float, float]:
     """Steps 1-2: saddle point, then the 2x2 closed form; (done, v, method, tol, max|A|)."""
     r, c = a.shape

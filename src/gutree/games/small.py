@@ -26,9 +26,9 @@ from __future__ import annotations
 from functools import lru_cache
 from math import comb
 
-import numba as nb
 import numpy as np
 
+from gutree._jit import compiled
 from gutree.games.kernels import (
     _certified,
     _certified_k,
@@ -55,7 +55,7 @@ def n_kernels(r: int, c: int) -> int:
     return sum(comb(r, k) * comb(c, k) for k in range(2, min(r, c) + 1))
 
 
-@nb.njit(cache=True)
+@compiled
 def _mean_distinct(cand: np.ndarray, masks: np.ndarray, ncand: int, out: np.ndarray) -> None:
     """Write into ``out`` the mean of the distinct candidates with the first support."""
     best = 0
@@ -85,7 +85,7 @@ def _mean_distinct(cand: np.ndarray, masks: np.ndarray, ncand: int, out: np.ndar
         out[i] /= cnt
 
 
-@nb.njit(cache=True)
+@compiled
 def _workspace(r: int, c: int):  # type: ignore[no-untyped-def]
     kmax = min(r, c)
     ktot = 0
@@ -106,7 +106,7 @@ def _workspace(r: int, c: int):  # type: ignore[no-untyped-def]
     )
 
 
-@nb.njit(cache=True)
+@compiled
 def _finite(v, x, y):  # type: ignore[no-untyped-def]
     """True when the value and both strategies are finite."""
     ok = np.isfinite(v)
@@ -117,7 +117,7 @@ def _finite(v, x, y):  # type: ignore[no-untyped-def]
     return ok
 
 
-@nb.njit(cache=True)
+@compiled
 def solve_small(a: np.ndarray, x: np.ndarray, y: np.ndarray) -> tuple[float, int, int]:
     """Solve one game; write the strategies into zeroed ``x``, ``y``; return (v, method, status).
 
@@ -137,7 +137,7 @@ def solve_small(a: np.ndarray, x: np.ndarray, y: np.ndarray) -> tuple[float, int
     return float(v), int(code), int(status) if _finite(v, x, y) else 1
 
 
-@nb.njit(cache=True)
+@compiled
 def fast(a, x, y, tol, amax):  # type: ignore[no-untyped-def]
     """Kernel enumeration without workspace for games with ``min(r, c) <= 3``.
 
@@ -175,7 +175,7 @@ def fast(a, x, y, tol, amax):  # type: ignore[no-untyped-def]
     return False, 0.0
 
 
-@nb.njit(cache=True)
+@compiled
 def _enumerate(a, x, y, tol, amax, cx, cy, mx, my, m, b, xs, ys, ii, jj):  # type: ignore[no-untyped-def]
     """Kernel enumeration (step 3 of the module docstring)."""
     r, c = a.shape
@@ -226,7 +226,7 @@ def _enumerate(a, x, y, tol, amax, cx, cy, mx, my, m, b, xs, ys, ii, jj):  # typ
     return v, 2, 0 if ok else 1
 
 
-@nb.njit(cache=True)
+@compiled
 def solve_small_batch(
     p: np.ndarray, xs: np.ndarray, ys: np.ndarray, vs: np.ndarray, codes: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:

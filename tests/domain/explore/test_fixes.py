@@ -11,7 +11,7 @@ import pytest
 from crafted import make_crafted, order
 
 from gutree.domain.explore import ADVANCE, HOLD, PATROL, RETREAT, ExplorerOrders
-from gutree.domain.explore.sim.loop import retreat_clear_ticks
+from gutree.domain.explore.sim.params import retreat_clear_ticks
 from gutree.domain.explore.sim.rules.formations import formation_units
 
 FAR_ALIEN = [(160.0, 5.0)]  # out of everybody's sensing range

@@ -16,8 +16,8 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Protocol, runtime_checkable
 
 import numpy as np
-from numba import njit
 
+from gutree._jit import compiled
 from gutree.domain.explore.codes import (
     BoolArray,
     FloatArray,
@@ -123,7 +123,7 @@ def _order_limits(n_aliens: int) -> tuple[tuple[int, int], ...]:
     return ((0, 2), (-1, n_aliens - 1), (0, 2), (0, _MAX_ROUNDS), (0, 2))
 
 
-@njit(cache=True)
+@compiled
 def _orders_in_range(formation, target, group, comm, move, n_aliens):  # type: ignore[no-untyped-def]
     """Every order value in range (the fast path of :meth:`ExplorerOrders.validate`)."""
     for i in range(formation.shape[0]):

@@ -1,6 +1,6 @@
 """Compiled helpers of the PettingZoo env: actions to orders, observations, state.
 
-Pure functions over the simulator's state arrays (numba ``@njit(cache=True)``); the
+Pure functions over the simulator's state arrays (numba ``@compiled``); the
 layouts are the constants of :mod:`env_spaces` and ``docs/env.md``. Nothing here changes
 the world: orders go through ``Simulator.apply_*_orders``.
 """
@@ -8,8 +8,8 @@ the world: orders go through ``Simulator.apply_*_orders``.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
+from gutree._jit import compiled
 from gutree.domain.explore.codes import (
     ADVANCE,
     ATTACK,
@@ -25,14 +25,14 @@ Q_W, Q_H, Q_TX, Q_TY, Q_E_SENSE, Q_A_SENSE, Q_HP0, Q_E0 = 0, 1, 2, 3, 4, 5, 6, 7
 N_Q = 8
 
 
-@njit(cache=True)
+@compiled
 def _best(key: float, best_key: float, best: int, j: int) -> tuple[float, int]:
     if key < best_key:
         return key, j
     return best_key, best
 
 
-@njit(cache=True)
+@compiled
 def _rule_key(rule: int, d2: float, energy: float, hp: float) -> float:
     # attack ability t = gamma * e is monotone in energy (one gamma a side)
     if rule == 0:
@@ -44,7 +44,7 @@ def _rule_key(rule: int, d2: float, energy: float, hp: float) -> float:
     return hp
 
 
-@njit(cache=True)
+@compiled
 def perceived_by_team(pos, alive, n_e, sense2):  # type: ignore[no-untyped-def]
     """``(n_a,)``: living aliens within sensing range of some living explorer."""
     n = pos.shape[0]
@@ -61,7 +61,7 @@ def perceived_by_team(pos, alive, n_e, sense2):  # type: ignore[no-untyped-def]
     return out
 
 
-@njit(cache=True)
+@compiled
 def explorer_orders(  # type: ignore[no-untyped-def]
     actions, pos, energy, hp, alive, n_e, sense2, team, formation, target, group, move,
 ):  # fmt: skip
@@ -102,7 +102,7 @@ def explorer_orders(  # type: ignore[no-untyped-def]
     return changed
 
 
-@njit(cache=True)
+@compiled
 def alien_orders(actions, pos, energy, hp, alive, n_e, sense2, cur_target, target, mode):  # type: ignore[no-untyped-def]
     """Fill the aliens' order arrays (local indices) from their actions.
 
@@ -153,7 +153,7 @@ def alien_orders(actions, pos, energy, hp, alive, n_e, sense2, cur_target, targe
     return changed
 
 
-@njit(cache=True)
+@compiled
 def build_obs(  # type: ignore[no-untyped-def]
     out, agents, pos, hp, energy, alive, formation, move, target, n_e, q, time_frac, k_a,
     k_e, team,
@@ -216,7 +216,7 @@ def build_obs(  # type: ignore[no-untyped-def]
             base += k * width
 
 
-@njit(cache=True)
+@compiled
 def step_report(  # type: ignore[no-untyped-def]
     live, hp0, en0, alive0, hp, energy, alive, n_e, w, outcome, end, cut, reward, term, trunc,
 ):  # fmt: skip
@@ -251,7 +251,7 @@ def step_report(  # type: ignore[no-untyped-def]
     return keep
 
 
-@njit(cache=True)
+@compiled
 def build_state(out, pos, hp, energy, alive, formation, move, n_e, q, time_frac):  # type: ignore[no-untyped-def]
     """The centralised state: 8 values an agent (``STATE_FIELDS``) then the time."""
     n = pos.shape[0]

@@ -10,13 +10,14 @@ from __future__ import annotations
 
 import math
 
-import numba as nb
 import numpy as np
+
+from gutree._jit import compiled
 
 W_RULES = ("normalise", "squash", "clip", "raw")
 
 
-@nb.njit(cache=True)
+@compiled
 def _band(ratio: float, uppers: np.ndarray) -> int:
     for i in range(uppers.shape[0]):
         if ratio <= uppers[i]:
@@ -24,7 +25,7 @@ def _band(ratio: float, uppers: np.ndarray) -> int:
     return int(uppers.shape[0]) - 1
 
 
-@nb.njit(cache=True)
+@compiled
 def features_kernel(  # type: ignore[no-untyped-def]
     exy,
     ehp,

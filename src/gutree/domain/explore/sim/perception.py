@@ -1,31 +1,104 @@
-"""Perception and the observation / communication graphs; the views handed to policies.
+"""Perception: who perceives whom, defined once, and the views handed to policies.
 
-- Explorer i perceives living alien j when their distance is at most
-  ``explorer_sensing_range``; alien j perceives living explorer i within
-  ``alien_sensing_range`` (paper: aliens "notice" explorers within their sensing range).
-- Observation graph: living explorers within sensing range of each other.
-  Communication graph: living explorers within ``communication_range`` (larger than the
-  sensing range, paper appendix A). No self loops. Which graph a policy uses (none,
-  observation, complete) is its communication mode (``gutree.policies``).
-- The explorers' view carries the truth about every alien perceived by at least one
-  explorer (shared perception); information models decide what a policy may use.
+**The rule.** Agent ``a`` perceives agent ``b`` when both are alive and their Euclidean
+distance is at most ``a``'s sensing range: ``dx**2 + dy**2 <= range**2``
+(:func:`in_range`). Explorers perceive aliens within ``explorer_sensing_range``; aliens
+notice explorers within ``alien_sensing_range`` (paper: aliens "notice" explorers within
+their sensing range). The same predicate gives the two graphs of the explorers'
+view: the observation graph (living explorers within sensing range of each other) and
+the communication graph (within ``communication_range``, larger than the sensing range,
+paper appendix A); no self loops. Which graph a policy uses is its communication mode
+(``gutree.policies``).
+
+Every place that needs perception calls the compiled functions of this module:
+:func:`contacts` (the tick loop's Algorithm 1 triggers, :mod:`.rules.sense`),
+:func:`perceived_by_team` (the env's shared perception) and :func:`within` (the views'
+perception matrices and graphs).
+
+The explorers' view carries the truth about every alien perceived by at least one
+explorer (shared perception); information models decide what a policy may use.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from gutree._jit import compiled
 from gutree.domain.explore.codes import BoolArray, FloatArray
 from gutree.domain.explore.config import ExploreConfig
 from gutree.domain.explore.contract import AlienView, ExplorerView
 from gutree.domain.explore.sim.state import ExploreState
 
 
+@compiled
+def dist2(ax: float, ay: float, bx: float, by: float) -> float:
+    """Squared Euclidean distance (the one metric of every range rule)."""
+    return (ax - bx) ** 2 + (ay - by) ** 2
+
+
+@compiled
+def in_range(ax: float, ay: float, bx: float, by: float, range2: float) -> bool:
+    """The perception predicate: squared distance ``<= range2`` (inclusive)."""
+    near: bool = dist2(ax, ay, bx, by) <= range2
+    return near
+
+
+@compiled
+def contacts(pos, alive, n_e, e_range2, a_range2, seen, sees, now):  # type: ignore[no-untyped-def]
+    """One pass over the living explorer-alien pairs (the tick loop's perception).
+
+    Fills ``seen[j]`` (alien j perceived by some explorer), ``sees[j]`` (alien j
+    perceives some explorer) and ``now[i]`` (explorer i perceives some alien).
+    """
+    n = pos.shape[0]
+    now[:] = False
+    for j in range(n_e, n):
+        seen[j - n_e] = False
+        sees[j - n_e] = False
+        if not alive[j]:
+            continue
+        for i in range(n_e):
+            if not alive[i]:
+                continue
+            d2 = dist2(pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1])
+            if d2 <= e_range2:
+                seen[j - n_e] = True
+                now[i] = True
+            if d2 <= a_range2:
+                sees[j - n_e] = True
+
+
+@compiled
+def perceived_by_team(pos, alive, n_e, range2):  # type: ignore[no-untyped-def]
+    """``(n_a,)``: living aliens within ``range2`` of some living explorer."""
+    n = pos.shape[0]
+    out = np.zeros(n - n_e, dtype=np.bool_)
+    for j in range(n_e, n):
+        if not alive[j]:
+            continue
+        for i in range(n_e):
+            if alive[i] and in_range(pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1], range2):
+                out[j - n_e] = True
+                break
+    return out
+
+
+@compiled
+def _within(a, alive_a, b, alive_b, range2):  # type: ignore[no-untyped-def]
+    out = np.zeros((a.shape[0], b.shape[0]), dtype=np.bool_)
+    for i in range(a.shape[0]):
+        if not alive_a[i]:
+            continue
+        for j in range(b.shape[0]):
+            if alive_b[j] and in_range(a[i, 0], a[i, 1], b[j, 0], b[j, 1], range2):
+                out[i, j] = True
+    return out
+
+
 def within(a: FloatArray, alive_a: BoolArray, b: FloatArray, alive_b: BoolArray,
            radius: float) -> BoolArray:  # fmt: skip
     """``(len(a), len(b))`` bool: living pairs at distance ``<= radius``."""
-    d2 = ((a[:, None, :] - b[None, :, :]) ** 2).sum(axis=2)
-    out: BoolArray = (d2 <= radius * radius) & alive_a[:, None] & alive_b[None, :]
+    out: BoolArray = _within(a, alive_a, b, alive_b, float(radius) * float(radius))
     return out
 
 

@@ -1,6 +1,6 @@
 """`Simulator` and `run_trial`: one Explore trial, deterministic from its seed.
 
-The compiled loop (:mod:`kernels`) runs ticks until a side must decide (Algorithm 1's
+The compiled loop (:mod:`.loop`) runs ticks until a side must decide (Algorithm 1's
 triggers) or the trial ends; only then does Python build a view and call the policy.
 A simulator holds nothing but numpy arrays, a Generator and the policies, so it pickles
 mid-run and resumes with the same trajectory.
@@ -19,8 +19,9 @@ from gutree.domain.explore.contract import (
     ExplorerPolicy,
     ExplorerView,
 )
-from gutree.domain.explore.sim.loop import EV_ALIEN, EV_DONE, EV_EXPLORER, pack_params, run_state
+from gutree.domain.explore.sim.loop import run_state
 from gutree.domain.explore.sim.mountains import mountain_polygons
+from gutree.domain.explore.sim.params import EV_ALIEN, EV_DONE, EV_EXPLORER, pack_params
 from gutree.domain.explore.sim.perception import alien_view, explorer_view
 from gutree.domain.explore.sim.result import TrialResult
 from gutree.domain.explore.sim.rules.formations import formation_units

@@ -3,7 +3,7 @@
 Agents share one index space: explorers are ``0 .. n_e - 1`` and aliens ``n_e .. n - 1``
 (``side`` is 0 for explorers and 1 for aliens). A ``target`` is an index into the
 *opposing side's* local numbering (alien ``j`` is agent ``n_e + j``), or -1. No
-per-agent Python object exists; the tick kernels in :mod:`kernels` read and write these
+per-agent Python object exists; the compiled tick loop (:mod:`.loop`) reads and writes these
 arrays in place, so a state pickles as plain numpy arrays.
 """
 

@@ -17,9 +17,11 @@ Hits are resolved simultaneously from the energies at the start of the phase.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
+from gutree._jit import compiled
 from gutree.domain.explore.codes import ATTACK, DEFEND, RETREAT
+from gutree.domain.explore.sim.params import INDEX as I
+from gutree.domain.explore.sim.perception import in_range
 from gutree.domain.explore.sim.state import (
     C_A_ATTACKS,
     C_A_ENERGY,
@@ -31,12 +33,8 @@ from gutree.domain.explore.sim.state import (
     C_E_HP,
 )
 
-# parameter indices (kept in sync with kernels.P_*)
-_E_RANGE, _A_RANGE, _E_ATT, _A_ATT, _E_HIT, _A_HIT, _E0 = 3, 4, 9, 10, 11, 12, 13
-_MIN_DEF, _PERIOD, _STRONG, _WEAK = 14, 15, 16, 17
 
-
-@njit(cache=True)
+@compiled
 def modifiers(is_explorer: bool, formation: int, strong: float, weak: float) -> tuple[float, float]:
     """``(mod_t, mod_r)`` of an agent: Attack (strong, weak), Defend (weak, strong)."""
     if is_explorer and formation == ATTACK:
@@ -46,7 +44,7 @@ def modifiers(is_explorer: bool, formation: int, strong: float, weak: float) -> 
     return 1.0, 1.0
 
 
-@njit(cache=True)
+@compiled
 def hit_damage(
     base: float, e_att: float, mt_att: float, e_def: float, mr_def: float, e0: float,
     min_def: float,
@@ -55,12 +53,27 @@ def hit_damage(
     return base * (e_att / e0 * mt_att) / max(e_def / e0 * mr_def, min_def)
 
 
-@njit(cache=True)
+@compiled
 def fight(  # type: ignore[no-untyped-def]
     pos, hp, energy, alive, target, formation, move, cooldown, hits, attacks, died_pending,
     hp_uc, counters, p, n_e,
 ):  # fmt: skip
-    """All attacks of one tick, then damage, deaths and cooldowns."""
+    """Phase 3 of a tick: all attacks, then damage, deaths and cooldowns."""
+    dmg = _attacks(pos, energy, alive, target, formation, move, cooldown, hits, attacks,
+                   hp_uc, counters, p, n_e)  # fmt: skip
+    _damage(hp, alive, target, died_pending, counters, dmg, n_e)
+    for a in range(cooldown.shape[0]):
+        if cooldown[a] > 0:
+            cooldown[a] -= 1
+
+
+@compiled
+def _attacks(  # type: ignore[no-untyped-def]
+    pos, energy, alive, target, formation, move, cooldown, hits, attacks, hp_uc, counters, p,
+    n_e,
+):  # fmt: skip
+    """Every attack of the tick (energies read at the start of the phase); returns the
+    damage each agent receives."""
     n = pos.shape[0]
     e_start = energy.copy()
     dmg = np.zeros(n)
@@ -71,25 +84,32 @@ def fight(  # type: ignore[no-untyped-def]
         d = target[a] + n_e if is_e else target[a]
         if not alive[d] or (is_e and move[a] == RETREAT):
             continue
-        reach = p[_E_RANGE] if is_e else p[_A_RANGE]
-        if (pos[a, 0] - pos[d, 0]) ** 2 + (pos[a, 1] - pos[d, 1]) ** 2 > reach * reach:
+        reach = p[I.explorer_attack_range] if is_e else p[I.alien_attack_range]
+        if not in_range(pos[a, 0], pos[a, 1], pos[d, 0], pos[d, 1], reach * reach):
             continue
-        mt, _ = modifiers(is_e, formation[a], p[_STRONG], p[_WEAK])
-        _, mr = modifiers(not is_e, formation[d], p[_STRONG], p[_WEAK])
-        base = p[_A_HIT] if is_e else p[_E_HIT]
-        damage = hit_damage(base, e_start[a], mt, e_start[d], mr, p[_E0], p[_MIN_DEF])
-        cost = p[_E_ATT] if is_e else p[_A_ATT]
+        mt, _ = modifiers(is_e, formation[a], p[I.strong_modifier], p[I.weak_modifier])
+        _, mr = modifiers(not is_e, formation[d], p[I.strong_modifier], p[I.weak_modifier])
+        base = p[I.alien_hp_per_hit] if is_e else p[I.explorer_hp_per_hit]
+        damage = hit_damage(base, e_start[a], mt, e_start[d], mr, p[I.initial_energy],
+                            p[I.min_defence_fraction])  # fmt: skip
+        cost = p[I.explorer_attack_cost] if is_e else p[I.alien_attack_cost]
         new_e = max(0.0, energy[a] - cost)
         counters[C_E_ENERGY if is_e else C_A_ENERGY] += energy[a] - new_e
         energy[a] = new_e
         attacks[a] += 1.0
         counters[C_E_ATTACKS if is_e else C_A_ATTACKS] += 1.0
-        cooldown[a] = int(p[_PERIOD])
+        cooldown[a] = int(p[I.attack_period])
         dmg[d] += damage
         hits[d] += 1.0
         if not is_e:
             hp_uc[d, a - n_e] = damage
-    for d in range(n):
+    return dmg
+
+
+@compiled
+def _damage(hp, alive, target, died_pending, counters, dmg, n_e):  # type: ignore[no-untyped-def]
+    """Apply the tick's damage; an agent at 0 HP dies."""
+    for d in range(dmg.shape[0]):
         if dmg[d] <= 0.0:
             continue
         lost = min(hp[d], dmg[d])
@@ -99,12 +119,9 @@ def fight(  # type: ignore[no-untyped-def]
             hp[d] = 0.0
             alive[d] = False
             _on_death(d, alive, target, died_pending, counters, n_e)
-    for a in range(n):
-        if cooldown[a] > 0:
-            cooldown[a] -= 1
 
 
-@njit(cache=True)
+@compiled
 def _on_death(d, alive, target, died_pending, counters, n_e):  # type: ignore[no-untyped-def]
     n = alive.shape[0]
     if d >= n_e:

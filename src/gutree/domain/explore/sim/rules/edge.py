@@ -23,12 +23,12 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
+from gutree._jit import compiled
 from gutree.domain.explore.codes import FloatArray
 
 
-@njit(cache=True)
+@compiled
 def ray_hit(
     px: float, py: float, ux: float, uy: float, maxlen: float, polys: FloatArray
 ) -> tuple[float, float, float]:
@@ -59,7 +59,7 @@ def ray_hit(
     return best, bex, bey
 
 
-@njit(cache=True)
+@compiled
 def inside(px: float, py: float, polys: FloatArray) -> int:
     """Index of the polygon strictly containing ``p``, or -1."""
     for m in range(polys.shape[0]):
@@ -78,7 +78,7 @@ def inside(px: float, py: float, polys: FloatArray) -> int:
     return -1
 
 
-@njit(cache=True)
+@compiled
 def push_out(px: float, py: float, polys: FloatArray) -> tuple[float, float]:
     """Project ``p`` out of any polygon containing it, across the nearest edge."""
     for _ in range(4):
@@ -105,7 +105,7 @@ def push_out(px: float, py: float, polys: FloatArray) -> tuple[float, float]:
     return px, py
 
 
-@njit(cache=True)
+@compiled
 def edge_side(
     cx: float,
     cy: float,
@@ -137,7 +137,7 @@ def edge_side(
     return 0
 
 
-@njit(cache=True)
+@compiled
 def tie_break(ex: float, ey: float, gx: float, gy: float) -> int:
     """The tangent direction closer to the goal direction ``g``; +1 when equal."""
     return -1 if ex * gx + ey * gy < -1e-12 else 1

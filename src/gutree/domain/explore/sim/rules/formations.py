@@ -28,15 +28,16 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
+from gutree._jit import compiled
 from gutree.domain.explore.codes import ADVANCE, ATTACK, DEFEND, BoolArray, FloatArray, IntArray
+from gutree.domain.explore.sim.perception import in_range
 
 _SQRT3_2 = math.sqrt(3.0) / 2.0
 _COS45 = math.sqrt(0.5)
 
 
-@njit(cache=True)
+@compiled
 def slot_offset(formation: int, slot: int, n: int, spacing: float) -> tuple[float, float]:
     """Offset ``(x, y)`` of ``slot`` in a formation of ``n`` members (front point at 0)."""
     if n <= 1:
@@ -121,7 +122,7 @@ def assign_groups(positions: FloatArray, alive: BoolArray, targets: FloatArray) 
     return group
 
 
-@njit(cache=True)
+@compiled
 def _root(parent: IntArray, i: int) -> int:
     while parent[i] != i:
         parent[i] = parent[parent[i]]
@@ -129,7 +130,7 @@ def _root(parent: IntArray, i: int) -> int:
     return i
 
 
-@njit(cache=True)
+@compiled
 def formation_units(  # type: ignore[no-untyped-def]
     pos, alive, group, target, move, n_e, sense_range, unit
 ):  # fmt: skip
@@ -150,7 +151,7 @@ def formation_units(  # type: ignore[no-untyped-def]
                 continue
             if group[k] != group[i] or target[k] != target[i]:
                 continue
-            if (pos[i, 0] - pos[k, 0]) ** 2 + (pos[i, 1] - pos[k, 1]) ** 2 <= r2:
+            if in_range(pos[i, 0], pos[i, 1], pos[k, 0], pos[k, 1], r2):
                 a = _root(parent, i)
                 b = _root(parent, k)
                 if a != b:

@@ -34,19 +34,16 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
+from gutree._jit import compiled
 from gutree.domain.explore.codes import HOLD, RETREAT
+from gutree.domain.explore.sim.params import INDEX as I
 from gutree.domain.explore.sim.rules.edge import edge_side, push_out, ray_hit, tie_break
 from gutree.domain.explore.sim.rules.formations import slot_offset
 from gutree.domain.explore.sim.state import C_A_ENERGY, C_A_MOVES, C_E_ENERGY, C_E_MOVES
 
-_STEP, _E_SENSE, _E_RANGE, _A_RANGE, _E_BODY, _A_BODY = 0, 1, 3, 4, 5, 6
-_E_MOVE, _A_MOVE, _SPACING = 7, 8, 18
-_TX, _TY, _SX, _SY, _TIE_WAIT, _W, _H = 20, 21, 22, 23, 24, 27, 28
 
-
-@njit(cache=True)
+@compiled
 def _unit(x: float, y: float) -> tuple[float, float, float]:
     d = math.hypot(x, y)
     if d < 1e-12:
@@ -54,7 +51,7 @@ def _unit(x: float, y: float) -> tuple[float, float, float]:
     return x / d, y / d, d
 
 
-@njit(cache=True)
+@compiled
 def _group_stats(pos, alive, energy, unit, slot, n_e):  # type: ignore[no-untyped-def]
     """Members, slots and centroid of every formation unit, counting only explorers that
     can still move (alive, energy left, in a unit): a stalled member neither holds a slot
@@ -75,7 +72,7 @@ def _group_stats(pos, alive, energy, unit, slot, n_e):  # type: ignore[no-untype
     return cnt, cen
 
 
-@njit(cache=True)
+@compiled
 def _mean_offset(formation: int, n: int, spacing: float) -> tuple[float, float]:
     mx = 0.0
     my = 0.0
@@ -86,34 +83,34 @@ def _mean_offset(formation: int, n: int, spacing: float) -> tuple[float, float]:
     return mx / max(n, 1), my / max(n, 1)
 
 
-@njit(cache=True)
+@compiled
 def _desired(i, pos, alive, unit, target, formation, slot, move, cnt, cen, p, n_e):  # type: ignore[no-untyped-def]
     """Point explorer i heads for and the route length checked for mountains."""
     if move[i] == HOLD:
         return pos[i, 0], pos[i, 1], 0.0
     if move[i] == RETREAT:
-        return p[_SX], p[_SY], p[_E_SENSE]
+        return p[I.start_x], p[I.start_y], p[I.explorer_sensing_range]
     g = unit[i]
     if g < 0:
         return pos[i, 0], pos[i, 1], 0.0
-    sp = p[_SPACING]
+    sp = p[I.formation_spacing]
     ox, oy = slot_offset(formation[i], slot[i], cnt[g], sp)
     t = target[i]
     if t >= 0 and alive[t + n_e]:
         tx, ty = pos[t + n_e, 0], pos[t + n_e, 1]
-        if (tx - pos[i, 0]) ** 2 + (ty - pos[i, 1]) ** 2 <= p[_E_RANGE] ** 2:
+        if (tx - pos[i, 0]) ** 2 + (ty - pos[i, 1]) ** 2 <= p[I.explorer_attack_range] ** 2:
             return pos[i, 0], pos[i, 1], 0.0
         fx, fy, d = _unit(tx - cen[g, 0], ty - cen[g, 1])
         if d == 0.0:
             fx, fy, d = _unit(tx - pos[i, 0], ty - pos[i, 1])
         if d == 0.0:
             fx, fy = 1.0, 0.0
-        stand = 0.75 * p[_E_RANGE]
+        stand = 0.75 * p[I.explorer_attack_range]
         dx = tx - fx * stand + ox * fx - oy * fy
         dy = ty - fy * stand + ox * fy + oy * fx
         vx, vy, r = _unit(dx - tx, dy - ty)
-        rmax = 0.9 * p[_E_RANGE]
-        rmin = p[_E_BODY] + p[_A_BODY]
+        rmax = 0.9 * p[I.explorer_attack_range]
+        rmin = p[I.explorer_body_radius] + p[I.alien_body_radius]
         if r == 0.0:
             vx, vy = -fx, -fy
         if r > rmax:
@@ -123,8 +120,8 @@ def _desired(i, pos, alive, unit, target, formation, slot, move, cnt, cen, p, n_
         dx = tx + vx * r
         dy = ty + vy * r
         route = math.hypot(dx - pos[i, 0], dy - pos[i, 1])
-        return dx, dy, min(p[_E_SENSE], route)
-    fx, fy, d = _unit(p[_TX] - cen[g, 0], p[_TY] - cen[g, 1])
+        return dx, dy, min(p[I.explorer_sensing_range], route)
+    fx, fy, d = _unit(p[I.treasure_x] - cen[g, 0], p[I.treasure_y] - cen[g, 1])
     if d == 0.0:
         fx, fy = 1.0, 0.0
     mx, my = _mean_offset(formation[i], cnt[g], sp)
@@ -132,17 +129,17 @@ def _desired(i, pos, alive, unit, target, formation, slot, move, cnt, cen, p, n_
     oy -= my
     dx = cen[g, 0] + ox * fx - oy * fy + fx * sp
     dy = cen[g, 1] + ox * fy + oy * fx + fy * sp
-    return dx, dy, p[_E_SENSE]
+    return dx, dy, p[I.explorer_sensing_range]
 
 
-@njit(cache=True)
+@compiled
 def move_explorers(  # type: ignore[no-untyped-def]
     pos, heading, energy, alive, unit, target, formation, slot, move, edge_dir, edge_wait,
     moves, counters, p, polys, n_e,
 ):  # fmt: skip
     """Move every living explorer with energy one tick (Adapting The Edge included)."""
     cnt, cen = _group_stats(pos, alive, energy, unit, slot, n_e)
-    step = p[_STEP]
+    step = p[I.step_length]
     want = np.zeros(n_e, dtype=np.bool_)
     clear = np.zeros(n_e, dtype=np.bool_)
     u = np.zeros((n_e, 2))
@@ -182,22 +179,22 @@ def move_explorers(  # type: ignore[no-untyped-def]
                 side = edge_side(cx, cy, ex, ey, pos[:n_e], clear, i)
                 if side == 0:
                     edge_wait[i] += 1
-                    if edge_wait[i] <= p[_TIE_WAIT]:
+                    if edge_wait[i] <= p[I.edge_tie_wait]:
                         continue
                     side = tie_break(ex, ey, u[i, 0], u[i, 1])
                 edge_dir[i] = side
                 edge_wait[i] = 0
             mx, my, length = edge_dir[i] * ex, edge_dir[i] * ey, step
         nx, ny = push_out(pos[i, 0] + mx * length, pos[i, 1] + my * length, polys)
-        new[i, 0] = min(max(nx, 0.0), p[_W])
-        new[i, 1] = min(max(ny, 0.0), p[_H])
+        new[i, 0] = min(max(nx, 0.0), p[I.map_width])
+        new[i, 1] = min(max(ny, 0.0), p[I.map_height])
     for i in range(n_e):
         if want[i]:
             _commit(i, new[i, 0], new[i, 1], pos, heading, energy, moves, counters, step,
-                    p[_E_MOVE], C_E_ENERGY, C_E_MOVES)  # fmt: skip
+                    p[I.explorer_move_cost], C_E_ENERGY, C_E_MOVES)  # fmt: skip
 
 
-@njit(cache=True)
+@compiled
 def _commit(i, nx, ny, pos, heading, energy, moves, counters, step, cost, c_energy, c_moves):  # type: ignore[no-untyped-def]
     dx = nx - pos[i, 0]
     dy = ny - pos[i, 1]
@@ -215,12 +212,12 @@ def _commit(i, nx, ny, pos, heading, energy, moves, counters, step, cost, c_ener
     pos[i, 1] = ny
 
 
-@njit(cache=True)
+@compiled
 def move_aliens(pos, heading, energy, alive, target, moves, counters, p, polys, n_e):  # type: ignore[no-untyped-def]
     """Aliens close in on their target to ``0.9 * alien_attack_range``; else stay."""
     n = pos.shape[0]
-    step = p[_STEP]
-    stop = 0.9 * p[_A_RANGE]
+    step = p[I.step_length]
+    stop = 0.9 * p[I.alien_attack_range]
     for j in range(n_e, n):
         t = target[j]
         if not alive[j] or energy[j] <= 0.0 or t < 0 or not alive[t]:
@@ -230,7 +227,7 @@ def move_aliens(pos, heading, energy, alive, target, moves, counters, p, polys, 
             continue
         length = min(step, d - stop)
         nx, ny = push_out(pos[j, 0] + ux * length, pos[j, 1] + uy * length, polys)
-        nx = min(max(nx, 0.0), p[_W])
-        ny = min(max(ny, 0.0), p[_H])
-        _commit(j, nx, ny, pos, heading, energy, moves, counters, step, p[_A_MOVE],
+        nx = min(max(nx, 0.0), p[I.map_width])
+        ny = min(max(ny, 0.0), p[I.map_height])
+        _commit(j, nx, ny, pos, heading, energy, moves, counters, step, p[I.alien_move_cost],
                 C_A_ENERGY, C_A_MOVES)  # fmt: skip
