@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 
 from gutree.errors import ConfigError
 from gutree.experiments.seeds import trial_seed
+from gutree.limits import ALIENS, EXPLORERS
 
 #: Scalar values allowed as simulator-config overrides (kept sorted as a tuple of pairs).
 Scalar = bool | int | float | str
@@ -35,7 +36,7 @@ class Cell:
         Which experiment the cell belongs to: ``"interaction"``, ``"information"``,
         ``"mountains"`` or ``"sweep"``.
     explorers, aliens
-        Team sizes (>= 1).
+        Team sizes, within ``gutree.limits``.
     policy, alien_policy, info
         Registry names of the explorer policy, the alien policy and the information model.
     mountains
@@ -54,10 +55,8 @@ class Cell:
     overrides: Overrides = field(default=())
 
     def __post_init__(self) -> None:
-        if self.explorers < 1:
-            raise ConfigError(f"explorers: must be >= 1, got {self.explorers}")
-        if self.aliens < 1:
-            raise ConfigError(f"aliens: must be >= 1, got {self.aliens}")
+        EXPLORERS.check("explorers", self.explorers)
+        ALIENS.check("aliens", self.aliens)
         if self.mountains < 0:
             raise ConfigError(f"mountains: must be >= 0, got {self.mountains}")
 

@@ -16,9 +16,12 @@ from dataclasses import dataclass
 from typing import Any
 
 from gutree.errors import ConfigError, check_known_keys
+from gutree.limits import ALIENS, EXPLORERS
 
+#: Team sizes and their limits (``gutree.limits``, shared with config files and flags).
+_TEAMS = (("n_explorers", EXPLORERS), ("n_aliens", ALIENS))
 #: Fields that must be integers >= 1.
-_POSITIVE_INT = ("n_explorers", "n_aliens", "attack_period", "step_limit", "mountain_sides")
+_POSITIVE_INT = ("attack_period", "step_limit", "mountain_sides")
 #: Fields that must be integers >= 0.
 _NONNEGATIVE_INT = ("n_mountains", "redecision_period", "trace_every", "edge_tie_wait")
 #: Fields that must be finite floats > 0.
@@ -163,6 +166,8 @@ def _fail(name: str, rule: str, value: object) -> ConfigError:
 
 
 def _validate(cfg: ExploreConfig) -> None:
+    for name, limit in _TEAMS:
+        limit.check(f"ExploreConfig.{name}", getattr(cfg, name))
     for name in _POSITIVE_INT + _NONNEGATIVE_INT:
         value = getattr(cfg, name)
         low = 1 if name in _POSITIVE_INT else 0
