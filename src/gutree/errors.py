@@ -32,6 +32,6 @@ def check_known_keys(owner: str, keys: Iterable[str], allowed: Iterable[str]) ->
     a warning; the message names the keys and lists the allowed ones.
     """
     known = set(allowed)
-    unknown = sorted(set(keys) - known)
+    unknown = sorted(set(keys) - known, key=str)
     if unknown:
         raise ConfigError(f"{owner}: unknown key(s) {unknown}; allowed keys are {sorted(known)}")

@@ -165,12 +165,12 @@ class NeedsConfig:
         _check_bands("area_bands", self.area_bands, 4)
         for name in ("attack_scale", "defend_scale"):
             pair = getattr(self, name)
-            if len(pair) != 2:
+            if not _is_list(pair) or len(pair) != 2:
                 raise ConfigError(f"NeedsConfig.{name}: must be a pair, got {pair!r}")
             for v in pair:
                 _check_real(name, v, lower=0.0, strict=True)
         fm = self.f_modulation
-        if len(fm) != 2 or any(len(row) != 2 for row in fm):
+        if not _is_list(fm) or len(fm) != 2 or any(not _is_list(r) or len(r) != 2 for r in fm):
             raise ConfigError(f"NeedsConfig.f_modulation: must be 2x2, got {fm!r}")
         for row in fm:
             for v in row:
@@ -184,13 +184,7 @@ class NeedsConfig:
         check_known_keys("NeedsConfig", data, (f.name for f in dataclasses.fields(cls)))
         kwargs: dict[str, Any] = {}
         for key, value in data.items():
-            if key in ("w_bands", "area_bands"):
-                value = tuple(tuple(_band_number(key, v) for v in row) for row in value)
-            elif key == "f_modulation":
-                value = tuple(tuple(float(v) for v in row) for row in value)
-            elif key in ("attack_scale", "defend_scale"):
-                value = tuple(float(v) for v in value)
-            kwargs[key] = value
+            kwargs[key] = _table(key, value) if key in _TABLES else value
         return cls(**kwargs)
 
     def to_dict(self) -> dict[str, Any]:
@@ -212,6 +206,42 @@ def _finite(value: Any) -> Any:
     return value
 
 
+#: The list-valued fields and their shape in words (for one-line errors).
+_TABLES: dict[str, str] = {
+    "w_bands": "a list of bands, each [upper bound of m/n or 'inf', a2, a3, a4, a5]",
+    "area_bands": "a list of bands, each [upper bound of m/n or 'inf', scale for 1, 2, 3 groups]",
+    "f_modulation": "a 2x2 list of numbers > 0",
+    "attack_scale": "a pair of numbers > 0 (attack, defence)",
+    "defend_scale": "a pair of numbers > 0 (attack, defence)",
+}
+
+
+def _is_list(value: Any) -> bool:
+    return isinstance(value, list | tuple)
+
+
+def _is_number(value: Any) -> bool:
+    return isinstance(value, int | float) and not isinstance(value, bool)
+
+
+def _table(key: str, value: Any) -> tuple[Any, ...]:
+    """A list-valued field read from a file, as tuples; a wrong shape names the field."""
+    bad = ConfigError(f"NeedsConfig.{key}: must be {_TABLES[key]}, got {value!r}")
+    if not _is_list(value):
+        raise bad
+    if key in ("attack_scale", "defend_scale"):
+        if not all(_is_number(v) for v in value):
+            raise bad
+        return tuple(float(v) for v in value)
+    if not all(_is_list(row) for row in value):
+        raise bad
+    if key == "f_modulation":
+        if not all(_is_number(v) for row in value for v in row):
+            raise bad
+        return tuple(tuple(float(v) for v in row) for row in value)
+    return tuple(tuple(_band_number(key, v) for v in row) for row in value)
+
+
 def _band_number(key: str, value: Any) -> float:
     if value == "inf":
         return math.inf
@@ -231,11 +261,11 @@ def _check_real(name: str, value: Any, *, lower: float, strict: bool) -> None:
 
 
 def _check_bands(name: str, bands: tuple[tuple[float, ...], ...], width: int) -> None:
-    if len(bands) == 0:
-        raise ConfigError(f"NeedsConfig.{name}: must have at least one band")
+    if not _is_list(bands) or len(bands) == 0:
+        raise ConfigError(f"NeedsConfig.{name}: must have at least one band, got {bands!r}")
     previous = 0.0
     for band in bands:
-        if len(band) != width:
+        if not _is_list(band) or len(band) != width or not all(_is_number(v) for v in band):
             raise ConfigError(f"NeedsConfig.{name}: each band needs {width} numbers, got {band!r}")
         upper = band[0]
         if not upper > previous:
