@@ -50,8 +50,59 @@ def test_torn_last_line_is_cut(tmp_path: Path) -> None:
 
 def test_resume_with_another_seed_is_refused(tmp_path: Path) -> None:
     TrialStore(tmp_path).open(MANIFEST)
-    with pytest.raises(ConfigError, match=r"seed: .* holds a run with seed 3, not 4"):
+    with pytest.raises(ConfigError, match=r"--out: .* holds a run with seed 3, not 4; .*--force"):
         TrialStore(tmp_path).open({"kind": "test", "root_seed": 4})
+
+
+@pytest.mark.parametrize(
+    ("other", "message"),
+    [
+        ({"kind": "sweep", "root_seed": 3, "cells": ["a", "b"]}, "a test run, not a sweep run"),
+        (
+            {"kind": "test", "root_seed": 3, "cells": ["a", "c", "d"]},
+            "a run of other cells (2 there, 3 here, 1 in common)",
+        ),
+    ],
+)
+def test_another_command_or_grid_is_refused(
+    tmp_path: Path, other: dict[str, object], message: str
+) -> None:
+    TrialStore(tmp_path).open({**MANIFEST, "cells": ["a", "b"]})
+    with pytest.raises(ConfigError) as info:
+        TrialStore(tmp_path).open(other)
+    assert str(info.value) == (
+        f"--out: {tmp_path} holds {message}; use another --out, or --force to replace it"
+    )
+
+
+def test_same_run_resumes_whatever_the_order_of_cells_and_the_trials(tmp_path: Path) -> None:
+    store = TrialStore(tmp_path)
+    store.open({**MANIFEST, "cells": ["a", "b"], "trials": 2})
+    store.append(_records()[:2])
+    again = TrialStore(tmp_path).open({**MANIFEST, "cells": ["b", "a"], "trials": 5})
+    assert len(again) == 2
+
+
+def test_force_replaces_another_run_and_its_outputs(tmp_path: Path) -> None:
+    store = TrialStore(tmp_path)
+    store.open(MANIFEST)
+    store.append(_records()[:2])
+    (tmp_path / "tables").mkdir()
+    (tmp_path / "tables" / "cells.md").write_text("old")
+    (tmp_path / "report.md").write_text("old")
+    (tmp_path / "notes.txt").write_text("the user's own")
+    fresh = TrialStore(tmp_path)
+    assert fresh.open({"kind": "test", "root_seed": 4}, force=True) == set()
+    assert not (tmp_path / "tables").exists() and not (tmp_path / "report.md").exists()
+    assert (tmp_path / "notes.txt").read_text() == "the user's own"
+    assert '"root_seed": 4' in (tmp_path / "run.json").read_text()
+    assert TrialStore(tmp_path).open({"kind": "test", "root_seed": 4}) == set()
+
+
+def test_records_without_a_manifest_are_refused(tmp_path: Path) -> None:
+    (tmp_path / "trials.jsonl").write_text("")
+    with pytest.raises(ConfigError, match=r"holds trial records \(trials.jsonl\) but no run.json"):
+        TrialStore(tmp_path).open(MANIFEST)
 
 
 def test_final_tables_sorted_and_consistent(tmp_path: Path) -> None:

@@ -33,8 +33,11 @@ def reproduce(
     progress: bool = True,
     overrides: dict[str, Scalar] | None = None,
     include_learned: bool = True,
+    force: bool = False,
 ) -> RunResult:
-    """Run (or resume) every paper cell and write records, tables, figures and reports."""
+    """Run (or resume) every paper cell and write records, tables, figures and reports.
+
+    ``force`` replaces another run held by ``out_dir`` (see :func:`sweep`)."""
     check_root_seed(seed)
     frozen = freeze_overrides(overrides)
     cells = paper_cells(include_learned)
@@ -42,4 +45,6 @@ def reproduce(
         from dataclasses import replace
 
         cells = [replace(c, overrides=frozen) for c in cells]
-    return sweep(cells, out_dir, trials, seed, backend, trial_fn, progress, kind="reproduce")
+    return sweep(
+        cells, out_dir, trials, seed, backend, trial_fn, progress, kind="reproduce", force=force
+    )

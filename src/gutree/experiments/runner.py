@@ -44,15 +44,17 @@ def run_specs(
     manifest: dict[str, Any],
     trial_fn: TrialFn | None = None,
     progress: bool = True,
+    force: bool = False,
 ) -> tuple[list[Record], RunStats]:
     """Run the specs not yet in ``out_dir``'s store; return all their records, sorted.
 
     Each finished chunk is appended durably before the next is awaited, so killing the
-    process loses only trials in flight; rerunning skips what is stored.
+    process loses only trials in flight; rerunning skips what is stored. ``force``
+    replaces another run held by ``out_dir`` (:meth:`TrialStore.open`).
     """
     fn = trial_fn or default_trial_fn()
     store = TrialStore(out_dir)
-    done = store.open(manifest)
+    done = store.open(manifest, force=force)
     todo = [s for s in specs if s.key not in done]
     start = time.perf_counter()
     with RunProgress(len(todo), enabled=progress) as bar:

@@ -14,6 +14,7 @@ from __future__ import annotations
 import csv
 import json
 import os
+import shutil
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Any
@@ -25,6 +26,11 @@ LOG_NAME = "trials.jsonl"
 MANIFEST_NAME = "run.json"
 PARQUET_NAME = "trials.parquet"
 CSV_NAME = "trials.csv"
+#: What a run writes into its directory; ``--force`` deletes these before another run.
+RUN_OUTPUTS = (
+    LOG_NAME, MANIFEST_NAME, PARQUET_NAME, CSV_NAME, "tables", "figures", "report.md",
+    "report.html",
+)  # fmt: skip
 
 Key = tuple[str, int]
 
@@ -94,26 +100,43 @@ class TrialStore:
         self.log_path = self.out_dir / LOG_NAME
         self._done: dict[Key, Record] = {}
 
-    def open(self, manifest: dict[str, Any]) -> set[Key]:
+    def open(self, manifest: dict[str, Any], force: bool = False) -> set[Key]:
         """Create or resume the run; return the keys already finished.
 
-        ``manifest["root_seed"]`` must equal the stored one when resuming (other trials'
-        seeds would differ), otherwise a :class:`ConfigError` names both.
+        A directory that holds another run (:func:`run_difference`: another kind, seed or
+        set of cells) is refused with a :class:`ConfigError` naming the difference, unless
+        ``force``: then that run's records and outputs (:data:`RUN_OUTPUTS`) are deleted
+        first. The same run resumes; ``trials`` may change (trial ``k`` of a cell has the
+        same seed whatever the count), so a rerun with more trials extends the run.
         """
         self.out_dir.mkdir(parents=True, exist_ok=True)
         manifest_path = self.out_dir / MANIFEST_NAME
-        if manifest_path.exists():
-            old = json.loads(manifest_path.read_text())
-            if old.get("root_seed") != manifest.get("root_seed"):
+        difference = self._difference(manifest_path, manifest)
+        if difference is not None:
+            if not force:
                 raise ConfigError(
-                    f"seed: {self.out_dir} holds a run with seed {old.get('root_seed')}, "
-                    f"not {manifest.get('root_seed')}; use another --out"
+                    f"--out: {self.out_dir} holds {difference}; use another --out, "
+                    "or --force to replace it"
                 )
+            clear_run(self.out_dir)
         write_atomic(manifest_path, (json.dumps(manifest, indent=2) + "\n").encode())
         self._done = {}
         for record in read_log(self.log_path, repair=True):
             self._done.setdefault(record_key(record), record)
         return set(self._done)
+
+    def _difference(self, manifest_path: Path, manifest: dict[str, Any]) -> str | None:
+        if not manifest_path.exists():
+            if self.log_path.exists():
+                return f"trial records ({LOG_NAME}) but no {MANIFEST_NAME}"
+            return None
+        try:
+            old = json.loads(manifest_path.read_text(encoding="utf-8"))
+        except (ValueError, OSError):
+            return f"an unreadable {MANIFEST_NAME}"
+        if not isinstance(old, dict):
+            return f"an unreadable {MANIFEST_NAME}"
+        return run_difference(old, manifest)
 
     @property
     def done(self) -> set[Key]:
@@ -142,6 +165,35 @@ class TrialStore:
         if keys is None:
             return sort_records(self._done.values())
         return sort_records(self._done[k] for k in keys if k in self._done)
+
+
+def run_difference(old: dict[str, Any], new: dict[str, Any]) -> str | None:
+    """Why the manifests ``old`` and ``new`` describe different runs (None: the same run).
+
+    A run is its kind (the command), its root seed and its set of cells (a cell id holds
+    the team sizes, policies, information model, mountains and config overrides).
+    """
+    if old.get("kind") != new.get("kind"):
+        return f"a {old.get('kind')} run, not a {new.get('kind')} run"
+    if old.get("root_seed") != new.get("root_seed"):
+        return f"a run with seed {old.get('root_seed')}, not {new.get('root_seed')}"
+    before, after = set(old.get("cells") or ()), set(new.get("cells") or ())
+    if before != after:
+        return (
+            f"a run of other cells ({len(before)} there, {len(after)} here, "
+            f"{len(before & after)} in common)"
+        )
+    return None
+
+
+def clear_run(out_dir: Path) -> None:
+    """Delete the records and outputs of the run in ``out_dir`` (:data:`RUN_OUTPUTS`)."""
+    for name in RUN_OUTPUTS:
+        path = out_dir / name
+        if path.is_dir() and not path.is_symlink():
+            shutil.rmtree(path)
+        elif path.exists() or path.is_symlink():
+            path.unlink()
 
 
 def columns_of(records: Sequence[Record]) -> list[str]:

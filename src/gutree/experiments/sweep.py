@@ -10,8 +10,8 @@ from gutree.experiments.analysis import analyse
 from gutree.experiments.backends import Backend, LocalBackend
 from gutree.experiments.runner import RunStats, run_specs
 from gutree.experiments.seeds import check_root_seed
-from gutree.experiments.spec import Cell, expand_specs
-from gutree.experiments.trial import TrialFn
+from gutree.experiments.spec import Cell, expand_specs, make_spec
+from gutree.experiments.trial import TrialFn, spec_config
 
 
 @dataclass(frozen=True)
@@ -32,14 +32,19 @@ def sweep(
     trial_fn: TrialFn | None = None,
     progress: bool = True,
     kind: str = "sweep",
+    force: bool = False,
 ) -> RunResult:
     """Run (or resume) the cells and write records, tables, figures and reports.
 
     ``kind`` is ``"sweep"`` (the cell table) or ``"reproduce"`` (also the paper's tables,
-    figures and claims: :func:`gutree.experiments.reproduce.reproduce`).
+    figures and claims: :func:`gutree.experiments.reproduce.reproduce`). Every cell's
+    simulator config is validated before any trial runs. ``out_dir`` holding another run
+    is an error unless ``force`` (:meth:`gutree.experiments.store.TrialStore.open`).
     """
     check_root_seed(seed)
     specs = expand_specs(cells, trials, seed)
+    for cell in cells:  # a bad cell fails here, not after the cells before it have run
+        spec_config(make_spec(cell, 0, seed))
     manifest = {
         "kind": kind,
         "root_seed": seed,
@@ -47,7 +52,7 @@ def sweep(
         "cells": [c.cell_id for c in cells],
     }
     records, stats = run_specs(
-        specs, out_dir, backend or LocalBackend(), manifest, trial_fn, progress
+        specs, out_dir, backend or LocalBackend(), manifest, trial_fn, progress, force
     )
     files = analyse(records, out_dir, seed, kind=kind, stats=stats)
     return RunResult(out_dir, stats, tuple(files))
