@@ -84,7 +84,8 @@ def test_bad_options(tmp_path: Path) -> None:
     cfg.write_text('{"gama": 1}')
     err = _error(["decide", str(EXAMPLE), "--config", str(cfg)])
     assert isinstance(err, ConfigError) and "unknown key(s) ['gama']" in str(err)
-    assert isinstance(_error(["decide", str(tmp_path / "missing.json")]), FileNotFoundError)
+    missing = _error(["decide", str(tmp_path / "missing.json")])
+    assert isinstance(missing, ConfigError) and "SUMMARY: no such file" in str(missing)
 
 
 def test_sample_is_seeded() -> None:

@@ -72,7 +72,10 @@ def test_sweep_config_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -
             ["--explorers", "15,x", "--aliens", "30", "--policies", "gut-fc"],
             ("--explorers", "integers"),
         ),
-        (["--explorers", "0", "--aliens", "30", "--policies", "gut-fc"], ("--explorers", ">= 1")),
+        (
+            ["--explorers", "0", "--aliens", "30", "--policies", "gut-fc"],
+            ("--explorers", "[1, 1000]"),
+        ),
         (
             ["--explorers", "20", "--aliens", "30", "--policies", "gut-xx"],
             ("policy", "gut-fc", "gut-xx"),

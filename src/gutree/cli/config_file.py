@@ -15,9 +15,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from gutree.cli.paths import read_text
 from gutree.domain.explore.config import ExploreConfig
 from gutree.errors import ConfigError
 from gutree.experiments.backends import Backend, make_backend
+from gutree.limits import ALIENS, EXPLORERS
 
 MAX_SEED = 2**63 - 1
 #: Explore fields that come from the cells, not from a config file.
@@ -105,8 +107,8 @@ REPRODUCE = {**COMMON, **RUN, "quick": Key("bool"), "include_learned": Key("bool
 SWEEP = {
     **COMMON,
     **RUN,
-    "explorers": Key("int_list", 1, 1000),
-    "aliens": Key("int_list", 1, 1000),
+    "explorers": Key("int_list", EXPLORERS.low, EXPLORERS.high),
+    "aliens": Key("int_list", ALIENS.low, ALIENS.high),
     "policies": Key("str_list"),
     "alien_policy": Key("str_list"),
     "info": Key("str_list"),
@@ -114,8 +116,8 @@ SWEEP = {
 }
 SIMULATE = {
     **COMMON,
-    "explorers": Key("int", 1, 1000),
-    "aliens": Key("int", 1, 1000),
+    "explorers": Key("int", EXPLORERS.low, EXPLORERS.high),
+    "aliens": Key("int", ALIENS.low, ALIENS.high),
     "policy": Key("str"),
     "alien_policy": Key("str"),
     "info": Key("str"),
@@ -156,9 +158,7 @@ def check_explore_overrides(values: Mapping[str, Any]) -> dict[str, Any]:
 
 def read_file(path: Path) -> dict[str, Any]:
     """Parse a YAML (``.yaml``/``.yml``) or TOML (``.toml``) file into a mapping."""
-    if not path.is_file():
-        raise ConfigError(f"config: no such file {path}")
-    text = path.read_text(encoding="utf-8")
+    text = read_text("--config", path)
     suffix = path.suffix.lower()
     try:
         if suffix == ".toml":
@@ -168,17 +168,17 @@ def read_file(path: Path) -> dict[str, Any]:
 
             data = yaml.safe_load(text)
         else:
-            raise ConfigError(f"config: {path} must end in .yaml, .yml or .toml")
+            raise ConfigError(f"--config: {path} must end in .yaml, .yml or .toml")
     except (tomllib.TOMLDecodeError, ValueError) as exc:
         if isinstance(exc, ConfigError):
             raise
-        raise ConfigError(f"config: cannot parse {path}: {str(exc).splitlines()[0]}") from exc
+        raise ConfigError(f"--config: cannot parse {path}: {str(exc).splitlines()[0]}") from exc
     except Exception as exc:  # yaml.YAMLError has no common base with ValueError
-        raise ConfigError(f"config: cannot parse {path}: {str(exc).splitlines()[0]}") from exc
+        raise ConfigError(f"--config: cannot parse {path}: {str(exc).splitlines()[0]}") from exc
     if data is None:
         return {}
     if not isinstance(data, dict):
-        raise ConfigError(f"config: {path} must hold a table of keys, got {type(data).__name__}")
+        raise ConfigError(f"--config: {path} must hold a table of keys, got {type(data).__name__}")
     return data
 
 

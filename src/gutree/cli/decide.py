@@ -17,6 +17,8 @@ from typing import Any
 import numpy as np
 import typer
 
+from gutree.cli.paths import read_text
+from gutree.errors import ConfigError
 from gutree.needs.config import NeedsConfig
 
 
@@ -24,7 +26,7 @@ def load_needs_config(path: Path | None) -> NeedsConfig:
     """Read a NeedsConfig from a JSON, YAML or TOML file (None: the defaults)."""
     if path is None:
         return NeedsConfig()
-    text = Path(path).read_text()
+    text = read_text("--config", Path(path))
     suffix = Path(path).suffix.lower()
     data: Any
     try:
@@ -37,11 +39,12 @@ def load_needs_config(path: Path | None) -> NeedsConfig:
         else:
             data = json.loads(text)
     except Exception as exc:  # parser errors differ per format; report them in one line
-        raise ValueError(f"{path}: cannot parse the config file ({exc})") from exc
+        first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        raise ConfigError(f"--config: cannot parse {path}: {first}") from exc
     if isinstance(data, dict) and set(data) == {"needs"}:
         data = data["needs"]
     if not isinstance(data, dict):
-        raise ValueError(f"{path}: the config file must hold a table of NeedsConfig keys")
+        raise ConfigError(f"--config: {path} must hold a table of NeedsConfig keys")
     return NeedsConfig.from_dict(data)
 
 
@@ -56,8 +59,11 @@ def run_decide(
         raise ValueError(f"--rule: must be one of map, greedy, sample, got {rule!r}")
     if rule == "sample" and seed is None:
         raise ValueError("--seed: rule 'sample' needs a seed")
+    if rule != "sample" and seed is not None:
+        raise ValueError(f"--seed: only --rule sample uses a seed, not --rule {rule}")
     if seed is not None and seed < 0:
         raise ValueError(f"--seed: must be >= 0, got {seed}")
+    read_text("SUMMARY", summary)
     cfg = load_needs_config(config)
     summaries = load_summaries(summary)
     rng = None if seed is None else np.random.default_rng(np.random.SeedSequence(seed))

@@ -14,14 +14,14 @@ from pathlib import Path
 import typer
 
 from gutree.cli.decide import load_needs_config
+from gutree.cli.paths import check_out_dir
 
 
 def run_landscape(out: Path, as_json: bool, config: Path | None) -> str:
     """The text ``gutree landscape`` prints."""
     from gutree.domain.explore.landscape import write_landscape
 
-    if out.exists() and not out.is_dir():
-        raise ValueError(f"--out: {out} exists and is not a directory")
+    check_out_dir("--out", out)
     result = write_landscape(out, load_needs_config(config))
     if as_json:
         return json.dumps(result, indent=2)

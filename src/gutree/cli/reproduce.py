@@ -2,11 +2,15 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
 import typer
 
 from gutree.cli.config_file import REPRODUCE, backend_from, load_config, pick
+from gutree.cli.paths import check_out_dir
+from gutree.errors import ConfigError
 from gutree.experiments.reproduce import (
     DEFAULT_SEED,
     DEFAULT_TRIALS,
@@ -14,6 +18,28 @@ from gutree.experiments.reproduce import (
     default_out_dir,
     reproduce,
 )
+
+
+def trials_per_cell(trials: int | None, quick: bool | None, cfg: Mapping[str, Any]) -> int:
+    """``--trials``, else ``--quick``, else the config file's ``trials`` or ``quick``.
+
+    ``--quick`` with ``--trials`` (or both keys in one config file) is refused: they say
+    different things, and neither silently wins.
+    """
+    if quick and trials is not None:
+        raise ConfigError(
+            f"--quick and --trials: give one of them (--quick means {QUICK_TRIALS} trials per cell)"
+        )
+    if trials is not None:
+        return trials
+    if quick is None and cfg.get("quick") and "trials" in cfg:
+        raise ConfigError(
+            f"config keys quick and trials: give one of them (quick means {QUICK_TRIALS} trials "
+            "per cell)"
+        )
+    if bool(pick(quick, cfg, "quick", False)):
+        return QUICK_TRIALS
+    return int(cfg.get("trials", DEFAULT_TRIALS))
 
 
 def register(app: typer.Typer) -> None:
@@ -40,13 +66,15 @@ def register(app: typer.Typer) -> None:
         address: str | None = typer.Option(None, "--address", help="Ray cluster address."),
         config: Path | None = typer.Option(None, "--config", help="YAML or TOML config file."),
         quiet: bool | None = typer.Option(None, "--quiet/--no-quiet", help="No progress bar."),
+        force: bool = typer.Option(
+            False, "--force", help="Replace another run held by --out (deletes its records)."
+        ),
     ) -> None:
         """Run every cell of the paper's experiments and write records, tables, figures,
         report.md and report.html; rerunning on the same --out resumes."""
         cfg = load_config(config, REPRODUCE)
-        is_quick = bool(pick(quick, cfg, "quick", False))
-        n = pick(trials, cfg, "trials", QUICK_TRIALS if is_quick else DEFAULT_TRIALS)
-        out_dir = Path(pick(out, cfg, "out", None) or default_out_dir())
+        n = trials_per_cell(trials, quick, cfg)
+        out_dir = check_out_dir("--out", Path(pick(out, cfg, "out", None) or default_out_dir()))
         runner = backend_from(cfg, backend, workers, address)
         result = reproduce(
             out_dir,
@@ -56,6 +84,7 @@ def register(app: typer.Typer) -> None:
             progress=not pick(quiet, cfg, "quiet", False),
             overrides=cfg.get("explore"),
             include_learned=bool(cfg.get("include_learned", True)),
+            force=force,
         )
         typer.echo(result.stats.line())
         typer.echo(f"outputs in {result.out_dir}")

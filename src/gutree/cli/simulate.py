@@ -8,11 +8,13 @@ from pathlib import Path
 import typer
 
 from gutree.cli.config_file import SIMULATE, load_config, pick
+from gutree.cli.paths import check_out_file
 from gutree.experiments.names import check_names
 from gutree.experiments.replay import check_replay_path, render_replay
 from gutree.experiments.seeds import check_root_seed
 from gutree.experiments.spec import Cell, TrialSpec, freeze_overrides, make_spec
 from gutree.experiments.trial import default_trial_fn
+from gutree.limits import ALIENS, EXPLORERS
 
 
 def simulate_spec(
@@ -61,6 +63,10 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Run one trial and print its result."""
         cfg = load_config(config, SIMULATE)
+        if explorers is not None:
+            EXPLORERS.check("--explorers", explorers)
+        if aliens is not None:
+            ALIENS.check("--aliens", aliens)
         spec = simulate_spec(
             explorers=pick(explorers, cfg, "explorers", 25),
             aliens=pick(aliens, cfg, "aliens", 25),
@@ -73,14 +79,15 @@ def register(app: typer.Typer) -> None:
         )
         if render is not None:
             check_replay_path(render)
+            check_out_file("--render", render)
         record = default_trial_fn()(spec)
-        if render is not None:
-            render_replay(spec, render)
         if as_json:
             typer.echo(json.dumps(record))
         else:
             width = max(len(k) for k in record)
             for key, value in record.items():
                 typer.echo(f"{key:<{width}}  {value}")
-            if render is not None:
+        if render is not None:  # after the record is printed: a late failure loses nothing
+            render_replay(spec, render)
+            if not as_json:
                 typer.echo(f"replay written to {render}")

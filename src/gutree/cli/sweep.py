@@ -7,29 +7,40 @@ from pathlib import Path
 import typer
 
 from gutree.cli.config_file import SWEEP, backend_from, load_config, pick
+from gutree.cli.paths import check_out_dir
 from gutree.errors import ConfigError
 from gutree.experiments.grids import sweep_cells
 from gutree.experiments.names import check_names
 from gutree.experiments.reproduce import DEFAULT_SEED, DEFAULT_TRIALS, default_out_dir
 from gutree.experiments.sweep import sweep
+from gutree.limits import ALIENS, EXPLORERS
 
 
-def parse_ints(name: str, text: str, low: int) -> list[int]:
+def _items(flag: str, text: str, what: str) -> list[str]:
+    """The comma-separated items of ``text``; an empty item is an error naming the flag."""
+    items = [x.strip() for x in text.split(",")]
+    if "" in items:
+        raise ConfigError(f"{flag}: empty item in {text!r}; must be comma-separated {what}")
+    return items
+
+
+def parse_ints(name: str, text: str, low: int, high: int | None = None) -> list[int]:
     """``"15,20,25"`` -> ``[15, 20, 25]``; one-line error naming the option otherwise."""
+    what = f"integers in [{low}, {high}]" if high is not None else f"integers >= {low}"
     try:
-        values = [int(x) for x in text.split(",") if x.strip() != ""]
-    except ValueError:
-        raise ConfigError(
-            f"--{name}: must be comma-separated integers >= {low}, got {text!r}"
-        ) from None
-    if not values or any(v < low for v in values):
-        raise ConfigError(f"--{name}: must be comma-separated integers >= {low}, got {text!r}")
+        values = [int(x) for x in _items(f"--{name}", text, what)]
+    except ValueError as exc:
+        if isinstance(exc, ConfigError):
+            raise
+        raise ConfigError(f"--{name}: must be comma-separated {what}, got {text!r}") from None
+    if any(v < low or (high is not None and v > high) for v in values):
+        raise ConfigError(f"--{name}: must be comma-separated {what}, got {text!r}")
     return values
 
 
-def parse_names(text: str) -> list[str]:
-    """``"gut-fc,gut-nc"`` -> ``["gut-fc", "gut-nc"]``."""
-    return [x.strip() for x in text.split(",") if x.strip()]
+def parse_names(text: str, flag: str = "names") -> list[str]:
+    """``"gut-fc,gut-nc"`` -> ``["gut-fc", "gut-nc"]``; an empty item is an error."""
+    return _items(flag, text, "names")
 
 
 def register(app: typer.Typer) -> None:
@@ -51,13 +62,18 @@ def register(app: typer.Typer) -> None:
         address: str | None = typer.Option(None, "--address", help="Ray cluster address."),
         config: Path | None = typer.Option(None, "--config", help="YAML or TOML config file."),
         quiet: bool | None = typer.Option(None, "--quiet/--no-quiet", help="No progress bar."),
+        force: bool = typer.Option(
+            False, "--force", help="Replace another run held by --out (deletes its records)."
+        ),
     ) -> None:
         """Run the cross product of the given values (not only the paper's cells)."""
         cfg = load_config(config, SWEEP)
 
-        def ints(cli: str | None, name: str, low: int, default: list[int] | None) -> list[int]:
+        def ints(
+            cli: str | None, name: str, low: int, default: list[int] | None, high: int | None = None
+        ) -> list[int]:
             if cli is not None:
-                return parse_ints(name.replace("_", "-"), cli, low)
+                return parse_ints(name.replace("_", "-"), cli, low, high)
             if name in cfg:
                 return list(cfg[name])
             if default is None:
@@ -66,7 +82,7 @@ def register(app: typer.Typer) -> None:
 
         def names(cli: str | None, name: str, default: list[str] | None) -> list[str]:
             if cli is not None:
-                return parse_names(cli)
+                return parse_names(cli, "--" + name.replace("_", "-"))
             if name in cfg:
                 return list(cfg[name])
             if default is None:
@@ -80,22 +96,24 @@ def register(app: typer.Typer) -> None:
         check_names("alien_policy", aps)
         check_names("info", infos)
         cells = sweep_cells(
-            ints(explorers, "explorers", 1, None),
-            ints(aliens, "aliens", 1, None),
+            ints(explorers, "explorers", EXPLORERS.low, None, EXPLORERS.high),
+            ints(aliens, "aliens", ALIENS.low, None, ALIENS.high),
             pols,
             aps,
             infos,
             ints(mountains, "mountains", 0, [0]),
             overrides=cfg.get("explore"),
         )
+        out_dir = check_out_dir("--out", Path(pick(out, cfg, "out", None) or default_out_dir()))
         runner = backend_from(cfg, backend, workers, address)
         result = sweep(
             cells,
-            Path(pick(out, cfg, "out", None) or default_out_dir()),
+            out_dir,
             trials=pick(trials, cfg, "trials", DEFAULT_TRIALS),
             seed=pick(seed, cfg, "seed", DEFAULT_SEED),
             backend=runner,
             progress=not pick(quiet, cfg, "quiet", False),
+            force=force,
         )
         typer.echo(result.stats.line())
         typer.echo(f"outputs in {result.out_dir}")

@@ -6,19 +6,25 @@ from __future__ import annotations
 from pathlib import Path
 
 from gutree.domain.explore import trace_trial
-from gutree.errors import ConfigError
+from gutree.errors import BackendUnavailableError, ConfigError
 from gutree.experiments.seeds import trial_rng
 from gutree.experiments.spec import TrialSpec
 from gutree.experiments.trial import trial_parts
 from gutree.render import render_replay as render_trace
+from gutree.render.replay import require_ffmpeg
 
 REPLAY_SUFFIXES = (".gif", ".mp4")
 
 
 def check_replay_path(path: Path) -> None:
-    """A replay path must end in ``.gif`` or ``.mp4``."""
+    """A replay path must end in ``.gif`` or ``.mp4`` (and ``.mp4`` needs its writer)."""
     if path.suffix.lower() not in REPLAY_SUFFIXES:
         raise ConfigError(f"--render: must end in .gif or .mp4, got {path.name!r}")
+    if path.suffix.lower() == ".mp4":
+        try:
+            require_ffmpeg()
+        except BackendUnavailableError as exc:
+            raise ConfigError(f"--render: {exc}") from None
 
 
 def render_replay(

@@ -98,7 +98,7 @@ def render_replay(
     if trace.n_frames == 0:
         raise ValueError("trace: has no frame to render")
     if suffix == ".mp4":
-        _require_ffmpeg()
+        require_ffmpeg()
     frames = render_frames(trace, max_frames, scale, caption)
     if suffix == ".gif":
         _write_gif(frames, out, fps)
@@ -128,7 +128,8 @@ def _write_gif(frames: list[np.ndarray], path: Path, fps: float) -> None:
                    duration=max(20, round(1000.0 / fps)), loop=0)  # fmt: skip
 
 
-def _require_ffmpeg() -> None:
+def require_ffmpeg() -> None:
+    """Raise `BackendUnavailableError` unless the MP4 writer (imageio-ffmpeg) is installed."""
     for module, package in (("imageio", "imageio"), ("imageio_ffmpeg", "imageio-ffmpeg")):
         if importlib.util.find_spec(module) is None:
             raise BackendUnavailableError(
@@ -138,7 +139,7 @@ def _require_ffmpeg() -> None:
 
 
 def _write_mp4(frames: list[np.ndarray], path: Path, fps: float) -> None:
-    import imageio.v2 as imageio  # optional backend, checked by _require_ffmpeg
+    import imageio.v2 as imageio  # optional backend, checked by require_ffmpeg
 
     with imageio.get_writer(str(path), fps=fps, format="FFMPEG", macro_block_size=2) as w:
         for f in frames:
