@@ -102,6 +102,12 @@ CASES: dict[str, Case] = {
     "decide summary is a directory": Case(
         ["decide", "adir"], "SUMMARY: adir is not a regular file", {"adir/keep": ""}
     ),
+    "decide summary not json": Case(
+        ["decide", "s.json"],
+        "SUMMARY: s.json is not valid JSON (Expecting property name enclosed in double quotes "
+        "at line 1)",
+        {"s.json": "{bad"},
+    ),
     "decide missing config": Case(
         ["decide", "SUMMARY", "--config", "missing.yaml"], "--config: no such file missing.yaml"
     ),

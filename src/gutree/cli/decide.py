@@ -48,6 +48,16 @@ def load_needs_config(path: Path | None) -> NeedsConfig:
     return NeedsConfig.from_dict(data)
 
 
+def check_summary_file(path: Path) -> None:
+    """The summary file must be readable JSON (its fields are checked when it is loaded)."""
+    try:
+        json.loads(read_text("SUMMARY", path))
+    except json.JSONDecodeError as exc:
+        raise ConfigError(
+            f"SUMMARY: {path} is not valid JSON ({exc.msg} at line {exc.lineno})"
+        ) from None
+
+
 def run_decide(
     summary: Path, rule: str, as_json: bool, config: Path | None, seed: int | None
 ) -> str:
@@ -63,7 +73,7 @@ def run_decide(
         raise ValueError(f"--seed: only --rule sample uses a seed, not --rule {rule}")
     if seed is not None and seed < 0:
         raise ValueError(f"--seed: must be >= 0, got {seed}")
-    read_text("SUMMARY", summary)
+    check_summary_file(summary)
     cfg = load_needs_config(config)
     summaries = load_summaries(summary)
     rng = None if seed is None else np.random.default_rng(np.random.SeedSequence(seed))
