@@ -3,16 +3,20 @@
 from __future__ import annotations
 
 import base64
+import csv
 from pathlib import Path
 
 import pytest
 from experiments_fake_trial import fake_trial_record
 
+from gutree.experiments import agreement as agr
+from gutree.experiments import paper
 from gutree.experiments.backends import LocalBackend
 from gutree.experiments.grids import sweep_cells
 from gutree.experiments.reproduce import reproduce
 from gutree.experiments.store import load_records
 from gutree.experiments.sweep import sweep
+from gutree.policies import registry
 
 pytestmark = pytest.mark.slow
 
@@ -81,6 +85,44 @@ def test_reports(run_dir: Path) -> None:
     assert 'src="figures/' not in html  # self-contained
     payload = html.split("data:image/png;base64,", 1)[1].split('"', 1)[0]
     assert base64.b64decode(payload)[:4] == b"\x89PNG"
+
+
+def test_the_report_opens_with_the_agreement_table(run_dir: Path) -> None:
+    md = (run_dir / "report.md").read_text()
+    assert md.index("## Where this run agrees with the paper") < md.index("## Tables")
+    assert "| 20v30 GUT (FC) | win rate | 70% |" in md
+    assert "Claims (" in md and "supported" in md.split("## Tables")[0]
+    rows = list(csv.DictReader((run_dir / "tables" / "agreement.csv").open()))
+    assert len(rows) == 66 and {r["status"] for r in rows} <= set(agr.STATUSES)
+    assert not any(r["status"] == agr.NOT_RUN for r in rows)  # the grid covers the paper
+    claims = list(csv.DictReader((run_dir / "tables" / "claims.csv").open()))
+    assert claims and all(c["verdict"] in md for c in claims)
+    claims_md = md.split("## The paper's claims")[1].split("## Decision landscape")[0]
+    assert len(claims) == claims_md.count("\n| ") - 1  # minus the header row
+    html = (run_dir / "report.html").read_text()
+    assert html.index("<h2>Where this run agrees with the paper</h2>") < html.index("<h2>Tables")
+
+
+def test_html_renders_the_landscape_and_every_policy(run_dir: Path) -> None:
+    html = (run_dir / "report.html").read_text()
+    land = html.split("<h2>Decision landscape</h2>", 1)[1]
+    assert "<h3>Explore GUT decision landscape</h3>" in land
+    assert "<table>" in land and "|---|" not in land and "<p>###" not in land
+    assert "<code>landscape/</code>" in land
+    win_table = html.split("<h3>Win rate comparison", 1)[1].split("</table>", 1)[0]
+    for name in registry.EXPLORER_POLICIES:
+        label = paper.POLICY_LABELS.get(name, name)
+        assert f"<th>{label} WR</th>" in win_table, name
+
+
+def test_the_duplicated_paper_figure_is_not_shown(run_dir: Path) -> None:
+    md = (run_dir / "report.md").read_text()
+    section = md.split("### interaction_avg_hp", 1)[1].split("### ", 1)[0]
+    assert "explorer_average_hp_cost.png` is byte-identical" in section
+    assert "![paper" not in section
+    assert "QMIX_GUT = GUT (NC)" in section
+    mountain = md.split("### mountains_hp_per_win", 1)[1].split("### ", 1)[0]
+    assert "![paper mountains_hp_per_win]" in mountain and "Int.+Unint. =" in mountain
 
 
 def test_rerun_is_a_noop_and_identical(run_dir: Path) -> None:

@@ -5,14 +5,49 @@ from __future__ import annotations
 from collections.abc import Sequence
 from pathlib import Path
 
-from gutree.experiments.claims import all_claims
+from gutree.experiments import agreement as agr
+from gutree.experiments.claims import Claim, all_claims
 from gutree.experiments.figures import all_figures, sweep_figures
 from gutree.experiments.landscape import landscape_section
 from gutree.experiments.report import Report, write_report
 from gutree.experiments.runner import RunStats
-from gutree.experiments.summary import summarize
-from gutree.experiments.tables import cells_table, paper_tables, write_table
+from gutree.experiments.summary import CellSummary, summarize
+from gutree.experiments.tables import Table, cells_table, paper_tables, write_table
 from gutree.experiments.trial import Record
+
+AGREEMENT_NOTE = (
+    "Every value of the paper's two tables beside ours. paper inside?: yes / no = the "
+    "paper's value lies inside / outside our 95% interval (Wilson for win rates, bootstrap "
+    "for costs per win, bounds included); 'too few wins for an interval' = fewer than 2 won "
+    "trials or a bootstrap bound equal to the estimate, so no interval to test; "
+    "n/a (no win) = our cell has no win, so no cost per win; not run = no record of that cell."
+)
+
+
+def write_agreement(
+    summaries: Sequence[CellSummary], claims: Sequence[Claim], out_dir: Path
+) -> tuple[Table, list[str], list[Path]]:
+    """The agreement table, its count lines, and ``agreement.{md,csv}``, ``claims.csv``."""
+    rows = agr.agreements(summaries)
+    table = Table(
+        "agreement",
+        "Paper values against ours",
+        agr.HEADER,
+        tuple(agr.agreement_rows(rows)),
+        note=AGREEMENT_NOTE,
+    )
+    notes = agr.summary_lines(rows, claims)
+    tables = out_dir / "tables"
+    tables.mkdir(parents=True, exist_ok=True)
+    md, csv_path, claims_path = (
+        tables / "agreement.md",
+        tables / "agreement.csv",
+        tables / "claims.csv",
+    )
+    md.write_text(table.markdown() + "\n" + "\n\n".join(notes) + "\n", encoding="utf-8")
+    csv_path.write_text(agr.agreement_csv(rows), encoding="utf-8")
+    claims_path.write_text(agr.claims_csv(claims), encoding="utf-8")
+    return table, notes, [md, csv_path, claims_path]
 
 
 def analyse(
@@ -43,6 +78,10 @@ def analyse(
     report = Report(title=f"gutree {kind} report", intro=intro, tables=tables, figures=figures)
     if kind == "reproduce":
         report.claims = all_claims(records, seed)
+        report.agreement, report.agreement_notes, written = write_agreement(
+            summaries, report.claims, out_dir
+        )
+        files += written
         report.landscape, report.landscape_figures = landscape_section(out_dir)
     else:
         report.landscape = ["(not part of a sweep report)"]

@@ -16,8 +16,15 @@ from gutree.experiments import metrics as m
 from gutree.experiments import paper
 from gutree.experiments.summary import experiment_of, group_by_cell
 from gutree.experiments.trial import Record
+from gutree.policies import registry
 
 PerTrial = Callable[[Record], float | None]
+
+#: Printed under the mountain figures: what their two box labels mean.
+MOUNTAIN_KEY = (
+    "Int.: aliens only, no mountains (self-interested aliens).  "
+    "Int.+Unint.: aliens and two mountains (QMIX-style aliens).  n: won trials."
+)
 
 QUANTITIES: dict[str, tuple[str, PerTrial]] = {
     "avg_hp": ("Explorer average HP cost", lambda r: m.per_explorer(r, m.HP)),
@@ -55,8 +62,8 @@ def _vals(rows: Sequence[Record], fn: PerTrial, wins_only: bool = False) -> list
     return out
 
 
-def _order(labels: dict[str, str], name: str) -> tuple[int, str]:
-    """The paper's order (the label table's order), unknown names last."""
+def _order(labels: Sequence[str], name: str) -> tuple[int, str]:
+    """The order of ``labels`` (the registry's or the paper's), unknown names last."""
     keys = list(labels)
     return (keys.index(name) if name in keys else len(keys), name)
 
@@ -69,20 +76,27 @@ def _save(fig: object, out_dir: Path, name: str) -> list[Path]:
     return paths
 
 
+def tick_labels(groups: Sequence[tuple[str, Sequence[float]]]) -> list[str]:
+    """A box's label with its n (the values it is drawn from) on a second line."""
+    return [f"{label}\nn={len(vals)}" for label, vals in groups]
+
+
 def box_panels(
     panels: Sequence[tuple[str, Sequence[tuple[str, list[float]]]]],
     ylabel: str,
     title: str,
     out_dir: Path,
     name: str,
+    footnote: str = "",
 ) -> list[Path]:
-    """One subplot a panel, one box a (label, values) group; empty groups say ``n/a``."""
+    """One subplot a panel, one box a (label, values) group, its n under its label; empty
+    groups say ``n/a``; ``footnote`` is printed under the panels."""
     plt = _pyplot()
     width = max(4.0, 2.2 * len(panels))
     fig, axes = plt.subplots(1, len(panels), figsize=(width, 4.2), squeeze=False)  # type: ignore[attr-defined]
     for ax, (panel_title, groups) in zip(axes[0], panels, strict=True):
         data = [vals if vals else [float("nan")] for _, vals in groups]
-        ax.boxplot(data, tick_labels=[g for g, _ in groups], patch_artist=True)
+        ax.boxplot(data, tick_labels=tick_labels(groups), patch_artist=True)
         for i, (_, vals) in enumerate(groups, start=1):
             if not vals:
                 ax.text(i, 0.5, "n/a", transform=ax.get_xaxis_transform(), ha="center")
@@ -90,8 +104,10 @@ def box_panels(
         ax.tick_params(axis="x", labelrotation=45, labelsize=8)
     axes[0][0].set_ylabel(ylabel)
     fig.suptitle(title, fontsize=11)
+    if footnote:
+        fig.text(0.5, 0.01, footnote, ha="center", va="bottom", fontsize=7)
     # Fixed margins instead of tight_layout: one draw pass less per figure.
-    fig.subplots_adjust(left=0.6 / width + 0.02, right=0.98, bottom=0.26, top=0.86, wspace=0.4)
+    fig.subplots_adjust(left=0.6 / width + 0.02, right=0.98, bottom=0.31, top=0.86, wspace=0.4)
     paths = _save(fig, out_dir, name)
     plt.close(fig)  # type: ignore[attr-defined]
     return paths
@@ -109,6 +125,7 @@ def experiment_figures(records: Sequence[Record], experiment: str, out_dir: Path
         return []
     key = "policy" if experiment == "interaction" else "info"
     labels = paper.POLICY_LABELS if key == "policy" else paper.INFO_LABELS
+    order = list(registry.EXPLORER_POLICIES) if key == "policy" else list(labels)
     ratios = sorted(
         {(int(r[0]["explorers"]), int(r[0]["aliens"])) for r in cells.values()},
         key=lambda ea: (ea[0], -ea[1]),
@@ -123,7 +140,7 @@ def experiment_figures(records: Sequence[Record], experiment: str, out_dir: Path
                     for rows in cells.values()
                     if (int(rows[0]["explorers"]), int(rows[0]["aliens"])) == (e, a)
                 ),
-                key=lambda rows: _order(labels, str(rows[0][key])),
+                key=lambda rows: _order(order, str(rows[0][key])),
             )
             groups = [
                 (labels.get(str(rows[0][key]), str(rows[0][key])), _vals(rows, fn))
@@ -147,7 +164,8 @@ def mountain_figures(records: Sequence[Record], out_dir: Path) -> list[Path]:
     for qname, (ylabel, fn) in PER_WIN.items():
         panels = []
         ordered = sorted(
-            mountains.values(), key=lambda rows: _order(paper.INFO_LABELS, str(rows[0]["info"]))
+            mountains.values(),
+            key=lambda rows: _order(list(paper.INFO_LABELS), str(rows[0]["info"])),
         )
         for rows in ordered:
             e, a, info = int(rows[0]["explorers"]), int(rows[0]["aliens"]), rows[0]["info"]
@@ -161,7 +179,9 @@ def mountain_figures(records: Sequence[Record], out_dir: Path) -> list[Path]:
                 groups.append(("Int.", _vals(base[0], fn, wins_only=True)))
             groups.append(("Int.+Unint.", _vals(rows, fn, wins_only=True)))
             panels.append((paper.INFO_LABELS.get(str(info), str(info)), groups))
-        paths += box_panels(panels, ylabel, "25e vs 25a, mountains", out_dir, f"mountains_{qname}")
+        paths += box_panels(
+            panels, ylabel, "25e vs 25a, mountains", out_dir, f"mountains_{qname}", MOUNTAIN_KEY
+        )
     return paths
 
 

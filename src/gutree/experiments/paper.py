@@ -2,15 +2,15 @@
 
 Source: Yang & Parasuraman, "A Game-theoretic Utility Network for Cooperative Multi-Agent
 Decisions in Adversarial Environments", table "Winning Rate Comparison" and table "System
-Utility Comparison" (10 trials a cell), as transcribed in
-``../shared/reference/parameters.md`` ("The paper's tables").
+Utility Comparison" (10 trials a cell), as transcribed in ``docs/reference.md`` ("The
+paper's tables").
 """
 
 from __future__ import annotations
 
 SOURCE = (
     "Yang & Parasuraman, GUT paper, tables 'Winning Rate Comparison' and 'System Utility "
-    "Comparison' (10 trials a cell), via shared/reference/parameters.md"
+    "Comparison' (10 trials a cell); transcribed in docs/reference.md"
 )
 PAPER_TRIALS = 10
 
@@ -70,7 +70,8 @@ INFO_LABELS: dict[str, str] = {
     "learned": "Learned (extra)",
 }
 
-#: The paper's original figures (shared/reference/figures/), by our figure name.
+#: The paper's original figures (``paper_figures/``, from the authors' repository), by our
+#: figure name.
 REFERENCE_FIGURES: dict[str, str] = {
     "interaction_avg_hp": "explorer_average_hp_cost.png",
     "interaction_lost_per_kill": "kill_per_monster_explorer_lost.png",
@@ -82,3 +83,53 @@ REFERENCE_FIGURES: dict[str, str] = {
     "mountains_energy_per_win": "explorer_average_energy_cost_m_qmix.png",
     "mountains_lost_per_win": "explorer_average_lost_m_qmix.png",
 }
+
+#: Paper figure files that are byte-identical copies of another file (the authors' own
+#: mislabel): ``explorer_average_hp_cost.png`` holds the "Kill Per Monster HP Cost" plot.
+#: The report shows a note instead, when the bytes are indeed identical.
+DUPLICATE_FIGURES: dict[str, str] = {
+    "explorer_average_hp_cost.png": "kill_per_monster_hp_cost.png",
+}
+
+#: The box labels of the paper's figures, in our names. The paper's appendix figure
+#: ``fig: qmix_gut`` is captioned "GUT (NC)"; the authors' trial sheets hold exactly GUT
+#: (FC), QMIX and GUT (NC), the three boxes of the paper's interaction figures.
+PAPER_BOX_LABELS: dict[str, str] = {
+    "QMIX_GUT": "gut-nc",
+    "QMIX": "qmix-greedy",
+    "GUT": "gut-fc",
+}
+
+_POLICY_NOTE = (
+    "Paper's box labels: "
+    + ", ".join(f"{k} = {POLICY_LABELS[v]} (`{v}`)" for k, v in PAPER_BOX_LABELS.items())
+    + "; the paper's figures have no GUT (PC) box. 'm' in the paper's panel titles "
+    "('25e vs 25m') stands for aliens ('monsters'). n under each of our boxes: the trials "
+    "with a value (a trial with no kill has no per-kill value)."
+)
+_INFO_NOTE = (
+    "Paper's legend: Coop. Full Info. = Com (`complete`), Coop. Linear Pred. = Incom L "
+    "(`linear`), Coop. Polynomial Pred. = Incom Poly (`poly`), all GUT (FC); the paper plots "
+    "trials against log(M/E) with trend lines, we draw a box per ratio. Its 'Noncooperation' "
+    "series has no cell in this grid; 'Learned (extra)' is beyond the paper. n under each "
+    "box: the trials with a value."
+)
+_MOUNTAIN_NOTE = (
+    "Int. = intentional adversaries only: aliens, no mountains (our information cell at "
+    "25:25, self-interested aliens). Int.+Unint. = intentional and unintentional "
+    "adversaries: aliens and two mountains, aliens deciding QMIX-style (the paper's "
+    "setting). Paper's panels: Com., Incom. Linear, Incom. Poly. = `complete`, `linear`, "
+    "`poly`. Values over won trials only; n under each box = the won trials."
+)
+
+#: The caption under each of our figures in the report (by figure-name prefix).
+FIGURE_NOTES: dict[str, str] = {
+    "interaction_": _POLICY_NOTE,
+    "information_": _INFO_NOTE,
+    "mountains_": _MOUNTAIN_NOTE,
+}
+
+
+def figure_note(stem: str) -> str:
+    """The report's caption of figure ``stem`` ("" when it has none)."""
+    return next((v for k, v in FIGURE_NOTES.items() if stem.startswith(k)), "")

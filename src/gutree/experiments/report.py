@@ -1,10 +1,11 @@
 """``report.md`` and a self-contained ``report.html`` (figures embedded as base64).
 
+It opens with where the run agrees with the paper (:mod:`gutree.experiments.agreement`):
+every paper value beside ours with its interval, and the counts of the claims' verdicts.
 Every table is shown with the paper's numbers beside ours; every figure beside the paper's
-original (from ``shared/reference/figures/``, copied into ``figures/paper/`` when that
-folder is found); every claim with its difference, interval and verdict; and the decision
-landscape of ``gutree.tree.landscape`` when that module is importable (the report says so
-when it is not).
+original (the authors' figures shipped in ``paper_figures/``, copied into
+``figures/paper/``), with a note on what its labels mean; every claim with its difference,
+interval and verdict; and the decision landscape of ``gutree.tree.landscape``.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ from pathlib import Path
 
 from gutree.experiments import paper
 from gutree.experiments.claims import Claim
+from gutree.experiments.mdhtml import inline, markdown_to_html
 from gutree.experiments.tables import Table
 
 REFERENCE_ENV = "GUTREE_REFERENCE_FIGURES"
@@ -51,6 +53,27 @@ class Report:
     claims: list[Claim] = field(default_factory=list)
     landscape: list[str] = field(default_factory=list)
     landscape_figures: list[Path] = field(default_factory=list)
+    agreement: Table | None = None
+    agreement_notes: list[str] = field(default_factory=list)
+
+
+AGREEMENT_HEADING = "Where this run agrees with the paper"
+
+
+def _agreement_md(report: Report) -> list[str]:
+    if report.agreement is None:
+        return []
+    lines = [f"## {AGREEMENT_HEADING}", "", report.agreement.markdown()]
+    lines += [*report.agreement_notes, "", "(CSV: `tables/agreement.csv`, `tables/claims.csv`)", ""]
+    return lines
+
+
+def _agreement_html(report: Report) -> list[str]:
+    if report.agreement is None:
+        return []
+    parts = [f"<h2>{html.escape(AGREEMENT_HEADING)}</h2>", _table_html(report.agreement)]
+    parts += [f"<p><b>{html.escape(p)}</b></p>" for p in report.agreement_notes]
+    return parts
 
 
 def _paper_figure(name: str, out_dir: Path) -> Path | None:
@@ -63,6 +86,34 @@ def _paper_figure(name: str, out_dir: Path) -> Path | None:
     if not dest.exists():
         shutil.copyfile(src_dir / ref_name, dest)
     return dest
+
+
+def duplicate_note(ref_name: str, src_dir: Path | None = None) -> str | None:
+    """The note shown instead of a paper figure that is a byte copy of another one."""
+    src = src_dir or reference_figures_dir()
+    twin = paper.DUPLICATE_FIGURES.get(ref_name)
+    if src is None or twin is None or not (src / ref_name).is_file() or not (src / twin).is_file():
+        return None
+    if (src / ref_name).read_bytes() != (src / twin).read_bytes():
+        return None
+    return (
+        f"The paper's `{ref_name}` is byte-identical to `{twin}` (the authors' own mislabel: "
+        "it is the HP-cost-per-alien-killed plot), so the paper's figure for this quantity "
+        "is not available and none is shown here."
+    )
+
+
+def _paper_side(stem: str, out_dir: Path) -> tuple[Path | None, str]:
+    """The paper's figure for ``stem`` (or ``None``) and the caption under ours."""
+    notes = [paper.figure_note(stem)]
+    ref_name = paper.REFERENCE_FIGURES.get(stem)
+    dup = duplicate_note(ref_name) if ref_name else None
+    if dup is not None:
+        return None, " ".join([dup, *notes]).strip()
+    ref = _paper_figure(stem, out_dir)
+    if ref is None and ref_name is not None:
+        notes.insert(0, f"Paper's figure: `{ref_name}` (not found here).")
+    return ref, " ".join(notes).strip()
 
 
 def _claims_md(claims: Sequence[Claim]) -> list[str]:
@@ -88,6 +139,7 @@ def _pngs(paths: Sequence[Path]) -> list[Path]:
 def render_markdown(report: Report, out_dir: Path) -> str:
     """The report as markdown with relative image links."""
     lines = [f"# {report.title}", "", *report.intro, ""]
+    lines += _agreement_md(report)
     lines += ["## Tables", ""]
     for table in report.tables:
         lines += [table.markdown(), f"(CSV: `tables/{table.name}.csv`)", ""]
@@ -95,14 +147,14 @@ def render_markdown(report: Report, out_dir: Path) -> str:
     for png in _pngs(report.figures):
         rel = png.relative_to(out_dir).as_posix()
         lines += [f"### {png.stem}", "", f"![{png.stem}]({rel})"]
-        ref = _paper_figure(png.stem, out_dir)
+        ref, caption = _paper_side(png.stem, out_dir)
         if ref is not None:
             lines += [
                 "",
                 f"Paper's figure: ![paper {png.stem}]({ref.relative_to(out_dir).as_posix()})",
             ]
-        elif png.stem in paper.REFERENCE_FIGURES:
-            lines += ["", f"Paper's figure: `{paper.REFERENCE_FIGURES[png.stem]}` (not found here)"]
+        if caption:
+            lines += ["", caption]
         lines.append("")
     if report.claims:
         lines += ["## The paper's claims", "", RULE, "", *_claims_md(report.claims), ""]
@@ -144,15 +196,18 @@ def render_html(report: Report, out_dir: Path) -> str:
         f"<h1>{html.escape(report.title)}</h1>",
     ]
     parts += [f"<p>{html.escape(p)}</p>" for p in report.intro if p]
+    parts += _agreement_html(report)
     parts.append("<h2>Tables</h2>")
     parts += [_table_html(t) for t in report.tables]
     parts.append("<h2>Figures</h2>")
     for png in _pngs(report.figures):
         parts.append(f"<h3>{html.escape(png.stem)}</h3><div>{_img(png, png.stem)}")
-        ref = _paper_figure(png.stem, out_dir)
+        ref, caption = _paper_side(png.stem, out_dir)
         if ref is not None:
             parts.append(_img(ref, "paper " + png.stem))
         parts.append("</div>")
+        if caption:
+            parts.append(f"<p><small>{inline(caption)}</small></p>")
     if report.claims:
         parts += [
             "<h2>The paper's claims</h2>",
@@ -171,7 +226,7 @@ def render_html(report: Report, out_dir: Path) -> str:
             )
         parts.append("</table>")
     parts.append("<h2>Decision landscape</h2>")
-    parts += [f"<p>{html.escape(p)}</p>" for p in report.landscape if p]
+    parts.append(markdown_to_html(report.landscape))
     parts += [_img(p, p.stem) for p in _pngs(report.landscape_figures)]
     parts.append("</body></html>")
     return "\n".join(parts)

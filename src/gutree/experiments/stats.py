@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -30,6 +30,8 @@ class Interval:
     estimate: float | None
     low: float | None
     high: float | None
+    #: Why the bounds are not shown (e.g. too few wins for an interval); "" when they are.
+    note: str = ""
 
     @property
     def available(self) -> bool:
@@ -47,17 +49,56 @@ class Interval:
         return 0
 
     def format(self, digits: int = 2, percent: bool = False) -> str:
-        """``"12.34 [10.00, 14.50]"`` (or percentages), ``"n/a"`` when not available."""
+        """``"12.34 [10.00, 14.50]"`` (or percentages), ``"n/a"`` when not available,
+        ``"12.34 (note)"`` when the interval carries a note."""
         if self.estimate is None:
             return "n/a"
         scale, suffix = (100.0, "%") if percent else (1.0, "")
         est = f"{self.estimate * scale:.{digits}f}{suffix}"
+        if self.note:
+            return f"{est} ({self.note})"
         if self.low is None or self.high is None:
             return est
         return f"{est} [{self.low * scale:.{digits}f}, {self.high * scale:.{digits}f}]"
 
 
 NA = Interval(None, None, None)
+
+#: Relative tolerance of "a bound equals the estimate" in :func:`too_few_for_interval`.
+DEGENERATE_RTOL = 1e-9
+#: Fewest trials with a positive denominator (won trials, trials with a kill) for an interval.
+MIN_POSITIVE = 2
+TOO_FEW_WINS = "too few wins for an interval"
+TOO_FEW_KILLS = "too few kills for an interval"
+
+
+def too_few_for_interval(interval: Interval, positives: int) -> bool:
+    """Whether a *bootstrap* ratio interval is too thin to be shown as an interval.
+
+    ``positives`` is the number of the cell's trials with a positive denominator (won
+    trials for a cost per win, trials with a kill for a cost per kill). The rule: the
+    estimate exists, and either ``positives < MIN_POSITIVE``, or a bound is missing, or a
+    bound equals the estimate to within ``DEGENERATE_RTOL`` (relative, 1e-9 absolute at
+    least). With one won trial every resample's ratio is the resampled cost over the number
+    of copies of that one trial, so the percentiles measure the draw, not the cost of a
+    win, and a bound often lands exactly on the estimate (``5650.04 [1650.04, 5650.04]``
+    from 1 win in 3 trials). Not for Wilson win-rate intervals, whose bound is the
+    estimate at 0 or n wins by construction.
+    """
+    est = interval.estimate
+    if est is None:
+        return False
+    if positives < MIN_POSITIVE or interval.low is None or interval.high is None:
+        return True
+    tol = DEGENERATE_RTOL * max(1.0, abs(est))
+    return abs(interval.low - est) <= tol or abs(interval.high - est) <= tol
+
+
+def mark_thin(interval: Interval, positives: int, note: str = TOO_FEW_WINS) -> Interval:
+    """``interval`` with ``note`` set when :func:`too_few_for_interval` holds."""
+    if too_few_for_interval(interval, positives):
+        return replace(interval, note=note)
+    return interval
 
 
 def z_value(confidence: float = CONFIDENCE) -> float:

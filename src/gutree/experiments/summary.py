@@ -6,7 +6,15 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from gutree.experiments import metrics as m
-from gutree.experiments.stats import Interval, bootstrap_ratio, bootstrap_rng, wilson
+from gutree.experiments.stats import (
+    TOO_FEW_KILLS,
+    TOO_FEW_WINS,
+    Interval,
+    bootstrap_ratio,
+    bootstrap_rng,
+    mark_thin,
+    wilson,
+)
 from gutree.experiments.trial import Record
 
 
@@ -56,7 +64,10 @@ def summarize_cell(cell_id: str, rows: Sequence[Record], seed: int) -> CellSumma
     kills = m.values(rows, m.KILLED)
 
     def boot(num: str, den: list[float], what: str) -> Interval:
-        return bootstrap_ratio(m.values(rows, num), den, bootstrap_rng(seed, f"{cell_id}|{what}"))
+        """The ratio interval, marked when too thin (:func:`stats.too_few_for_interval`)."""
+        iv = bootstrap_ratio(m.values(rows, num), den, bootstrap_rng(seed, f"{cell_id}|{what}"))
+        note = TOO_FEW_KILLS if den is kills else TOO_FEW_WINS
+        return mark_thin(iv, sum(d > 0 for d in den), note)
 
     wins = int(sum(won))
     return CellSummary(

@@ -14,8 +14,13 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from gutree.experiments import paper
-from gutree.experiments.stats import Interval
+from gutree.experiments.stats import TOO_FEW_KILLS, TOO_FEW_WINS, Interval
 from gutree.experiments.summary import CellSummary
+from gutree.policies import registry
+
+#: Shown where the paper has no value, or a policy was not run.
+NO_PAPER_VALUE = "–"
+NOT_RUN = "not run"
 
 Value = str | int | float | Interval | None
 
@@ -86,21 +91,36 @@ def _ratio_label(e: int, a: int) -> str:
     return f"{e}v{a}"
 
 
+def policy_label(policy: str) -> str:
+    """The paper's name of a policy, else the registry name."""
+    return paper.POLICY_LABELS.get(policy, policy)
+
+
+def table_policies(present: Sequence[str]) -> list[str]:
+    """Every registered explorer policy (registry order), then any other policy present."""
+    names = list(registry.EXPLORER_POLICIES)
+    return names + sorted({p for p in present if p not in names})
+
+
 def interaction_table(summaries: Sequence[CellSummary]) -> Table:
-    """Win rate per approach and ratio (ours with Wilson 95% CI, the paper's beside)."""
+    """Win rate per approach and ratio (ours with Wilson 95% CI, the paper's beside).
+
+    One column pair for every registered explorer policy, run or not (``not run``), and
+    ``–`` where the paper has no value."""
     cells = [s for s in summaries if s.experiment == "interaction"]
-    policies = [p for p in paper.POLICY_LABELS if any(s.policy == p for s in cells)]
+    policies = table_policies([s.policy for s in cells])
     ratios = sorted({(s.explorers, s.aliens) for s in cells}, key=lambda r: (r[0], -r[1]))
     header = ["explorers vs aliens"]
     for p in policies:
-        header += [f"{paper.POLICY_LABELS[p]} WR", f"{paper.POLICY_LABELS[p]} paper"]
+        header += [f"{policy_label(p)} WR", f"{policy_label(p)} paper"]
     rows = []
     for e, a in ratios:
         row: list[Value] = [_ratio_label(e, a)]
         for p in policies:
             match = [s for s in cells if (s.explorers, s.aliens, s.policy) == (e, a, p)]
-            row.append(match[0].win_rate if match else None)
-            row.append(paper.INTERACTION_WIN_RATE.get((e, a), {}).get(p))
+            row.append(match[0].win_rate if match else NOT_RUN)
+            ref = paper.INTERACTION_WIN_RATE.get((e, a), {}).get(p)
+            row.append(NO_PAPER_VALUE if ref is None else ref)
         rows.append(tuple(row))
     pct = tuple(h for h in header if h != "explorers vs aliens")
     n = sorted({s.n for s in cells})
@@ -143,7 +163,9 @@ def system_utility_table(summaries: Sequence[CellSummary]) -> Table:
             else:
                 row += [None, None, None]
             ref = paper.SYSTEM_UTILITY.get((e, a, mtn), {}).get(i)
-            row.append(f"{ref[0] * 100:.0f}% / {ref[1]:.2f} / {ref[2]:.2f}" if ref else "-")
+            row.append(
+                f"{ref[0] * 100:.0f}% / {ref[1]:.2f} / {ref[2]:.2f}" if ref else NO_PAPER_VALUE
+            )
         rows.append(tuple(row))
     return Table(
         "system_utility",
@@ -152,7 +174,9 @@ def system_utility_table(summaries: Sequence[CellSummary]) -> Table:
         tuple(rows),
         note="WR: win rate with Wilson 95% interval. C_se/w, C_shp/w: explorer team energy and HP "
         "spent over all trials of the cell / wins (as the authors computed them), with "
-        "bootstrap 95% intervals; n/a when the cell has no win. Rows with mountains: two "
+        "bootstrap 95% intervals; n/a when the cell has no win; "
+        f"'{TOO_FEW_WINS}' when fewer than 2 trials won or a bound equals the estimate. "
+        "Rows with mountains: two "
         "mountains and QMIX-style aliens. 'Learned' is beyond the paper (no paper value). "
         f"Paper: {paper.SOURCE}.",
         percent=tuple(h for h in header if h.endswith(" WR") and "paper" not in h),
@@ -202,7 +226,9 @@ def cells_table(summaries: Sequence[CellSummary], name: str = "cells") -> Table:
         header,
         rows,
         note="Win rate: Wilson 95%. Costs per win: totals / wins; per kill: totals / aliens "
-        "killed; bootstrap 95% intervals (2000 resamples, seeded); n/a when the denominator is 0.",
+        "killed; bootstrap 95% intervals (2000 resamples, seeded); n/a when the denominator is 0; "
+        f"'{TOO_FEW_WINS}' ('{TOO_FEW_KILLS}') when fewer than 2 trials won (killed) or a "
+        "bound equals the estimate.",
         percent=("win_rate",),
     )
 
