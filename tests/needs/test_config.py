@@ -1,4 +1,4 @@
-"""NeedsConfig: defaults from parameters.md, from_dict, validation messages."""
+"""NeedsConfig: defaults from docs/reference.md, from_dict, validation messages."""
 
 from __future__ import annotations
 

@@ -1,7 +1,7 @@
 """Names of the record columns the tables, figures and claims read, and per-trial values.
 
 The paper's costs are the explorers' ("system") costs: energy and HP spent by the explorer
-team, explorers lost, aliens killed (``../shared/reference/parameters.md``).
+team, explorers lost, aliens killed (``docs/reference.md``).
 """
 
 from __future__ import annotations

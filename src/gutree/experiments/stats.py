@@ -1,8 +1,8 @@
 """Statistics: Wilson intervals for win rates, seeded bootstrap intervals for costs.
 
 Cost per win is computed as the authors did: the total of a cost over all trials of a
-cell divided by the number of wins (``../shared/reference/parameters.md``, "How the
-paper's figures were computed"). With no win it is *not available* (``None``, printed
+cell divided by the number of wins (``docs/reference.md``, "How the
+paper's numbers were computed"). With no win it is *not available* (``None``, printed
 ``n/a``), never 0 or infinity. Per-kill costs are totals over the cell divided by the
 aliens killed, with the same rule for no kill.
 """

@@ -1,6 +1,6 @@
 """`NeedsConfig`: every coefficient of the needs-based utilities, in one frozen record.
 
-Defaults come from ``shared/reference/parameters.md`` (the authors' code and the paper's
+Defaults come from ``docs/reference.md`` (the authors' code and the paper's
 appendix "The Definitions in Experiments"); every choice the paper leaves open is listed
 in ``docs/needs.md`` with its reason.
 """
@@ -95,7 +95,7 @@ class NeedsConfig:
     w_rule: WRule = "normalise"
     pooled: bool = False
     utility_form: UtilityForm = "closed"
-    # abilities (parameters.md, "Ability as a function of energy")
+    # abilities (docs/reference.md, "Ability as a function of energy")
     explorer_gamma: float = 0.0111
     explorer_delta: float = 0.0222
     alien_gamma: float = 0.0107

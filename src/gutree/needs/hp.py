@@ -12,7 +12,7 @@ the paper's printed form)::
     H = c0 + c1 [ rho_e k phi_m (t_e + r_e) - rho_a g phi_e (t_m + r_m) ]
 
 ``k`` here is the effective group factor: the number of explorer groups times the
-per-group area scale of ``parameters.md`` (:func:`area_scale`).
+per-group area scale of ``docs/reference.md`` (:func:`area_scale`).
 """
 
 from __future__ import annotations
