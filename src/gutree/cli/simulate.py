@@ -8,11 +8,26 @@ from pathlib import Path
 import typer
 
 from gutree.cli.config_file import SIMULATE, load_config, pick
-from gutree.experiments.names import check_names
+from gutree.experiments.names import allowed, check_names
 from gutree.experiments.replay import check_replay_path, render_replay
 from gutree.experiments.seeds import check_root_seed
 from gutree.experiments.spec import Cell, TrialSpec, freeze_overrides, make_spec
 from gutree.experiments.trial import default_trial_fn
+
+#: The value of each flag left out (and absent from the config file).
+DEFAULTS: dict[str, int | str] = {
+    "explorers": 25,
+    "aliens": 25,
+    "policy": "gut-fc",
+    "alien_policy": "self",
+    "info": "complete",
+    "mountains": 0,
+    "seed": 0,
+}
+
+
+def _names(kind: str) -> str:
+    return ", ".join(allowed(kind))
 
 
 def simulate_spec(
@@ -48,27 +63,53 @@ def register(app: typer.Typer) -> None:
 
     @app.command("simulate")
     def simulate_command(
-        explorers: int | None = typer.Option(None, "--explorers", help="Explorers (default 25)."),
-        aliens: int | None = typer.Option(None, "--aliens", help="Aliens (default 25)."),
-        policy: str | None = typer.Option(None, "--policy", help="Explorer policy (gut-fc)."),
-        alien_policy: str | None = typer.Option(None, "--alien-policy", help="Aliens (self)."),
-        info: str | None = typer.Option(None, "--info", help="Information model (complete)."),
-        mountains: int | None = typer.Option(None, "--mountains", help="Mountains (default 0)."),
-        seed: int | None = typer.Option(None, "--seed", help="The trial's seed (default 0)."),
+        explorers: int | None = typer.Option(
+            None, "--explorers", help="Explorers.", show_default=str(DEFAULTS["explorers"])
+        ),
+        aliens: int | None = typer.Option(
+            None, "--aliens", help="Aliens.", show_default=str(DEFAULTS["aliens"])
+        ),
+        policy: str | None = typer.Option(
+            None,
+            "--policy",
+            help=f"Explorer policy: {_names('policy')}.",
+            show_default=str(DEFAULTS["policy"]),
+        ),
+        alien_policy: str | None = typer.Option(
+            None,
+            "--alien-policy",
+            help=f"Alien policy: {_names('alien_policy')}.",
+            show_default=str(DEFAULTS["alien_policy"]),
+        ),
+        info: str | None = typer.Option(
+            None,
+            "--info",
+            help=f"Information model: {_names('info')}.",
+            show_default=str(DEFAULTS["info"]),
+        ),
+        mountains: int | None = typer.Option(
+            None, "--mountains", help="Mountains.", show_default=str(DEFAULTS["mountains"])
+        ),
+        seed: int | None = typer.Option(
+            None, "--seed", help="The trial's seed.", show_default=str(DEFAULTS["seed"])
+        ),
         config: Path | None = typer.Option(None, "--config", help="YAML or TOML config file."),
         as_json: bool = typer.Option(False, "--json", help="Print one JSON object (a record row)."),
         render: Path | None = typer.Option(None, "--render", help="Write a replay (.gif/.mp4)."),
     ) -> None:
-        """Run one trial and print its result."""
+        """Run one trial and print its result.
+
+        No flag is required: a flag overrides the --config file, which overrides the default.
+        """
         cfg = load_config(config, SIMULATE)
         spec = simulate_spec(
-            explorers=pick(explorers, cfg, "explorers", 25),
-            aliens=pick(aliens, cfg, "aliens", 25),
-            policy=pick(policy, cfg, "policy", "gut-fc"),
-            alien_policy=pick(alien_policy, cfg, "alien_policy", "self"),
-            info=pick(info, cfg, "info", "complete"),
-            mountains=pick(mountains, cfg, "mountains", 0),
-            seed=pick(seed, cfg, "seed", 0),
+            explorers=pick(explorers, cfg, "explorers", int(DEFAULTS["explorers"])),
+            aliens=pick(aliens, cfg, "aliens", int(DEFAULTS["aliens"])),
+            policy=pick(policy, cfg, "policy", str(DEFAULTS["policy"])),
+            alien_policy=pick(alien_policy, cfg, "alien_policy", str(DEFAULTS["alien_policy"])),
+            info=pick(info, cfg, "info", str(DEFAULTS["info"])),
+            mountains=pick(mountains, cfg, "mountains", int(DEFAULTS["mountains"])),
+            seed=pick(seed, cfg, "seed", int(DEFAULTS["seed"])),
             overrides=cfg.get("explore"),
         )
         if render is not None:
