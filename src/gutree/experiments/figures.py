@@ -92,7 +92,8 @@ def box_panels(
     """One subplot a panel, one box a (label, values) group, its n under its label; empty
     groups say ``n/a``; ``footnote`` is printed under the panels."""
     plt = _pyplot()
-    width = max(4.0, 2.2 * len(panels))
+    boxes = max((len(groups) for _, groups in panels), default=1)
+    width = max(4.0, max(2.2, 0.65 * boxes) * len(panels))  # room for each box's label and n
     fig, axes = plt.subplots(1, len(panels), figsize=(width, 4.2), squeeze=False)  # type: ignore[attr-defined]
     for ax, (panel_title, groups) in zip(axes[0], panels, strict=True):
         data = [vals if vals else [float("nan")] for _, vals in groups]
