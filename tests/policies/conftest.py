@@ -1,17 +1,50 @@
-"""Crafted ExplorerView / AlienView objects for the policy tests."""
+"""Crafted ExplorerView / AlienView objects for the policy tests, and a policy registered
+here only (``two-groups``): the tests parametrised over the registries and the checker
+must pick it up without any list being edited."""
 
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 import pytest
 
-from gutree.domain.explore import ExploreConfig, ExplorerView
+from gutree.domain.explore import ExploreConfig, ExplorerView, NearestExplorers
 from gutree.domain.explore.sim.perception import graph, within
+from gutree.policies import EXPLORER_POLICIES, register_explorer_policy
 
 CFG = ExploreConfig()
+#: The name of the policy this conftest registers (a test of the registration API).
+TEST_POLICY = "two-groups"
+
+
+@dataclass(frozen=True)
+class TwoGroups(NearestExplorers):
+    """The ``nearest`` baseline split in two groups, each on its own alien."""
+
+    n_groups: int = 2
+
+    @property
+    def name(self) -> str:
+        return TEST_POLICY
+
+
+def two_groups(info: Any = None, needs_config: Any = None, **options: Any) -> TwoGroups:
+    """Factory contract: ``info`` and ``needs_config`` are passed, and ignored here."""
+    del info, needs_config
+    return TwoGroups(**options)
+
+
+if TEST_POLICY not in EXPLORER_POLICIES:
+    register_explorer_policy(TEST_POLICY, two_groups)
+
+
+@pytest.fixture(scope="session")
+def test_policy() -> str:
+    """The name of the policy registered by this conftest."""
+    return TEST_POLICY
 
 
 def build_view(

@@ -6,12 +6,22 @@ import numpy as np
 import pytest
 
 from gutree.domain.explore import ATTACK, DEFEND, PATROL, RETREAT, ExplorerOrders
-from gutree.policies import GutFC, GutNC, GutPC, QmixGreedy, make_explorer_policy
+from gutree.experiments.paper import POLICY_LABELS
+from gutree.policies import (
+    EXPLORER_POLICIES,
+    GutFC,
+    GutNC,
+    GutPC,
+    QmixGreedy,
+    make_explorer_policy,
+)
+from gutree.policies.base import PolicyBase
 from gutree.policies.communication import closed_neighbourhood
 from gutree.policies.knowledge import local_aliens
 from gutree.policies.qmix_greedy import local_win_probability
 
-NAMES = ("gut-nc", "qmix-greedy", "gut-pc", "gut-fc")
+#: Registered policies built on PolicyBase: they apply the needs hierarchy (docs/needs.md).
+NEEDS_GATED = [n for n in EXPLORER_POLICIES if isinstance(make_explorer_policy(n), PolicyBase)]
 
 
 def _decide(name: str, view, seed: int = 0) -> ExplorerOrders:
@@ -102,7 +112,7 @@ def test_fc_range_graph_floods_each_component(make_view) -> None:
     assert orders.target[3] == -1 and orders.formation[3] == PATROL
 
 
-@pytest.mark.parametrize("name", NAMES)
+@pytest.mark.parametrize("name", list(EXPLORER_POLICIES))
 def test_no_alien_means_patrol_one_group(make_view, name: str) -> None:
     view = make_view([[30, 80], [40, 80], [50, 80]], [[200, 20]])
     orders = _decide(name, view)
@@ -111,7 +121,7 @@ def test_no_alien_means_patrol_one_group(make_view, name: str) -> None:
     assert orders.group.tolist() == [0] * 3
 
 
-@pytest.mark.parametrize("name", NAMES)
+@pytest.mark.parametrize("name", NEEDS_GATED)
 def test_needs_gating(make_view, name: str) -> None:
     view = make_view(
         [[50, 80], [55, 80], [60, 80]],
@@ -126,6 +136,7 @@ def test_needs_gating(make_view, name: str) -> None:
     assert orders.move[2] != RETREAT
 
 
-def test_policies_are_distinct_objects() -> None:
-    kinds = {type(make_explorer_policy(n)) for n in NAMES}
-    assert kinds == {GutNC, QmixGreedy, GutPC, GutFC}
+def test_the_papers_policies_are_distinct_objects() -> None:
+    kinds = {n: type(make_explorer_policy(n)) for n in POLICY_LABELS}
+    assert kinds == {"gut-nc": GutNC, "qmix-greedy": QmixGreedy, "gut-pc": GutPC, "gut-fc": GutFC}
+    assert set(NEEDS_GATED) >= set(POLICY_LABELS)

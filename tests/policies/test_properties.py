@@ -6,10 +6,8 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from gutree.policies import make_explorer_policy
+from gutree.policies import EXPLORER_POLICIES, make_explorer_policy
 from gutree.policies.communication import flooding
-
-NAMES = ("gut-nc", "qmix-greedy", "gut-pc", "gut-fc")
 
 
 def _random_view(make_view, seed: int):
@@ -36,7 +34,7 @@ def test_orders_respect_each_policys_contract(make_view, seed: int, info: str) -
     view = _random_view(make_view, seed)
     alive = np.asarray(view.alive)
     live = np.flatnonzero(alive)
-    for name in NAMES:
+    for name in EXPLORER_POLICIES:
         pol = make_explorer_policy(name, info)
         orders = pol.decide(view, np.random.default_rng(seed))
         orders.validate(view.n_explorers, view.n_aliens)

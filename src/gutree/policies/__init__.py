@@ -2,13 +2,21 @@
 
 Explorer policies: ``gut-nc`` (:class:`GutNC`), ``qmix-greedy`` (:class:`QmixGreedy`),
 ``gut-pc`` (:class:`GutPC`), ``gut-fc`` (:class:`GutFC`). Alien policies: ``self``
-(:class:`~gutree.domain.explore.policy.SelfInterestedAliens`), ``qmix-greedy``
+(:class:`~gutree.domain.explore.baselines.SelfInterestedAliens`), ``qmix-greedy``
 (:class:`QmixGreedyAliens`). Information models: ``complete``, ``linear``, ``poly``,
 ``learned``. Build them by name with :func:`make_explorer_policy`,
-:func:`make_alien_policy` and :func:`make_info_model`.
+:func:`make_alien_policy` and :func:`make_info_model`; add one with
+:func:`register_explorer_policy` / :func:`register_alien_policy`; check any policy against
+the contract with :func:`check_explorer_policy` / :func:`check_alien_policy`.
 """
 
 from gutree.policies.aliens import QmixGreedyAliens
+from gutree.policies.checker import (
+    PolicyCheckError,
+    PolicyReport,
+    check_alien_policy,
+    check_explorer_policy,
+)
 from gutree.policies.gut_fc import GutFC
 from gutree.policies.gut_nc import GutNC
 from gutree.policies.gut_pc import GutPC
@@ -22,6 +30,9 @@ from gutree.policies.registry import (
     make_alien_policy,
     make_explorer_policy,
     make_info_model,
+    register_alien_policy,
+    register_explorer_policy,
+    unregister_policy,
 )
 
 __all__ = [
@@ -36,9 +47,16 @@ __all__ = [
     "InfoModel",
     "LearnedRegressor",
     "PaperRegressor",
+    "PolicyCheckError",
+    "PolicyReport",
     "QmixGreedy",
     "QmixGreedyAliens",
+    "check_alien_policy",
+    "check_explorer_policy",
     "make_alien_policy",
     "make_explorer_policy",
     "make_info_model",
+    "register_alien_policy",
+    "register_explorer_policy",
+    "unregister_policy",
 ]

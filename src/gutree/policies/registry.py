@@ -1,8 +1,24 @@
 """Registries of the policies and information models, by CLI name (real objects, no
-string lookups with getattr). Unknown names raise ValueError listing the allowed ones."""
+string lookups with getattr). Unknown names raise ValueError listing the allowed ones.
+
+**The factory contract.** An explorer-policy factory is called as
+``factory(info=InfoModel, needs_config=NeedsConfig, **options)`` and returns a fresh
+:class:`~gutree.domain.explore.contract.ExplorerPolicy`: :func:`make_explorer_policy`
+always passes ``info`` (the information model, built fresh for the policy) and
+``needs_config``; ``options`` are the policy's own. A policy that uses neither (a
+baseline that reads the view's truth) accepts and ignores them. An alien-policy factory
+is called as ``factory(**options)``.
+
+:func:`register_explorer_policy` and :func:`register_alien_policy` add a policy under a
+new name (tests are parametrised over the registries, and
+:func:`gutree.policies.check_explorer_policy` checks any policy), e.g. from a test's
+``conftest.py``; the mappings :data:`EXPLORER_POLICIES` and :data:`ALIEN_POLICIES` are
+read-only live views.
+"""
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable, Mapping
 from functools import partial
 from types import MappingProxyType
@@ -19,12 +35,55 @@ from gutree.policies.info import CompleteInfo, InfoModel, PaperRegressor
 from gutree.policies.learned import LearnedRegressor
 from gutree.policies.qmix_greedy import QmixGreedy
 
-EXPLORER_POLICIES: Mapping[str, Callable[..., ExplorerPolicy]] = MappingProxyType(
-    {"gut-nc": GutNC, "qmix-greedy": QmixGreedy, "gut-pc": GutPC, "gut-fc": GutFC}
-)
-ALIEN_POLICIES: Mapping[str, Callable[..., AlienPolicy]] = MappingProxyType(
-    {"self": SelfInterestedAliens, "qmix-greedy": QmixGreedyAliens}
-)
+ExplorerFactory = Callable[..., ExplorerPolicy]
+AlienFactory = Callable[..., AlienPolicy]
+
+_EXPLORERS: dict[str, ExplorerFactory] = {
+    "gut-nc": GutNC,
+    "qmix-greedy": QmixGreedy,
+    "gut-pc": GutPC,
+    "gut-fc": GutFC,
+}
+_ALIENS: dict[str, AlienFactory] = {"self": SelfInterestedAliens, "qmix-greedy": QmixGreedyAliens}
+#: Explorer policies by name (read-only view; add with :func:`register_explorer_policy`).
+EXPLORER_POLICIES: Mapping[str, ExplorerFactory] = MappingProxyType(_EXPLORERS)
+#: Alien policies by name (read-only view; add with :func:`register_alien_policy`).
+ALIEN_POLICIES: Mapping[str, AlienFactory] = MappingProxyType(_ALIENS)
+_NAME = re.compile(r"[a-z][a-z0-9]*(-[a-z0-9]+)*")
+
+
+def _register(kind: str, table: dict[str, Any], name: str, factory: Any, replace: bool) -> None:
+    if not isinstance(name, str) or not _NAME.fullmatch(name):
+        raise ValueError(f"{kind} name: must be lower-case words joined by '-' "
+                         f"(like 'gut-fc'), got {name!r}")  # fmt: skip
+    if not callable(factory):
+        raise ValueError(f"{kind} {name!r}: factory must be callable, got {factory!r}")
+    if name in table and not replace:
+        raise ValueError(f"{kind} {name!r}: already registered (pass replace=True)")
+    table[name] = factory
+
+
+def register_explorer_policy(name: str, factory: ExplorerFactory, *, replace: bool = False) -> None:
+    """Add an explorer policy under ``name`` (factory contract: the module docstring)."""
+    _register("explorer policy", _EXPLORERS, name, factory, replace)
+
+
+def register_alien_policy(name: str, factory: AlienFactory, *, replace: bool = False) -> None:
+    """Add an alien policy under ``name``; ``factory(**options)`` returns a fresh one."""
+    _register("alien policy", _ALIENS, name, factory, replace)
+
+
+def unregister_policy(name: str, *, side: str = "explorers") -> None:
+    """Remove a registered policy (``side`` = ``"explorers"`` or ``"aliens"``)."""
+    tables: dict[str, dict[str, Any]] = {"explorers": _EXPLORERS, "aliens": _ALIENS}
+    table = tables.get(side)
+    if table is None:
+        raise ValueError(f"side: must be 'explorers' or 'aliens', got {side!r}")
+    if name not in table:
+        raise ValueError(f"{side} policy {name!r}: not registered")
+    del table[name]
+
+
 INFO_MODELS: Mapping[str, Callable[..., InfoModel]] = MappingProxyType(
     {
         "complete": CompleteInfo,
@@ -61,7 +120,7 @@ def make_explorer_policy(
     info_options: Mapping[str, Any] | None = None,
     **options: Any,
 ) -> ExplorerPolicy:
-    """A fresh explorer policy (``gut-nc``, ``qmix-greedy``, ``gut-pc``, ``gut-fc``).
+    """A fresh explorer policy by registered name (``gut-nc``, ``qmix-greedy``, ...).
 
     ``info`` is an information model or its name (built with ``info_options``);
     ``options`` go to the policy (``rule``; ``attack_threshold`` for ``qmix-greedy``;
@@ -77,7 +136,7 @@ def make_explorer_policy(
 
 
 def make_alien_policy(name: str, **options: Any) -> AlienPolicy:
-    """A fresh alien policy (``self``, ``qmix-greedy``)."""
+    """A fresh alien policy by registered name (``self``, ``qmix-greedy``, ...)."""
     policy: AlienPolicy = _build(
         "alien policy", name, _lookup("alien policy", ALIEN_POLICIES, name), options
     )

@@ -1,7 +1,7 @@
 """`ExploreConfig`: every constant of the Explore domain simulator, in one frozen record.
 
 Defaults come from the paper (Experiments section, appendix "Experiment Setting" and
-"The Definitions in Experiments") and from ``shared/reference/parameters.md`` (the
+"The Definitions in Experiments") and from ``docs/reference.md`` (the
 authors' code and Unity prototype). Every field, its source and every choice made where
 the paper is silent are listed in ``docs/explore-domain.md``; the free time scales
 (``step_length``, ``attack_period``) are set by ``docs/calibration.md``.

@@ -1,6 +1,6 @@
 """Formation shapes, group splits and slot assignment.
 
-Shapes (paper figure 1; ``shared/reference/figures/*.png``), as slot offsets in the
+Shapes (paper, figure 1: patrolling, attacking, defending, coverage), as slot offsets in the
 group's frame (x forward, y to the left), ``spacing`` apart:
 
 - **Patrol**: an arrow: a column ahead of a junction and two arms trailing back at 45
