@@ -13,8 +13,13 @@ import sys
 import typer
 from typer.exceptions import TyperException
 
+from gutree import __version__
 from gutree.cli import decide, landscape, reproduce, simulate, solve, sweep
 from gutree.errors import GutreeError
+from gutree.experiments.runner import RunInterrupted
+
+#: Exit status of an interrupted command (128 + SIGINT).
+INTERRUPTED = 130
 
 app = typer.Typer(
     name="gutree",
@@ -26,6 +31,25 @@ app = typer.Typer(
 
 for _module in (solve, decide, landscape, simulate, sweep, reproduce):
     _module.register(app)
+
+
+def _print_version(value: bool) -> None:
+    if value:
+        typer.echo(f"gutree {__version__}")
+        raise typer.Exit(0)
+
+
+@app.callback()
+def _root(
+    version: bool = typer.Option(
+        False,
+        "--version",
+        help="Print gutree's version and exit.",
+        is_eager=True,
+        callback=_print_version,
+    ),
+) -> None:
+    """Game-theoretic Utility Tree: solve games, decide, simulate and reproduce the paper."""
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -40,6 +64,9 @@ def main(argv: list[str] | None = None) -> int:
     except TyperException as exc:
         typer.echo(f"error: {exc.format_message()}", err=True)
         return int(exc.exit_code) or 2
+    except RunInterrupted as exc:  # Ctrl-C during a run: how many trials are saved
+        typer.echo(str(exc), err=True)
+        return INTERRUPTED
     except (ValueError, GutreeError, OSError) as exc:
         typer.echo(f"error: {exc}", err=True)
         return 2
@@ -47,7 +74,9 @@ def main(argv: list[str] | None = None) -> int:
         return int(exc.exit_code or 0)
     except (typer.Abort, KeyboardInterrupt):
         typer.echo("aborted", err=True)
-        return 130
+        return INTERRUPTED
+    if code == INTERRUPTED:  # typer returns Ctrl-C outside a run as exit status 130
+        typer.echo("aborted", err=True)
     return int(code) if isinstance(code, int) else 0
 
 

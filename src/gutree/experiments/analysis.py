@@ -4,15 +4,30 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 from gutree.experiments.claims import all_claims
 from gutree.experiments.figures import all_figures, sweep_figures
 from gutree.experiments.landscape import landscape_section
 from gutree.experiments.report import Report, write_report
+from gutree.experiments.runinfo import footer_lines, read_run_json
 from gutree.experiments.runner import RunStats
 from gutree.experiments.summary import summarize
 from gutree.experiments.tables import cells_table, paper_tables, write_table
 from gutree.experiments.trial import Record
+
+
+def partial_note(run: dict[str, Any] | None, n_records: int) -> list[str]:
+    """A line saying the run is partial, when ``run.json`` expects more trials."""
+    if not run or not isinstance(run.get("trials"), int) or not run.get("cells"):
+        return []
+    expected = int(run["trials"]) * len(run["cells"])
+    if n_records >= expected:
+        return []
+    return [
+        f"Partial run: {n_records} of {expected} trials are stored; cells without a trial "
+        "are left out and every number covers only the stored trials."
+    ]
 
 
 def analyse(
@@ -40,7 +55,10 @@ def analyse(
     ]
     if stats is not None:
         intro.append(f"This invocation: {stats.line()}.")
+    run = read_run_json(out_dir)
+    intro += partial_note(run, len(records))
     report = Report(title=f"gutree {kind} report", intro=intro, tables=tables, figures=figures)
+    report.footer = footer_lines(run)
     if kind == "reproduce":
         report.claims = all_claims(records, seed)
         report.landscape, report.landscape_figures = landscape_section(out_dir)

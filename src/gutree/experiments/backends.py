@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import signal
 import threading
 import time
 from collections.abc import Iterator, Sequence
@@ -31,12 +32,15 @@ PARENT_POLL_SECONDS = 0.5
 
 
 def _exit_with_parent(parent_pid: int) -> None:
-    """Pool-worker initializer: exit when the parent run dies.
+    """Pool-worker initializer: ignore Ctrl-C, and exit when the parent run dies.
 
     A run killed with SIGKILL cannot shut its pool down, and a worker blocked on the task
     queue never sees end-of-file (every worker holds that queue's write end too), so
     without this it would linger for ever. A daemon thread polls the parent's pid.
+    Ctrl-C at a terminal reaches every process of the group; only the parent handles it
+    (it stops the workers, see :func:`_stop_workers`), so no worker prints a traceback.
     """
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
     def watch() -> None:
         while os.getppid() == parent_pid:
@@ -44,6 +48,15 @@ def _exit_with_parent(parent_pid: int) -> None:
         os._exit(1)
 
     threading.Thread(target=watch, name="gutree-parent-watch", daemon=True).start()
+
+
+def _stop_workers(pool: ProcessPoolExecutor) -> None:
+    """Cancel the queued chunks and terminate the workers (their trials in flight are
+    lost; every stored chunk is already durable)."""
+    pool.shutdown(wait=False, cancel_futures=True)
+    processes: dict[int, Any] = getattr(pool, "_processes", None) or {}
+    for process in list(processes.values()):
+        process.terminate()
 
 
 def run_chunk(trial_fn: TrialFn, specs: Sequence[TrialSpec]) -> list[Record]:
@@ -137,6 +150,9 @@ class LocalBackend:
                     f"backend local: a worker process died ({exc}); finished trials are kept,"
                     " rerun the same command to resume"
                 ) from exc
+            except BaseException:  # Ctrl-C, or the consumer closed the generator early
+                _stop_workers(pool)
+                raise
             finally:
                 for future in pending:
                     future.cancel()

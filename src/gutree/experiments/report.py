@@ -51,6 +51,7 @@ class Report:
     claims: list[Claim] = field(default_factory=list)
     landscape: list[str] = field(default_factory=list)
     landscape_figures: list[Path] = field(default_factory=list)
+    footer: list[str] = field(default_factory=list)
 
 
 def _paper_figure(name: str, out_dir: Path) -> Path | None:
@@ -109,6 +110,8 @@ def render_markdown(report: Report, out_dir: Path) -> str:
     lines += ["## Decision landscape", "", *report.landscape, ""]
     for png in _pngs(report.landscape_figures):
         lines += [f"![{png.stem}]({png.relative_to(out_dir).as_posix()})", ""]
+    if report.footer:
+        lines += ["---", "", "## Provenance", "", *[f"- {x}" for x in report.footer], ""]
     return "\n".join(lines)
 
 
@@ -173,6 +176,9 @@ def render_html(report: Report, out_dir: Path) -> str:
     parts.append("<h2>Decision landscape</h2>")
     parts += [f"<p>{html.escape(p)}</p>" for p in report.landscape if p]
     parts += [_img(p, p.stem) for p in _pngs(report.landscape_figures)]
+    if report.footer:
+        items = "".join(f"<li>{html.escape(x)}</li>" for x in report.footer)
+        parts.append(f"<footer><hr><h2>Provenance</h2><ul>{items}</ul></footer>")
     parts.append("</body></html>")
     return "\n".join(parts)
 
