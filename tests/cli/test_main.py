@@ -10,7 +10,7 @@ import pytest
 
 from gutree.cli.main import app, main
 
-COMMANDS = {"solve", "decide", "landscape", "simulate", "sweep", "reproduce"}
+COMMANDS = {"solve", "decide", "landscape", "simulate", "sweep", "reproduce", "report", "replay"}
 
 
 def test_every_command_is_registered() -> None:
