@@ -7,6 +7,7 @@ from pathlib import Path
 import typer
 
 from gutree.cli.config_file import REPRODUCE, backend_from, load_config, pick
+from gutree.cli.run_output import print_result
 from gutree.experiments.reproduce import (
     DEFAULT_SEED,
     DEFAULT_TRIALS,
@@ -40,6 +41,7 @@ def register(app: typer.Typer) -> None:
         address: str | None = typer.Option(None, "--address", help="Ray cluster address."),
         config: Path | None = typer.Option(None, "--config", help="YAML or TOML config file."),
         quiet: bool | None = typer.Option(None, "--quiet/--no-quiet", help="No progress bar."),
+        as_json: bool = typer.Option(False, "--json", help="Print a JSON summary on stdout."),
     ) -> None:
         """Run every cell of the paper's experiments and write records, tables, figures,
         report.md and report.html; rerunning on the same --out resumes."""
@@ -57,5 +59,4 @@ def register(app: typer.Typer) -> None:
             overrides=cfg.get("explore"),
             include_learned=bool(cfg.get("include_learned", True)),
         )
-        typer.echo(result.stats.line())
-        typer.echo(f"outputs in {result.out_dir}")
+        print_result(result, as_json)

@@ -7,6 +7,7 @@ from pathlib import Path
 import typer
 
 from gutree.cli.config_file import SWEEP, backend_from, load_config, pick
+from gutree.cli.run_output import print_result
 from gutree.errors import ConfigError
 from gutree.experiments.grids import sweep_cells
 from gutree.experiments.names import check_names
@@ -51,6 +52,7 @@ def register(app: typer.Typer) -> None:
         address: str | None = typer.Option(None, "--address", help="Ray cluster address."),
         config: Path | None = typer.Option(None, "--config", help="YAML or TOML config file."),
         quiet: bool | None = typer.Option(None, "--quiet/--no-quiet", help="No progress bar."),
+        as_json: bool = typer.Option(False, "--json", help="Print a JSON summary on stdout."),
     ) -> None:
         """Run the cross product of the given values (not only the paper's cells)."""
         cfg = load_config(config, SWEEP)
@@ -97,5 +99,4 @@ def register(app: typer.Typer) -> None:
             backend=runner,
             progress=not pick(quiet, cfg, "quiet", False),
         )
-        typer.echo(result.stats.line())
-        typer.echo(f"outputs in {result.out_dir}")
+        print_result(result, as_json)

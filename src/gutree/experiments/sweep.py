@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -11,16 +12,26 @@ from gutree.experiments.backends import Backend, LocalBackend
 from gutree.experiments.runner import RunStats, run_specs
 from gutree.experiments.seeds import check_root_seed
 from gutree.experiments.spec import Cell, expand_specs
+from gutree.experiments.store import CSV_NAME, LOG_NAME, MANIFEST_NAME, PARQUET_NAME
 from gutree.experiments.trial import TrialFn
 
 
 @dataclass(frozen=True)
 class RunResult:
-    """Where the outputs went and what the run did."""
+    """Where the outputs went and what the run did.
+
+    ``files`` are every file the run wrote: ``run.json``, the records (``trials.jsonl``,
+    ``trials.parquet``, ``trials.csv``), tables, figures and reports. ``seconds`` is the
+    wall time of the whole call (trials and outputs).
+    """
 
     out_dir: Path
     stats: RunStats
     files: tuple[Path, ...]
+    kind: str = "sweep"
+    cells: tuple[str, ...] = ()
+    trials: int = 0
+    seconds: float = 0.0
 
 
 def sweep(
@@ -38,6 +49,7 @@ def sweep(
     ``kind`` is ``"sweep"`` (the cell table) or ``"reproduce"`` (also the paper's tables,
     figures and claims: :func:`gutree.experiments.reproduce.reproduce`).
     """
+    start = time.perf_counter()
     check_root_seed(seed)
     specs = expand_specs(cells, trials, seed)
     manifest = {
@@ -49,5 +61,8 @@ def sweep(
     records, stats = run_specs(
         specs, out_dir, backend or LocalBackend(), manifest, trial_fn, progress
     )
-    files = analyse(records, out_dir, seed, kind=kind, stats=stats)
-    return RunResult(out_dir, stats, tuple(files))
+    files = [out_dir / name for name in (MANIFEST_NAME, LOG_NAME, PARQUET_NAME, CSV_NAME)]
+    files += analyse(records, out_dir, seed, kind=kind, stats=stats)
+    ids = tuple(c.cell_id for c in cells)
+    seconds = time.perf_counter() - start
+    return RunResult(out_dir, stats, tuple(files), kind, ids, trials, seconds)
