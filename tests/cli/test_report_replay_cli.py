@@ -170,3 +170,13 @@ def test_replay_renders_a_real_trial_that_equals_its_record(
     assert "the new record equals the stored one" in stdout
     assert f"replay written to {gif}" in stdout
     assert gif.read_bytes()[:6] in (b"GIF89a", b"GIF87a")
+
+
+def test_a_corrupt_run_json_is_one_line(run_dir: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    (run_dir / "run.json").write_text("{not json")
+    for args in (
+        ["report", str(run_dir)],
+        ["replay", str(run_dir), "--cell", CELL, "--trial", "0"],
+    ):
+        code, _, err = run_cli(args, capsys)
+        assert_one_line_error(code, err, "run.json", "not a valid run.json")

@@ -26,6 +26,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+from gutree.errors import GutreeError
 from gutree.experiments.provenance import cell_configs, environment, utc_now
 from gutree.experiments.spec import TrialSpec
 from gutree.experiments.store import MANIFEST_NAME, write_atomic
@@ -39,8 +40,13 @@ def read_run_json(out_dir: Path) -> dict[str, Any] | None:
     path = Path(out_dir) / MANIFEST_NAME
     if not path.is_file():
         return None
-    data = json.loads(path.read_text(encoding="utf-8"))
-    return data if isinstance(data, dict) else None
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise GutreeError(f"{path}: not a valid run.json ({exc})") from exc
+    if not isinstance(data, dict):
+        raise GutreeError(f"{path}: not a valid run.json (not a JSON object)")
+    return data
 
 
 class RunInfo:
