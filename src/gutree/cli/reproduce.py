@@ -10,6 +10,7 @@ import typer
 
 from gutree.cli.config_file import REPRODUCE, backend_from, load_config, pick
 from gutree.cli.paths import check_out_dir
+from gutree.cli.run_output import print_result
 from gutree.errors import ConfigError
 from gutree.experiments.reproduce import (
     DEFAULT_SEED,
@@ -69,6 +70,7 @@ def register(app: typer.Typer) -> None:
         force: bool = typer.Option(
             False, "--force", help="Replace another run held by --out (deletes its records)."
         ),
+        as_json: bool = typer.Option(False, "--json", help="Print a JSON summary on stdout."),
     ) -> None:
         """Run every cell of the paper's experiments and write records, tables, figures,
         report.md and report.html; rerunning on the same --out resumes."""
@@ -86,5 +88,4 @@ def register(app: typer.Typer) -> None:
             include_learned=bool(cfg.get("include_learned", True)),
             force=force,
         )
-        typer.echo(result.stats.line())
-        typer.echo(f"outputs in {result.out_dir}")
+        print_result(result, as_json)

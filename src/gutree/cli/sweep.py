@@ -8,6 +8,7 @@ import typer
 
 from gutree.cli.config_file import SWEEP, backend_from, load_config, pick
 from gutree.cli.paths import check_out_dir
+from gutree.cli.run_output import print_result
 from gutree.errors import ConfigError
 from gutree.experiments.grids import sweep_cells
 from gutree.experiments.names import check_names
@@ -65,6 +66,7 @@ def register(app: typer.Typer) -> None:
         force: bool = typer.Option(
             False, "--force", help="Replace another run held by --out (deletes its records)."
         ),
+        as_json: bool = typer.Option(False, "--json", help="Print a JSON summary on stdout."),
     ) -> None:
         """Run the cross product of the given values (not only the paper's cells)."""
         cfg = load_config(config, SWEEP)
@@ -115,5 +117,4 @@ def register(app: typer.Typer) -> None:
             progress=not pick(quiet, cfg, "quiet", False),
             force=force,
         )
-        typer.echo(result.stats.line())
-        typer.echo(f"outputs in {result.out_dir}")
+        print_result(result, as_json)

@@ -55,6 +55,7 @@ class Report:
     landscape_figures: list[Path] = field(default_factory=list)
     agreement: Table | None = None
     agreement_notes: list[str] = field(default_factory=list)
+    footer: list[str] = field(default_factory=list)
 
 
 AGREEMENT_HEADING = "Where this run agrees with the paper"
@@ -161,6 +162,8 @@ def render_markdown(report: Report, out_dir: Path) -> str:
     lines += ["## Decision landscape", "", *report.landscape, ""]
     for png in _pngs(report.landscape_figures):
         lines += [f"![{png.stem}]({png.relative_to(out_dir).as_posix()})", ""]
+    if report.footer:
+        lines += ["---", "", "## Provenance", "", *[f"- {x}" for x in report.footer], ""]
     return "\n".join(lines)
 
 
@@ -228,6 +231,9 @@ def render_html(report: Report, out_dir: Path) -> str:
     parts.append("<h2>Decision landscape</h2>")
     parts.append(markdown_to_html(report.landscape))
     parts += [_img(p, p.stem) for p in _pngs(report.landscape_figures)]
+    if report.footer:
+        items = "".join(f"<li>{html.escape(x)}</li>" for x in report.footer)
+        parts.append(f"<footer><hr><h2>Provenance</h2><ul>{items}</ul></footer>")
     parts.append("</body></html>")
     return "\n".join(parts)
 

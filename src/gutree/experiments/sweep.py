@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -11,16 +12,26 @@ from gutree.experiments.backends import Backend, LocalBackend
 from gutree.experiments.runner import RunStats, run_specs
 from gutree.experiments.seeds import check_root_seed
 from gutree.experiments.spec import Cell, expand_specs, make_spec
+from gutree.experiments.store import CSV_NAME, LOG_NAME, MANIFEST_NAME, PARQUET_NAME
 from gutree.experiments.trial import TrialFn, spec_config
 
 
 @dataclass(frozen=True)
 class RunResult:
-    """Where the outputs went and what the run did."""
+    """Where the outputs went and what the run did.
+
+    ``files`` are every file the run wrote: ``run.json``, the records (``trials.jsonl``,
+    ``trials.parquet``, ``trials.csv``), tables, figures and reports. ``seconds`` is the
+    wall time of the whole call (trials and outputs).
+    """
 
     out_dir: Path
     stats: RunStats
     files: tuple[Path, ...]
+    kind: str = "sweep"
+    cells: tuple[str, ...] = ()
+    trials: int = 0
+    seconds: float = 0.0
 
 
 def sweep(
@@ -41,6 +52,7 @@ def sweep(
     simulator config is validated before any trial runs. ``out_dir`` holding another run
     is an error unless ``force`` (:meth:`gutree.experiments.store.TrialStore.open`).
     """
+    start = time.perf_counter()
     check_root_seed(seed)
     specs = expand_specs(cells, trials, seed)
     for cell in cells:  # a bad cell fails here, not after the cells before it have run
@@ -54,5 +66,8 @@ def sweep(
     records, stats = run_specs(
         specs, out_dir, backend or LocalBackend(), manifest, trial_fn, progress, force
     )
-    files = analyse(records, out_dir, seed, kind=kind, stats=stats)
-    return RunResult(out_dir, stats, tuple(files))
+    files = [out_dir / name for name in (MANIFEST_NAME, LOG_NAME, PARQUET_NAME, CSV_NAME)]
+    files += analyse(records, out_dir, seed, kind=kind, stats=stats)
+    ids = tuple(c.cell_id for c in cells)
+    seconds = time.perf_counter() - start
+    return RunResult(out_dir, stats, tuple(files), kind, ids, trials, seconds)
