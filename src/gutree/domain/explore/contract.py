@@ -1,13 +1,51 @@
-"""Policy interfaces of the Explore domain, and the simple default policies.
+"""The contract between the Explore simulator and the policies: views, orders, protocols.
 
 The simulator calls a side's policy only when Algorithm 1 says so (explorers: at least
-one new alien perceived, a current target died, or the optional re-decision period;
-aliens: an alien without a valid target perceives an explorer, or its target died or
-left its sensing range). It hands the policy a frozen *view* of what that side can know
-and receives *orders*. Arrays in views are read-only copies; orders are validated.
+one new alien perceived, a current target died, a retreat is over, contact is regained,
+or the optional re-decision period; aliens: an alien without a valid target perceives an
+explorer, or its target died or left its sensing range). It hands the policy a frozen
+*view* of what that side can know and receives *orders*. Arrays in views are read-only
+copies; orders are validated (:meth:`ExplorerOrders.validate`) before they take effect.
+Explorer indices are ``0 .. n_e - 1`` and alien indices ``0 .. n_a - 1`` (local to their
+side) everywhere in this module.
 
-Explorer indices are ``0 .. n_e - 1`` and alien indices ``0 .. n_a - 1`` (local to
-their side) everywhere in this module.
+**An explorer policy** (:class:`ExplorerPolicy`) must have:
+
+- ``name`` (compulsory): the registry name, written into every record (``policy``);
+- ``reset(config, rng)`` (compulsory): called once per trial, before the first decision,
+  with the trial's :class:`~gutree.domain.explore.config.ExploreConfig` and its only
+  Generator; per-trial state (e.g. a learned predictor) is cleared here;
+- ``decide(view, rng) -> ExplorerOrders`` (compulsory): orders for *every* explorer
+  (orders of dead explorers are ignored). Randomness comes only from ``rng``.
+
+Optional, per order: ``comm_rounds`` (0 = no communication, no energy charged),
+``move`` (ADVANCE by default), ``group`` (0). To be usable by name, register a factory
+(``gutree.policies.register_explorer_policy``), which is called with ``info=`` and
+``needs_config=`` (accept and ignore them if unused); check it with
+``gutree.policies.check_explorer_policy``. An alien policy (:class:`AlienPolicy`) is the
+same with :class:`AlienView` and :class:`AlienOrders`.
+
+Example, a team that engages the first perceived alien (a complete policy)::
+
+    import numpy as np
+    from gutree.domain.explore.codes import ATTACK
+    from gutree.domain.explore.contract import ExplorerOrders
+
+    class FirstSeen:
+        name = "first-seen"
+
+        def reset(self, config, rng):
+            pass
+
+        def decide(self, view, rng):
+            orders = ExplorerOrders.patrol(view.n_explorers)   # everyone patrols
+            seen = np.flatnonzero(view.alien_alive)
+            if seen.size:
+                orders.formation[view.alive] = ATTACK
+                orders.target[view.alive] = seen[0]
+            return orders
+
+``docs/extending.md`` adds it to the registry and tests it.
 """
 
 from __future__ import annotations
