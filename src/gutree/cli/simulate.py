@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Any
 
 import typer
 
@@ -60,41 +61,26 @@ def simulate_spec(
     return make_spec(cell, 0, seed)
 
 
+def _option(name: str, help_text: str) -> Any:
+    """A flag whose default is shown from :data:`DEFAULTS` (applied after the config file)."""
+    flag = "--" + name.replace("_", "-")
+    return typer.Option(None, flag, help=help_text, show_default=str(DEFAULTS[name]))
+
+
 def register(app: typer.Typer) -> None:
     """Add the ``simulate`` command to ``app``."""
 
     @app.command("simulate")
     def simulate_command(
-        explorers: int | None = typer.Option(
-            None, "--explorers", help="Explorers.", show_default=str(DEFAULTS["explorers"])
+        explorers: int | None = _option("explorers", "Explorers."),
+        aliens: int | None = _option("aliens", "Aliens."),
+        policy: str | None = _option("policy", f"Explorer policy: {_names('policy')}."),
+        alien_policy: str | None = _option(
+            "alien_policy", f"Alien policy: {_names('alien_policy')}."
         ),
-        aliens: int | None = typer.Option(
-            None, "--aliens", help="Aliens.", show_default=str(DEFAULTS["aliens"])
-        ),
-        policy: str | None = typer.Option(
-            None,
-            "--policy",
-            help=f"Explorer policy: {_names('policy')}.",
-            show_default=str(DEFAULTS["policy"]),
-        ),
-        alien_policy: str | None = typer.Option(
-            None,
-            "--alien-policy",
-            help=f"Alien policy: {_names('alien_policy')}.",
-            show_default=str(DEFAULTS["alien_policy"]),
-        ),
-        info: str | None = typer.Option(
-            None,
-            "--info",
-            help=f"Information model: {_names('info')}.",
-            show_default=str(DEFAULTS["info"]),
-        ),
-        mountains: int | None = typer.Option(
-            None, "--mountains", help="Mountains.", show_default=str(DEFAULTS["mountains"])
-        ),
-        seed: int | None = typer.Option(
-            None, "--seed", help="The trial's seed.", show_default=str(DEFAULTS["seed"])
-        ),
+        info: str | None = _option("info", f"Information model: {_names('info')}."),
+        mountains: int | None = _option("mountains", "Mountains."),
+        seed: int | None = _option("seed", "The trial's seed."),
         config: Path | None = typer.Option(None, "--config", help="YAML or TOML config file."),
         as_json: bool = typer.Option(False, "--json", help="Print one JSON object (a record row)."),
         render: Path | None = typer.Option(None, "--render", help="Write a replay (.gif/.mp4)."),

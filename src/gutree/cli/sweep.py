@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import typer
 
@@ -13,6 +14,7 @@ from gutree.errors import ConfigError
 from gutree.experiments.grids import sweep_cells
 from gutree.experiments.names import check_names
 from gutree.experiments.reproduce import DEFAULT_SEED, DEFAULT_TRIALS, default_out_dir
+from gutree.experiments.spec import Cell
 from gutree.experiments.sweep import sweep
 from gutree.limits import ALIENS, EXPLORERS
 
@@ -44,6 +46,53 @@ def parse_names(text: str, flag: str = "names") -> list[str]:
     return _items(flag, text, "names")
 
 
+def _ints(
+    cfg: dict[str, Any], cli: str | None, name: str, low: int, default: list[int] | None,
+    high: int | None = None,
+) -> list[int]:  # fmt: skip
+    """A list flag of integers: the flag, else the config file's key, else ``default``."""
+    if cli is not None:
+        return parse_ints(name.replace("_", "-"), cli, low, high)
+    if name in cfg:
+        return list(cfg[name])
+    if default is None:
+        raise ConfigError(f"--{name}: required (comma-separated integers >= {low})")
+    return default
+
+
+def _names(cfg: dict[str, Any], cli: str | None, name: str, default: list[str] | None) -> list[str]:
+    """A list flag of names, checked against the registries."""
+    if cli is not None:
+        values = parse_names(cli, "--" + name.replace("_", "-"))
+    elif name in cfg:
+        values = list(cfg[name])
+    elif default is None:
+        raise ConfigError(f"--{name}: required (comma-separated names)")
+    else:
+        values = default
+    check_names({"policies": "policy"}.get(name, name), values)
+    return values
+
+
+def grid_cells(
+    cfg: dict[str, Any], explorers: str | None, aliens: str | None, policies: str | None,
+    alien_policy: str | None, info: str | None, mountains: str | None,
+) -> list[Cell]:  # fmt: skip
+    """The sweep's cells from the flags (which win) and the config file."""
+    pols = _names(cfg, policies, "policies", None)
+    aps = _names(cfg, alien_policy, "alien_policy", ["self"])
+    infos = _names(cfg, info, "info", ["complete"])
+    return sweep_cells(
+        _ints(cfg, explorers, "explorers", EXPLORERS.low, None, EXPLORERS.high),
+        _ints(cfg, aliens, "aliens", ALIENS.low, None, ALIENS.high),
+        pols,
+        aps,
+        infos,
+        _ints(cfg, mountains, "mountains", 0, [0]),
+        overrides=cfg.get("explore"),
+    )
+
+
 def register(app: typer.Typer) -> None:
     """Add the ``sweep`` command to ``app``."""
 
@@ -70,42 +119,7 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Run the cross product of the given values (not only the paper's cells)."""
         cfg = load_config(config, SWEEP)
-
-        def ints(
-            cli: str | None, name: str, low: int, default: list[int] | None, high: int | None = None
-        ) -> list[int]:
-            if cli is not None:
-                return parse_ints(name.replace("_", "-"), cli, low, high)
-            if name in cfg:
-                return list(cfg[name])
-            if default is None:
-                raise ConfigError(f"--{name}: required (comma-separated integers >= {low})")
-            return default
-
-        def names(cli: str | None, name: str, default: list[str] | None) -> list[str]:
-            if cli is not None:
-                return parse_names(cli, "--" + name.replace("_", "-"))
-            if name in cfg:
-                return list(cfg[name])
-            if default is None:
-                raise ConfigError(f"--{name}: required (comma-separated names)")
-            return default
-
-        pols = names(policies, "policies", None)
-        aps = names(alien_policy, "alien_policy", ["self"])
-        infos = names(info, "info", ["complete"])
-        check_names("policy", pols)
-        check_names("alien_policy", aps)
-        check_names("info", infos)
-        cells = sweep_cells(
-            ints(explorers, "explorers", EXPLORERS.low, None, EXPLORERS.high),
-            ints(aliens, "aliens", ALIENS.low, None, ALIENS.high),
-            pols,
-            aps,
-            infos,
-            ints(mountains, "mountains", 0, [0]),
-            overrides=cfg.get("explore"),
-        )
+        cells = grid_cells(cfg, explorers, aliens, policies, alien_policy, info, mountains)
         out_dir = check_out_dir("--out", Path(pick(out, cfg, "out", None) or default_out_dir()))
         runner = backend_from(cfg, backend, workers, address)
         result = sweep(

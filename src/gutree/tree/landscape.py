@@ -175,34 +175,8 @@ def plot_landscape(
         cmap = ListedColormap([palette[i % 10] for i in range(len(labels))])
         for pi, pk in enumerate(panel_keys):
             ax = axes[li][pi]
-            grid = np.full((len(ys), len(xs)), np.nan)
-            mixed = []
-            for r in rows:
-                if tuple(r[p] for p in panels) != pk:
-                    continue
-                yi, xi = ys.index(tuple(r[f] for f in y)), xs.index(r[x])
-                grid[yi, xi] = labels.index(r[f"{level}_row"])
-                if not r[f"{level}_pure"]:
-                    mixed.append((xi, yi))
-            ax.imshow(
-                grid,
-                aspect="auto",
-                cmap=cmap,
-                vmin=-0.5,
-                vmax=len(labels) - 0.5,
-                origin="lower",
-                interpolation="nearest",
-            )
-            if mixed:
-                mx, my = zip(*mixed, strict=True)
-                ax.scatter(mx, my, marker="x", color="black", s=12, linewidths=0.8)
-            ax.set_xticks(range(len(xs)))
-            ax.set_xticklabels(
-                [f"{v:.2g}" if isinstance(v, float) else str(v) for v in xs],
-                rotation=90,
-                fontsize=6,
-            )
-            ax.set_yticks([])
+            grid, mixed = _panel_grid(rows, level, labels, pk, panels, x, y, xs, ys)
+            _draw_panel(ax, grid, mixed, cmap, len(labels), xs)
             if li == 0:
                 ax.set_title(", ".join(str(v) for v in pk), fontsize=8)
             if pi == 0:
@@ -221,3 +195,36 @@ def plot_landscape(
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def _panel_grid(
+    rows: Sequence[Row], level: str, labels: list[Any], key: tuple[Any, ...],
+    panels: Sequence[str], x: str, y: Sequence[str], xs: list[Any], ys: list[tuple[Any, ...]],
+) -> tuple[np.ndarray, list[tuple[int, int]]]:  # fmt: skip
+    """One panel's grid of chosen-strategy indices (NaN: no row) and its mixed cells."""
+    grid = np.full((len(ys), len(xs)), np.nan)
+    mixed = []
+    for r in rows:
+        if tuple(r[p] for p in panels) != key:
+            continue
+        yi, xi = ys.index(tuple(r[f] for f in y)), xs.index(r[x])
+        grid[yi, xi] = labels.index(r[f"{level}_row"])
+        if not r[f"{level}_pure"]:
+            mixed.append((xi, yi))
+    return grid, mixed
+
+
+def _draw_panel(
+    ax: Any, grid: np.ndarray, mixed: list[tuple[int, int]], cmap: Any, n_labels: int,
+    xs: list[Any],
+) -> None:  # fmt: skip
+    """Draw one panel: the grid in the level's colours, a cross on each mixed cell."""
+    ax.imshow(grid, aspect="auto", cmap=cmap, vmin=-0.5, vmax=n_labels - 0.5, origin="lower",
+              interpolation="nearest")  # fmt: skip
+    if mixed:
+        mx, my = zip(*mixed, strict=True)
+        ax.scatter(mx, my, marker="x", color="black", s=12, linewidths=0.8)
+    ax.set_xticks(range(len(xs)))
+    ax.set_xticklabels([f"{v:.2g}" if isinstance(v, float) else str(v) for v in xs],
+                       rotation=90, fontsize=6)  # fmt: skip
+    ax.set_yticks([])
