@@ -1,6 +1,6 @@
 """Per-state inputs of the Explore GUT's utilities, computed once per batch (vectorised).
 
-:func:`explore_features` turns a :class:`~gutree.domain.explore.summary.BatchedSummary`
+:func:`explore_features` turns a :class:`~gutree.domain.explore.gut.summary.BatchedSummary`
 into the arrays the three level utilities index (docs/explore-gut.md maps every symbol):
 
 - level 1: ``w (B, 2, 2)``, the team's W per (explorers', aliens') Attack/Defend;
@@ -11,31 +11,32 @@ into the arrays the three level utilities index (docs/explore-gut.md maps every 
   mean t+r of the explorers the aliens' rule selects, ``k_eff (B, 3)`` groups x area
   scale, ``g (B, 2)`` aliens attacking at once (m when Independent, 1 when Dependent).
 
-The arithmetic runs in one compiled pass (:mod:`gutree.domain.explore._kernel`); its
+The arithmetic runs in one compiled pass (:mod:`.features_kernel`, in named steps); its
 level-1 matrix is tested against :func:`gutree.needs.winning.level1_matrix` and its
 level-2/3 inputs against a per-unit oracle.
 
-Rules: the explorers rank the aliens as a team (nearest = smallest mean distance to the
-known explorers; lowest / highest attack ability); the aliens, who do not cooperate,
-each take their own nearest explorer under "Nearest", and the explorer of lowest /
-highest attack ability under the other two rules.
+Rules (:mod:`gutree.domain.explore.targeting`): the explorers rank the aliens as a team
+(nearest = smallest mean distance to the known explorers; lowest / highest attack
+ability); the aliens, who do not cooperate, each take their own nearest explorer under
+"Nearest", and the explorer of lowest / highest attack ability under the other two rules.
 """
 
 from __future__ import annotations
 
 import functools
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 import numpy.typing as npt
 
-from gutree.domain.explore.gut.features_kernel import W_RULES, features_kernel
+from gutree.domain.explore.gut.features_kernel import features_kernel, pack_needs
 from gutree.domain.explore.gut.summary import BatchedSummary
+from gutree.domain.explore.targeting import GUT_RULES
 from gutree.needs.config import NeedsConfig
 
-#: The explorers' (and aliens') level-2 rules, in the order of the level's strategies.
-TARGET_RULES: tuple[str, str, str] = ("nearest", "lowest", "highest")
+#: The explorers' (and aliens') level-2 rules, in the order of the level's strategies
+#: (a view of :data:`gutree.domain.explore.targeting.GUT_RULES`).
+TARGET_RULES: tuple[str, str, str] = GUT_RULES
 
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
@@ -64,26 +65,10 @@ def explore_features(batch: BatchedSummary, config: NeedsConfig) -> ExploreFeatu
     c = config
     ex, al = batch.explorers, batch.aliens
     b = batch.batch_size
-    out: dict[str, Any] = {
-        "w": np.empty((b, 2, 2)),
-        "d": np.empty((b, 3, 3)),
-        "q": np.empty((b, 3)),
-        "f0": np.empty(b),
-        "tr_m": np.empty((b, 3)),
-        "tr_e": np.empty((b, 3)),
-        "k_eff": np.empty((b, 3)),
-        "g": np.empty((b, 2)),
-        "n": np.empty(b),
-        "m": np.empty(b),
-        "alien_rank": np.empty((b, 3, al.mask.shape[1]), dtype=np.int64),
-    }
-    status = features_kernel(
+    status, out = features_kernel(
         ex.xy, ex.hp, ex.energy, ex.attack_cost, ex.mask,
         al.xy, al.hp, al.energy, al.attack_cost, al.mask,
-        _coefficients(c), _bands(c.w_bands), _bands(c.area_bands), _scales(c),
-        W_RULES.index(c.w_rule), c.pooled, c.ability_model == "energy-hp",
-        out["w"], out["d"], out["q"], out["f0"], out["tr_m"], out["tr_e"],
-        out["k_eff"], out["g"], out["n"], out["m"], out["alien_rank"],
+        pack_needs(c), _bands(c.w_bands), _bands(c.area_bands), _scales(c),
     )  # fmt: skip
     if status < 0:
         if -status <= b:
@@ -95,31 +80,13 @@ def explore_features(batch: BatchedSummary, config: NeedsConfig) -> ExploreFeatu
             f"explore_features: summary {-status - b - 1}: the aliens' average abilities "
             "are 0 (every known alien has zero energy), W is undefined"
         )
-    return ExploreFeatures(
-        batch_size=b,
-        n=out["n"],
-        m=out["m"],
-        w=out["w"],
-        d=out["d"],
-        q=out["q"],
-        f0=out["f0"],
-        tr_m=out["tr_m"],
-        tr_e=out["tr_e"],
-        k_eff=out["k_eff"],
-        g=out["g"],
-        alien_rank=out["alien_rank"],
-    )
+    n, m, w, d, q, f0, tr_m, tr_e, k_eff, g, alien_rank = out
+    return ExploreFeatures(b, n, m, w, d, q, f0, tr_m, tr_e, k_eff, g, alien_rank)
 
 
 @functools.lru_cache(maxsize=64)
 def _bands(bands: tuple[tuple[float, ...], ...]) -> FloatArray:
     return np.asarray(bands, dtype=np.float64)
-
-
-def _coefficients(c: NeedsConfig) -> FloatArray:
-    return np.array(
-        [c.explorer_gamma, c.explorer_delta, c.alien_gamma, c.alien_delta, c.a1, c.distance_scale]
-    )
 
 
 def _scales(c: NeedsConfig) -> FloatArray:

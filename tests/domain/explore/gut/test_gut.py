@@ -16,7 +16,7 @@ from gutree.domain.explore.gut.summary import KnowledgeSummary, load_summaries, 
 from gutree.needs import NeedsConfig, area_scale, energy_cost_closed, hp_cost_closed
 from gutree.tree import check_tree, node_count_formula
 
-EXAMPLE = Path(__file__).resolve().parents[3] / "examples" / "summary.json"
+EXAMPLE = Path(__file__).resolve().parents[4] / "examples" / "summary.json"
 CFG = NeedsConfig()
 
 

@@ -15,7 +15,7 @@ from gutree.domain.explore.gut.summary import (
     stack,
 )
 
-EXAMPLE = Path(__file__).resolve().parents[3] / "examples" / "summary.json"
+EXAMPLE = Path(__file__).resolve().parents[4] / "examples" / "summary.json"
 
 
 def _agent(i: int, x: float = 0.0, **kw: float) -> dict[str, float]:
