@@ -1,0 +1,176 @@
+"""The world's free scales: a declared table, one line a scale.
+
+A :class:`FreeScale` names the value the calibration varies, the ``ExploreConfig`` fields
+it sets, its bounds and its default (today's ``ExploreConfig`` value). A scale sets each
+of its fields to ``value * unit`` (``per_unit``; a scale named after one field with unit 1
+sets that field to its value). An integer scale (``integer=True``) takes only integer
+values; the optimiser tries the values of its ``grid`` (an outer loop) and never
+interpolates it. Adding a scale is one line in :data:`FREE_SCALES`, e.g.
+``FreeScale("disengage_survivors", 0, 5, 2, integer=True, grid=(1, 2, 3))`` once
+``ExploreConfig`` has that field.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+
+from gutree.domain.explore.config import ExploreConfig
+from gutree.errors import ConfigError
+
+#: The Unity prototype's layout at scale 1 (start about 200 units from the treasure).
+LAYOUT: dict[str, float] = {
+    "map_width": 240.0,
+    "map_height": 160.0,
+    "start_x": 20.0,
+    "start_y": 80.0,
+    "treasure_x": 220.0,
+    "treasure_y": 80.0,
+    "alien_zone_x_min": 60.0,
+    "alien_zone_x_max": 190.0,
+    "alien_zone_margin": 15.0,
+}
+#: Decimals of a field set by a scale (so that 0.7 x 240 is exactly 168.0).
+FIELD_DECIMALS = 6
+
+Value = float | int
+
+
+@dataclass(frozen=True)
+class FreeScale:
+    """One free scale of the world.
+
+    Parameters
+    ----------
+    name
+        The scale's name (CLI, records, docs).
+    low, high
+        Bounds of the fit (inclusive).
+    default
+        Today's value (the ``ExploreConfig`` defaults; where a fit starts).
+    integer
+        Integer values only.
+    grid
+        The values an integer scale's outer loop tries (default: its default alone).
+    per_unit
+        ``(field, unit)`` pairs: the scale sets ``field = value * unit``; default
+        ``((name, 1.0),)``.
+    digits
+        A continuous value is rounded to this many decimals before it is evaluated.
+    """
+
+    name: str
+    low: float
+    high: float
+    default: float
+    integer: bool = False
+    grid: tuple[int, ...] = ()
+    per_unit: tuple[tuple[str, float], ...] = field(default=())
+    digits: int = 4
+
+    def __post_init__(self) -> None:
+        if not self.per_unit:
+            object.__setattr__(self, "per_unit", ((self.name, 1.0),))
+        if self.integer and not self.grid:
+            object.__setattr__(self, "grid", (int(self.default),))
+        if not self.low <= self.default <= self.high:
+            raise ConfigError(f"free scale {self.name}: default outside [{self.low}, {self.high}]")
+        if any(not self.low <= g <= self.high for g in self.grid):
+            raise ConfigError(f"free scale {self.name}: grid outside [{self.low}, {self.high}]")
+
+    @property
+    def fields(self) -> tuple[str, ...]:
+        """The ``ExploreConfig`` fields this scale sets."""
+        return tuple(name for name, _ in self.per_unit)
+
+    def check(self, value: float, flag: str = "scales") -> Value:
+        """``value`` as this scale's type, or a ConfigError naming ``flag`` and the range."""
+        kind = "an integer" if self.integer else "a number"
+        rule = f"{flag}: {self.name} must be {kind} in [{self.low:g}, {self.high:g}]"
+        if not math.isfinite(value) or not self.low <= value <= self.high:
+            raise ConfigError(f"{rule}, got {value:g}")
+        if self.integer:
+            if value != int(value):
+                raise ConfigError(f"{rule}, got {value:g}")
+            return int(value)
+        return round(float(value), self.digits)
+
+    def config_fields(self, value: Value) -> dict[str, Value]:
+        """The fields this scale sets at ``value``."""
+        if self.integer:
+            return {name: int(value) * int(unit) for name, unit in self.per_unit}
+        return {name: round(value * unit, FIELD_DECIMALS) for name, unit in self.per_unit}
+
+
+#: The free scales of today's world (docs/calibration.md, "Free scales").
+FREE_SCALES: tuple[FreeScale, ...] = (
+    FreeScale("map_scale", 0.5, 1.5, 0.7, per_unit=tuple(LAYOUT.items()), digits=3),
+    FreeScale("step_length", 0.03, 0.2, 0.075),
+    FreeScale("attack_period", 2, 24, 8, integer=True, grid=(4, 6, 8, 12, 16)),
+)
+
+Scales = dict[str, Value]
+
+
+def scale_table(scales: Sequence[FreeScale] = FREE_SCALES) -> dict[str, FreeScale]:
+    """The scales by name (a duplicate name is an error)."""
+    table = {s.name: s for s in scales}
+    if len(table) != len(scales):
+        raise ConfigError("free scales: duplicate names")
+    return table
+
+
+def default_scales(scales: Sequence[FreeScale] = FREE_SCALES) -> Scales:
+    """Every scale at its default."""
+    return {s.name: s.check(s.default) for s in scales}
+
+
+def complete_scales(
+    given: Mapping[str, float], scales: Sequence[FreeScale] = FREE_SCALES, flag: str = "scales"
+) -> Scales:
+    """``given`` checked and completed with the defaults, in table order."""
+    table = scale_table(scales)
+    unknown = sorted(set(given) - set(table))
+    if unknown:
+        raise ConfigError(f"{flag}: unknown scale {', '.join(unknown)}; known: {', '.join(table)}")
+    return {
+        s.name: s.check(given[s.name], flag) if s.name in given else s.check(s.default)
+        for s in scales
+    }
+
+
+def overrides_for(values: Mapping[str, Value], scales: Sequence[FreeScale] = FREE_SCALES) -> Scales:
+    """The ``ExploreConfig`` fields set by ``values`` (every scale of ``scales`` needed)."""
+    out: Scales = {}
+    for s in scales:
+        out.update(s.config_fields(values[s.name]))
+    return out
+
+
+def config_for(
+    values: Mapping[str, Value],
+    base: ExploreConfig | None = None,
+    scales: Sequence[FreeScale] = FREE_SCALES,
+) -> ExploreConfig:
+    """The candidate world: ``base`` (default ``ExploreConfig()``) with the scales set."""
+    return (base or ExploreConfig()).replace(**overrides_for(values, scales))
+
+
+def parse_scales(
+    text: str, scales: Sequence[FreeScale] = FREE_SCALES, flag: str = "--evaluate"
+) -> Scales:
+    """``"step_length=0.075,attack_period=8"`` -> checked scales, defaults for the rest."""
+    given: dict[str, float] = {}
+    for item in (x.strip() for x in text.split(",")):
+        name, sep, raw = item.partition("=")
+        name = name.strip()
+        if not sep or not name:
+            raise ConfigError(f"{flag}: must be comma-separated name=value items, got {text!r}")
+        if name in given:
+            raise ConfigError(f"{flag}: {name} given twice")
+        try:
+            given[name] = float(raw)
+        except ValueError:
+            raise ConfigError(f"{flag}: {name} must be a number, got {raw.strip()!r}") from None
+    return complete_scales(given, scales, flag)

@@ -1,0 +1,98 @@
+"""The declared table of free scales and its round trip into ExploreConfig."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import pytest
+
+from gutree.domain.explore import ExploreConfig
+from gutree.errors import ConfigError
+from gutree.experiments.calibration.scales import (
+    FREE_SCALES,
+    LAYOUT,
+    FreeScale,
+    config_for,
+    default_scales,
+    overrides_for,
+    parse_scales,
+)
+
+FIELDS = {f.name for f in dataclasses.fields(ExploreConfig)}
+
+
+def test_the_defaults_are_todays_world_exactly() -> None:
+    assert config_for(default_scales()) == ExploreConfig()
+    assert default_scales() == {"map_scale": 0.7, "step_length": 0.075, "attack_period": 8}
+
+
+def test_every_scale_sets_real_config_fields() -> None:
+    for scale in FREE_SCALES:
+        assert scale.fields and set(scale.fields) <= FIELDS, scale.name
+    assert FREE_SCALES[0].fields == tuple(LAYOUT)
+
+
+def test_a_candidate_round_trips_through_the_config() -> None:
+    values = {"map_scale": 1.0, "step_length": 0.1, "attack_period": 12}
+    cfg = config_for(values)
+    assert (cfg.map_width, cfg.map_height, cfg.start_x, cfg.treasure_x) == (
+        240.0,
+        160.0,
+        20.0,
+        220.0,
+    )
+    assert (cfg.step_length, cfg.attack_period) == (0.1, 12)
+    assert ExploreConfig.from_dict(cfg.to_dict()) == cfg
+    assert {k: getattr(cfg, k) for k in overrides_for(values)} == overrides_for(values)
+    # nothing else moves
+    untouched = FIELDS - set(overrides_for(values))
+    assert all(getattr(cfg, k) == getattr(ExploreConfig(), k) for k in untouched)
+
+
+def test_a_new_scale_is_one_line() -> None:
+    spacing = FreeScale("formation_spacing", 2.0, 8.0, 4.0)
+    assert spacing.fields == ("formation_spacing",)
+    scales = (*FREE_SCALES, spacing)
+    values = {**default_scales(scales), "formation_spacing": 6.0}
+    assert config_for(values, scales=scales).formation_spacing == 6.0
+    ticks = FreeScale("redecision_period", 0, 100, 0, integer=True, grid=(0, 50))
+    assert config_for({"redecision_period": 50}, scales=(ticks,)).redecision_period == 50
+    assert ticks.grid == (0, 50) and FreeScale("attack_period", 1, 9, 8, integer=True).grid == (8,)
+
+
+def test_the_declared_table_is_checked() -> None:
+    with pytest.raises(ConfigError, match="free scale x: default outside"):
+        FreeScale("x", 0.0, 1.0, 2.0)
+    with pytest.raises(ConfigError, match="free scale x: grid outside"):
+        FreeScale("x", 0, 5, 1, integer=True, grid=(1, 9))
+
+
+def test_parse_fills_the_defaults_and_rounds() -> None:
+    assert parse_scales("step_length=0.08") == {
+        "map_scale": 0.7,
+        "step_length": 0.08,
+        "attack_period": 8,
+    }
+    assert parse_scales(" attack_period = 12 , map_scale=1.00004")["map_scale"] == 1.0
+    assert parse_scales("attack_period=12.0")["attack_period"] == 12
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        (
+            "speed=1",
+            "--evaluate: unknown scale speed; known: map_scale, step_length, attack_period",
+        ),
+        ("map_scale=3", "--evaluate: map_scale must be a number in [0.5, 1.5], got 3"),
+        ("attack_period=8.5", "--evaluate: attack_period must be an integer in [2, 24], got 8.5"),
+        ("step_length=fast", "--evaluate: step_length must be a number, got 'fast'"),
+        ("step_length=nan", "--evaluate: step_length must be a number in [0.03, 0.2], got nan"),
+        ("step_length", "--evaluate: must be comma-separated name=value items, got 'step_length'"),
+        ("map_scale=1,map_scale=1", "--evaluate: map_scale given twice"),
+    ],
+)
+def test_bad_scales_are_one_error_naming_the_flag(text: str, message: str) -> None:
+    with pytest.raises(ConfigError) as info:
+        parse_scales(text)
+    assert str(info.value) == message
