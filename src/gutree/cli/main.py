@@ -14,7 +14,17 @@ import typer
 from typer.exceptions import TyperException
 
 from gutree import __version__
-from gutree.cli import decide, landscape, replay, report, reproduce, simulate, solve, sweep
+from gutree.cli import (
+    calibrate,
+    decide,
+    landscape,
+    replay,
+    report,
+    reproduce,
+    simulate,
+    solve,
+    sweep,
+)
 from gutree.errors import GutreeError
 from gutree.experiments.runner import RunInterrupted
 
@@ -29,7 +39,7 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
 )
 
-for _module in (solve, decide, landscape, simulate, sweep, reproduce, report, replay):
+for _module in (solve, decide, landscape, simulate, sweep, reproduce, calibrate, report, replay):
     _module.register(app)
 
 

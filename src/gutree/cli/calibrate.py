@@ -1,0 +1,97 @@
+"""``gutree calibrate``: fit the world's free scales to the authors' records, or evaluate
+given scales (``--evaluate``), and print the fit table (``docs/calibration.md``)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import typer
+
+from gutree.cli.paths import check_out_dir
+from gutree.errors import ConfigError
+from gutree.experiments.backends import available_cores
+from gutree.experiments.calibration.evaluate import DEFAULT_SEED, DEFAULT_TRIALS
+from gutree.experiments.calibration.fit import (
+    DEFAULT_BUDGET,
+    CalibrationResult,
+    evaluate_scales,
+    fit_scales,
+)
+from gutree.experiments.calibration.optimise import Evaluation, OnEvaluation
+from gutree.experiments.calibration.output import format_result, result_dict, write_result
+from gutree.experiments.calibration.scales import config_for, parse_scales
+from gutree.experiments.seeds import MAX_ROOT_SEED
+
+
+def _progress(budget: int) -> OnEvaluation:
+    def line(e: Evaluation) -> None:
+        scales = " ".join(f"{k}={v:g}" for k, v in e.scales)
+        typer.echo(f"evaluation {e.index}/{budget} ({e.stage}): {scales}  objective "
+                   f"{e.objective:.3f}", err=True)  # fmt: skip
+
+    return line
+
+
+def _seed(seed: int | None) -> int:
+    if seed is None:
+        return DEFAULT_SEED
+    if not 0 <= seed <= MAX_ROOT_SEED:
+        raise ConfigError(f"--seed: must be an integer in [0, {MAX_ROOT_SEED}], got {seed}")
+    return seed
+
+
+def _evaluate(
+    text: str, budget: int | None, trials: int, seed: int, workers: int
+) -> CalibrationResult:
+    if budget is not None:
+        raise ConfigError("--budget: only a fit uses a budget, not --evaluate")
+    values = parse_scales(text)
+    try:
+        config_for(values)
+    except ConfigError as exc:
+        raise ConfigError(f"--evaluate: {exc}") from None
+    return evaluate_scales(values, trials, seed, workers)
+
+
+def register(app: typer.Typer) -> None:
+    """Add the ``calibrate`` command to ``app``."""
+
+    @app.command("calibrate")
+    def calibrate_command(
+        trials: int = typer.Option(DEFAULT_TRIALS, "--trials", min=1, help="Trials per policy."),
+        seed: int | None = typer.Option(
+            None, "--seed", help=f"Root seed [default {DEFAULT_SEED}]."
+        ),
+        budget: int | None = typer.Option(
+            None,
+            "--budget",
+            min=1,
+            help=f"Candidate worlds a fit evaluates [default {DEFAULT_BUDGET}].",
+        ),
+        workers: int | None = typer.Option(None, "--workers", min=1, help="Worker processes."),
+        evaluate: str | None = typer.Option(
+            None,
+            "--evaluate",
+            help="Evaluate these scales, no fit: e.g. map_scale=0.7,step_length=0.075",
+        ),
+        out: Path | None = typer.Option(
+            None, "--out", help="Write fit.csv, evaluations.csv, calibration.json here."
+        ),
+        quiet: bool = typer.Option(False, "--quiet", help="No progress lines on stderr."),
+        as_json: bool = typer.Option(False, "--json", help="Print the result as JSON on stdout."),
+    ) -> None:
+        """Fit the free scales on the reference cell (25v25) for gut-fc, qmix-greedy and
+        gut-nc at once, with common random numbers; print the fit table."""
+        root = _seed(seed)
+        out_dir = check_out_dir("--out", out) if out is not None else None
+        n_workers = workers or available_cores()
+        if evaluate is not None:
+            result = _evaluate(evaluate, budget, trials, root, n_workers)
+        else:
+            k = budget or DEFAULT_BUDGET
+            progress = None if quiet else _progress(k)
+            result = fit_scales(trials, root, k, n_workers, on_evaluation=progress)
+        if out_dir is not None:
+            write_result(result, out_dir)
+        typer.echo(json.dumps(result_dict(result), indent=2) if as_json else format_result(result))

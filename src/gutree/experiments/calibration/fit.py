@@ -1,0 +1,85 @@
+"""A calibration run: fit the free scales, or evaluate given ones, on the reference cell."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+from gutree.errors import ConfigError
+from gutree.experiments.calibration.evaluate import (
+    DEFAULT_SEED,
+    DEFAULT_TRIALS,
+    CandidateEvaluator,
+    TrialPool,
+)
+from gutree.experiments.calibration.objective import FitTable
+from gutree.experiments.calibration.optimise import Evaluation, OnEvaluation, optimise
+from gutree.experiments.calibration.scales import FREE_SCALES, FreeScale, Scales, Value
+from gutree.experiments.seeds import check_root_seed
+from gutree.experiments.trial import TrialFn
+
+#: Distinct candidate worlds a fit evaluates, by default (about 50 min at 40 trials).
+DEFAULT_BUDGET = 120
+#: Integer-scale combinations refined by Nelder-Mead after the screen.
+DEFAULT_REFINE = 2
+
+
+@dataclass(frozen=True)
+class CalibrationResult:
+    """The outcome of ``gutree calibrate``: the scales, their fit table, the evaluations."""
+
+    mode: str  # "fit" or "evaluate"
+    trials: int
+    seed: int
+    budget: int | None
+    scales: Scales
+    table: FitTable
+    evaluations: tuple[Evaluation, ...]
+
+
+def _check(trials: int, seed: int, workers: int) -> None:
+    if trials < 1:
+        raise ConfigError(f"trials: must be >= 1, got {trials}")
+    if workers < 1:
+        raise ConfigError(f"workers: must be >= 1, got {workers}")
+    check_root_seed(seed)
+
+
+def evaluate_scales(
+    values: Mapping[str, Value],
+    trials: int = DEFAULT_TRIALS,
+    seed: int = DEFAULT_SEED,
+    workers: int = 1,
+    trial_fn: TrialFn | None = None,
+    scales: Sequence[FreeScale] = FREE_SCALES,
+) -> CalibrationResult:
+    """The fit table of the given scales (no fit)."""
+    _check(trials, seed, workers)
+    with TrialPool(workers, trial_fn) as pool:
+        table = CandidateEvaluator(pool, trials, seed, scales).table(values)
+    point = tuple((s.name, values[s.name]) for s in scales)
+    only = Evaluation(1, "evaluate", point, table.objective)
+    return CalibrationResult("evaluate", trials, seed, None, dict(values), table, (only,))
+
+
+def fit_scales(
+    trials: int = DEFAULT_TRIALS,
+    seed: int = DEFAULT_SEED,
+    budget: int = DEFAULT_BUDGET,
+    workers: int = 1,
+    trial_fn: TrialFn | None = None,
+    scales: Sequence[FreeScale] = FREE_SCALES,
+    on_evaluation: OnEvaluation | None = None,
+    refine: int = DEFAULT_REFINE,
+) -> CalibrationResult:
+    """Fit the free scales jointly for the three policies (``docs/calibration.md``)."""
+    _check(trials, seed, workers)
+    if budget < 1:
+        raise ConfigError(f"budget: must be >= 1, got {budget}")
+    with TrialPool(workers, trial_fn) as pool:
+        evaluator = CandidateEvaluator(pool, trials, seed, scales)
+        outcome = optimise(scales, evaluator.objective, budget, refine, on_evaluation)
+        table = evaluator.table(outcome.best.values)
+    return CalibrationResult(
+        "fit", trials, seed, budget, outcome.best.values, table, outcome.evaluations
+    )

@@ -1,0 +1,101 @@
+"""The fit table as text, JSON and CSV files (``gutree calibrate --out DIR``).
+
+Files: ``fit.csv`` (one row per policy and statistic: both sides' n, mean, sd, floored se,
+and z), ``evaluations.csv`` (every evaluated candidate: number, stage, scales, objective)
+and ``calibration.json`` (all of it, plus the run's trials, seed and budget).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+from typing import Any
+
+from gutree.experiments.calibration.fit import CalibrationResult
+from gutree.experiments.calibration.objective import AGREE_Z, FitRow, Summary
+
+FIT_CSV, EVALUATIONS_CSV, JSON_FILE = "fit.csv", "evaluations.csv", "calibration.json"
+SIDE_FIELDS = ("n", "mean", "sd", "se")
+
+
+def _side(summary: Summary | None) -> dict[str, Any]:
+    if summary is None:
+        return dict.fromkeys(SIDE_FIELDS)
+    return {"n": summary.n, "mean": summary.mean, "sd": summary.sd, "se": summary.se}
+
+
+def row_dict(row: FitRow) -> dict[str, Any]:
+    """One fit-table row as a flat dict (``ours_*``, ``authors_*``, ``z``)."""
+    out: dict[str, Any] = {"policy": row.policy, "statistic": row.statistic}
+    for side, summary in (("ours", row.ours), ("authors", row.authors)):
+        out.update({f"{side}_{k}": v for k, v in _side(summary).items()})
+    out["z"] = row.z
+    return out
+
+
+def result_dict(result: CalibrationResult) -> dict[str, Any]:
+    """The whole result as plain JSON data."""
+    table = result.table
+    return {
+        "mode": result.mode,
+        "trials": result.trials,
+        "seed": result.seed,
+        "budget": result.budget,
+        "scales": result.scales,
+        "objective": table.objective,
+        "terms": table.terms,
+        "within_2se": table.agree,
+        "rows": [row_dict(r) for r in table.rows],
+        "evaluations": [
+            {"index": e.index, "stage": e.stage, **e.values, "objective": e.objective}
+            for e in result.evaluations
+        ],
+    }
+
+
+def _cell(summary: Summary | None, digits: int) -> str:
+    return "n/a" if summary is None else f"{summary.mean:.{digits}f} ({summary.se:.{digits}f})"
+
+
+def format_result(result: CalibrationResult) -> str:
+    """The fit table and the scales, as printed by ``gutree calibrate``."""
+    scales = " ".join(f"{k}={v:g}" for k, v in result.scales.items())
+    lines = [
+        f"calibrate ({result.mode}): 25v25 complete, no mountains, aliens self; "
+        f"{result.trials} trials a policy, seed {result.seed}"
+        + (f", {len(result.evaluations)} of {result.budget} evaluations" if result.budget else ""),
+        f"scales: {scales}",
+        f"{'policy':12s} {'statistic':22s} {'ours (se)':>18s} {'authors (se)':>18s} {'z':>7s}",
+    ]
+    for row in result.table.rows:
+        digits = 3 if row.statistic in ("win_rate", "attack_share") else 1
+        z = "n/a" if row.z is None else f"{row.z:+.2f}"
+        lines.append(
+            f"{row.policy:12s} {row.statistic:22s} {_cell(row.ours, digits):>18s} "
+            f"{_cell(row.authors, digits):>18s} {z:>7s}"
+        )
+    t = result.table
+    lines.append(
+        f"objective {t.objective:.3f} over {t.terms} of {len(t.rows)} statistics; "
+        f"{t.agree} of {t.terms} within {AGREE_Z:g} combined standard errors"
+    )
+    return "\n".join(lines)
+
+
+def write_result(result: CalibrationResult, out: Path) -> list[Path]:
+    """Write ``fit.csv``, ``evaluations.csv`` and ``calibration.json`` under ``out``."""
+    out.mkdir(parents=True, exist_ok=True)
+    data = result_dict(result)
+    paths = [out / FIT_CSV, out / EVALUATIONS_CSV, out / JSON_FILE]
+    _write_csv(paths[0], data["rows"])
+    _write_csv(paths[1], data["evaluations"])
+    paths[2].write_text(json.dumps(data, indent=2) + "\n", encoding="utf-8")
+    return paths
+
+
+def _write_csv(path: Path, rows: list[dict[str, Any]]) -> None:
+    with path.open("w", newline="", encoding="utf-8") as handle:
+        writer = csv.DictWriter(handle, fieldnames=list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)

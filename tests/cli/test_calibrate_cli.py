@@ -1,0 +1,142 @@
+"""``gutree calibrate``: bad inputs (one ``error:`` line, exit 2, no trial), a tiny fit and
+an evaluation with the fake trials, the outputs, and the module entry point."""
+
+from __future__ import annotations
+
+import csv
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "experiments"))
+from cli_harness import fake_trials, run_cli  # noqa: F401
+
+from gutree.experiments.spec import TrialSpec
+
+TINY = ["calibrate", "--trials", "2", "--workers", "1", "--quiet"]
+MAX_SEED = 2**63 - 1
+
+BAD: dict[str, tuple[list[str], str, dict[str, str]]] = {
+    "unknown scale": (
+        [*TINY, "--evaluate", "speed=2"],
+        "--evaluate: unknown scale speed; known: map_scale, step_length, attack_period",
+        {},
+    ),
+    "scale out of bounds": (
+        [*TINY, "--evaluate", "map_scale=2"],
+        "--evaluate: map_scale must be a number in [0.5, 1.5], got 2",
+        {},
+    ),
+    "integer scale not an integer": (
+        [*TINY, "--evaluate", "attack_period=7.5"],
+        "--evaluate: attack_period must be an integer in [2, 24], got 7.5",
+        {},
+    ),
+    "not name=value": (
+        [*TINY, "--evaluate", "0.7,0.075,8"],
+        "--evaluate: must be comma-separated name=value items, got '0.7,0.075,8'",
+        {},
+    ),
+    "budget with evaluate": (
+        [*TINY, "--evaluate", "map_scale=1", "--budget", "3"],
+        "--budget: only a fit uses a budget, not --evaluate",
+        {},
+    ),
+    "negative seed": (
+        [*TINY, "--seed", "-1"],
+        f"--seed: must be an integer in [0, {MAX_SEED}], got -1",
+        {},
+    ),
+    "out is a regular file": (
+        [*TINY, "--budget", "1", "--out", "afile"],
+        "--out: afile exists and is not a directory",
+        {"afile": ""},
+    ),
+    "out under a regular file": (
+        [*TINY, "--budget", "1", "--out", "afile/fit"],
+        "--out: cannot create directory afile/fit: afile is not a directory",
+        {"afile": ""},
+    ),
+    "zero trials": (
+        ["calibrate", "--trials", "0"],
+        "Invalid value for '--trials': Input should be greater than or equal to 1",
+        {},
+    ),
+    "zero budget": (
+        ["calibrate", "--budget", "0"],
+        "Invalid value for '--budget': Input should be greater than or equal to 1",
+        {},
+    ),
+    "zero workers": (
+        ["calibrate", "--workers", "0"],
+        "Invalid value for '--workers': Input should be greater than or equal to 1",
+        {},
+    ),
+}
+
+
+def _no_trial(spec: TrialSpec) -> dict[str, object]:
+    raise AssertionError(f"a trial ran before the bad input was refused: {spec.key}")
+
+
+@pytest.mark.parametrize("name", sorted(BAD))
+def test_bad_input_is_one_error_line_and_exit_2(
+    name: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    argv, message, files = BAD[name]
+    monkeypatch.chdir(tmp_path)
+    for file, content in files.items():
+        (tmp_path / file).write_text(content)
+    monkeypatch.setattr(
+        "gutree.experiments.calibration.evaluate.default_trial_fn", lambda: _no_trial
+    )
+    code, _, err = run_cli(argv, capsys)
+    assert err == f"error: {message}\n"
+    assert code == 2
+
+
+@pytest.mark.usefixtures("fake_trials")
+def test_a_tiny_fit_prints_the_table_and_writes_its_files(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "fit"
+    code, stdout, err = run_cli([*TINY, "--budget", "3", "--seed", "4", "--out", str(out)], capsys)
+    assert code == 0, err
+    lines = stdout.splitlines()
+    assert lines[0].startswith("calibrate (fit): 25v25") and "3 of 3 evaluations" in lines[0]
+    assert lines[1].startswith("scales: map_scale=")
+    assert sum(1 for line in lines if line.startswith(("gut-fc ", "qmix-greedy ", "gut-nc "))) == 18
+    assert lines[-1].startswith("objective ") and "over 15 of 18 statistics" in lines[-1]
+    data = json.loads((out / "calibration.json").read_text())
+    assert data["mode"] == "fit" and data["seed"] == 4 and data["budget"] == 3
+    assert len(data["evaluations"]) == 3 and data["terms"] == 15
+    with (out / "fit.csv").open() as handle:
+        rows = list(csv.DictReader(handle))
+    assert len(rows) == 18 and rows[0]["policy"] == "gut-fc" and rows[0]["statistic"] == "win_rate"
+    assert rows[5]["statistic"] == "attack_share" and rows[5]["z"] == ""
+    with (out / "evaluations.csv").open() as handle:
+        evals = list(csv.DictReader(handle))
+    assert [e["index"] for e in evals] == ["1", "2", "3"]
+    assert min(float(e["objective"]) for e in evals) == pytest.approx(data["objective"])
+
+
+@pytest.mark.usefixtures("fake_trials")
+def test_evaluate_json_is_the_same_table_twice(capsys: pytest.CaptureFixture[str]) -> None:
+    argv = [*TINY, "--evaluate", "step_length=0.08,attack_period=6", "--json"]
+    code, stdout, err = run_cli(argv, capsys)
+    assert code == 0, err
+    data = json.loads(stdout)
+    assert data["mode"] == "evaluate" and data["budget"] is None
+    assert data["scales"] == {"map_scale": 0.7, "step_length": 0.08, "attack_period": 6}
+    assert len(data["rows"]) == 18
+    assert json.loads(run_cli(argv, capsys)[1]) == data
+
+
+@pytest.mark.usefixtures("fake_trials")
+def test_the_module_entry_point_runs_the_command(capsys: pytest.CaptureFixture[str]) -> None:
+    from gutree.experiments.calibrate import main
+
+    assert main([*TINY[1:], "--evaluate", "map_scale=0.7"]) == 0
+    assert capsys.readouterr().out.startswith("calibrate (evaluate): 25v25")

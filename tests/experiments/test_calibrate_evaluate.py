@@ -1,0 +1,48 @@
+"""Candidate worlds on the reference cell: common seeds, workers, the fit, a real trial."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from experiments_fake_trial import fake_trial_record
+
+from gutree.experiments.calibration.evaluate import POLICIES, candidate_specs
+from gutree.experiments.calibration.fit import evaluate_scales, fit_scales
+from gutree.experiments.calibration.scales import default_scales
+
+TODAY = default_scales()
+OTHER = {"map_scale": 1.0, "step_length": 0.1, "attack_period": 12}
+
+
+def test_every_candidate_gets_the_same_seeds() -> None:
+    a, b = candidate_specs(TODAY, 3, seed=5), candidate_specs(OTHER, 3, seed=5)
+    assert [s.seed for s in a] == [s.seed for s in b]
+    assert [s.policy for s in a] == [p for p in POLICIES for _ in range(3)]
+    assert dict(b[0].overrides)["map_width"] == 240.0 and dict(a[0].overrides)["map_width"] == 168.0
+    assert len({s.seed for s in a}) == 9  # distinct across trials and policies
+    assert [s.seed for s in candidate_specs(TODAY, 3, seed=6)] != [s.seed for s in a]
+
+
+def test_one_or_two_workers_give_the_same_fit() -> None:
+    one = fit_scales(trials=3, seed=1, budget=4, workers=1, trial_fn=fake_trial_record)
+    two = fit_scales(trials=3, seed=1, budget=4, workers=2, trial_fn=fake_trial_record)
+    assert one == two
+    assert one.mode == "fit" and len(one.evaluations) == 4
+    assert one.table.objective == min(e.objective for e in one.evaluations)
+
+
+def test_evaluate_is_the_fit_tables_candidate() -> None:
+    fit = fit_scales(trials=2, seed=3, budget=1, trial_fn=fake_trial_record)
+    only = evaluate_scales(TODAY, trials=2, seed=3, trial_fn=fake_trial_record)
+    assert only.table == fit.table and only.scales == fit.scales == TODAY
+    # the fake records have no order counts: 5 statistics a policy
+    assert only.table.terms == 15
+
+
+def test_real_trials_fill_the_fit_table() -> None:
+    result = evaluate_scales(TODAY, trials=1, seed=0)
+    assert len(result.table.rows) == 18
+    assert all(r.ours is not None and r.ours.n == 1 for r in result.table.rows[:5])
+    assert result.table.terms in (15, 18)  # 18 once the records carry attack/defend orders
