@@ -10,7 +10,17 @@ import pytest
 
 from gutree.cli.main import app, main
 
-COMMANDS = {"solve", "decide", "landscape", "simulate", "sweep", "reproduce", "report", "replay"}
+COMMANDS = {
+    "solve",
+    "decide",
+    "landscape",
+    "simulate",
+    "sweep",
+    "reproduce",
+    "calibrate",
+    "report",
+    "replay",
+}
 
 
 def test_every_command_is_registered() -> None:
