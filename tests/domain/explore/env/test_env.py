@@ -2,13 +2,17 @@
 
 from __future__ import annotations
 
+import dataclasses
 import warnings
 
 import numpy as np
 import pytest
-from pettingzoo.test import api_test, parallel_api_test, parallel_seed_test
+from pettingzoo.test import api_test, parallel_api_test, parallel_seed_test, render_test
 
 from gutree.domain.explore import ATTACK, DEFEND, PATROL, RETREAT
+from gutree.domain.explore.config import ExploreConfig
+from gutree.domain.explore.env.episode import COST_FIELDS, REASONS, end_reason
+from gutree.domain.explore.env.observations import EnvParams, pack_env_params
 from gutree.domain.explore.env.parallel import env as aec_env
 from gutree.domain.explore.env.parallel import parallel_env
 from gutree.domain.explore.env.spaces import N_ALLY, N_ENEMY, N_OWN, EnvConfig
@@ -235,8 +239,9 @@ def test_bad_input_is_rejected() -> None:
         parallel_env(learnable="nobody")
     with pytest.raises(ConfigError, match=r"EnvConfig\.ticks_per_step"):
         EnvConfig(ticks_per_step=0)
-    with pytest.raises(ValueError, match="render_mode"):
-        parallel_env(render_mode="human")
+    with pytest.raises(ValueError, match=r"render_mode: must be None or one of \('human', "
+                       r"'rgb_array'\), got 'ansi'"):  # fmt: skip
+        parallel_env(render_mode="ansi")
     e = parallel_env(config=SMALL)
     e.reset(seed=0)
     with pytest.raises(ValueError, match=r"explorer actions must be integers in \[0, 9\]"):
@@ -285,3 +290,103 @@ def test_communication_charged_only_on_order_changes_with_team_perception(
         rounds.append(e.simulator.result().communication_rounds)
     per_change = 2 * 6 if perception == "team" else 0
     assert rounds == [0, per_change, per_change, 2 * per_change]
+
+
+# ------------------------------------------------------------------ episode end infos
+def _episode(config: dict[str, float], action: int, **options: object):  # type: ignore[no-untyped-def]
+    """Run one seeded episode with a constant action; the env and every step's infos."""
+    e = parallel_env(config=config, **options)
+    e.reset(seed=0)
+    steps = []
+    while e.agents:
+        *_, infos = e.step(dict.fromkeys(e.agents, action))
+        steps.append(infos)
+    return e, steps
+
+
+@pytest.mark.parametrize(
+    ("config", "action", "options", "reason"),
+    [
+        ({"n_explorers": 3, "n_aliens": 1}, 0, {"ticks_per_step": 32}, "treasure"),
+        ({"n_explorers": 2, "n_aliens": 10}, 1, {"ticks_per_step": 32}, "all dead"),
+        ({"n_explorers": 3, "n_aliens": 3, "initial_energy": 1.0}, 0, {"ticks_per_step": 32},
+         "out of energy"),
+        ({"n_explorers": 3, "n_aliens": 3, "step_limit": 50}, 9, {"ticks_per_step": 8},
+         "step limit"),
+        ({"n_explorers": 3, "n_aliens": 3}, 0, {"max_cycles": 4}, "max cycles"),
+    ],
+)  # fmt: skip
+def test_the_last_infos_carry_the_outcome_and_the_costs(
+    config: dict[str, float], action: int, options: dict[str, object], reason: str
+) -> None:
+    e, steps = _episode(config, action, **options)
+    assert all(info == {} for infos in steps[:-1] for info in infos.values())
+    record = e.simulator.result().to_record()
+    want = {"won": reason == "treasure", "reason": reason,
+            **{name: record[name] for name in COST_FIELDS}}  # fmt: skip
+    assert steps[-1] and all(info == want for info in steps[-1].values())
+    assert want["explorer_energy_spent"] > 0.0
+
+
+class _Trial:
+    """A stand-in simulator: ``done`` and the ``result()`` fields :func:`end_reason` reads."""
+
+    def __init__(self, done: bool, won: bool, timed_out: bool, alive: int) -> None:
+        self.done = done
+        self._r = type("R", (), {"won": won, "timed_out": timed_out, "explorers_alive": alive})
+
+    def result(self) -> object:
+        return self._r
+
+
+def test_end_reasons_cover_every_way_an_episode_ends() -> None:
+    cases = {
+        (True, True, False, 3, False): "treasure",
+        (True, False, False, 0, False): "all dead",
+        (True, False, False, 2, False): "out of energy",
+        (True, False, True, 2, True): "step limit",
+        (False, False, False, 2, True): "max cycles",
+        (False, False, False, 2, False): "no agents",
+    }
+    for (done, won, timed_out, alive, cut), reason in cases.items():
+        assert end_reason(_Trial(done, won, timed_out, alive), cut) == reason  # type: ignore[arg-type]
+    assert sorted(cases.values()) == sorted(REASONS)
+
+
+# -------------------------------------------------------------------------- rendering
+def test_render_human_shows_the_frame_in_a_window_without_blocking() -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")  # no display in tests: the same calls draw into memory
+    import matplotlib.pyplot as plt
+
+    e = parallel_env(config=SMALL, render_mode="human", ticks_per_step=40)
+    twin = parallel_env(config=SMALL, render_mode="rgb_array", ticks_per_step=40)
+    e.reset(seed=0)
+    twin.reset(seed=0)
+    for _ in range(3):
+        assert e.render() is None
+        fig = e._viewer.figure
+        shown = np.asarray(fig.axes[0].images[0].get_array())
+        assert np.array_equal(shown, twin.render())
+        e.step(dict.fromkeys(e.agents, 0))
+        twin.step(dict.fromkeys(twin.agents, 0))
+    assert e._viewer.figure is fig  # one window, updated in place
+    e.close()
+    assert not plt.fignum_exists(fig.number)
+
+
+def test_pettingzoo_render_test_passes_in_every_mode() -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    assert "human" in parallel_env().metadata["render_modes"]
+    render_test(lambda render_mode=None: aec_env(config=SMALL, render_mode=render_mode))
+
+
+# ----------------------------------------------------------------- named parameters
+def test_the_env_vector_is_the_config_fields_by_name() -> None:
+    world = ExploreConfig(map_width=250.0, treasure_y=7.0, initial_hp=90.0)
+    q = pack_env_params(world)
+    assert q.tolist() == [float(getattr(world, name)) for name in EnvParams._fields]
+    assert set(EnvParams._fields) <= {f.name for f in dataclasses.fields(ExploreConfig)}

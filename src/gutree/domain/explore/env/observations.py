@@ -1,11 +1,28 @@
-"""Compiled helpers of the PettingZoo env: actions to orders, observations, state.
+"""Compiled helpers of the PettingZoo env: actions to orders, observations, state, rewards.
 
-Pure functions over the simulator's state arrays (numba ``@compiled``); the
-layouts are the constants of :mod:`env_spaces` and ``docs/env.md``. Nothing here changes
-the world: orders go through ``Simulator.apply_*_orders``.
+Pure functions over the simulator's state arrays (numba ``@compiled``); the layouts are
+the constants of :mod:`.spaces` and ``docs/env.md``. Nothing here changes the world:
+orders go through ``Simulator.apply_*_orders``.
+
+Defined elsewhere, once, and called here: perception (who perceives whom:
+:func:`~gutree.domain.explore.sim.perception.perceived_by_team`,
+:func:`~gutree.domain.explore.sim.perception.in_range` and its metric
+:func:`~gutree.domain.explore.sim.perception.dist2`) and target ranking
+(:func:`~gutree.domain.explore.targeting.rule_key` and
+:func:`~gutree.domain.explore.targeting.pick`). Keys the env passes to the ranking: the
+squared distance from the one seeker (the distance the range test computed), and the
+energy for the attack ability (``t = gamma * e`` with one ``gamma`` a side: the same
+order, the ties exact).
+
+The config values the kernels read reach them as one float vector whose places are
+named once: :class:`EnvParams` lists them (config field names), :data:`Q` their places
+(``q[Q.map_width]``; numba folds it to a constant), :func:`pack_env_params` fills it.
+The reward weights likewise (:class:`RewardWeights`, :data:`RW`).
 """
 
 from __future__ import annotations
+
+from typing import NamedTuple
 
 import numpy as np
 
@@ -18,47 +35,92 @@ from gutree.domain.explore.codes import (
     INDEPENDENT,
     PATROL,
     RETREAT,
+    FloatArray,
 )
+from gutree.domain.explore.config import ExploreConfig
+from gutree.domain.explore.env.spaces import (
+    A_ADVANCE,
+    A_ATTACK,
+    A_DEFEND,
+    A_DEPENDENT,
+    A_HOLD,
+    A_RETREAT,
+    A_TARGET,
+    N_ALIEN_ACTIONS,
+    N_ALLY,
+    N_ENEMY,
+    N_EXPLORER_ACTIONS,
+    N_OWN,
+    N_RULES,
+    N_STATE,
+    OTHER,
+    OWN,
+    STATE,
+    EnvConfig,
+)
+from gutree.domain.explore.sim.perception import dist2, in_range, perceived_by_team
+from gutree.domain.explore.targeting import NEAREST, pick, rule_key
 
-# the parameter vector of the env kernels
-Q_W, Q_H, Q_TX, Q_TY, Q_E_SENSE, Q_A_SENSE, Q_HP0, Q_E0 = 0, 1, 2, 3, 4, 5, 6, 7
-N_Q = 8
+
+class EnvParams(NamedTuple):
+    """The config fields the env's kernels read, in the order of their vector."""
+
+    map_width: float
+    map_height: float
+    treasure_x: float
+    treasure_y: float
+    explorer_sensing_range: float
+    alien_sensing_range: float
+    initial_hp: float
+    initial_energy: float
 
 
+#: Index of each :class:`EnvParams` field in the kernels' vector (``q[Q.map_width]``).
+Q = EnvParams(*range(len(EnvParams._fields)))
+
+
+class RewardWeights(NamedTuple):
+    """The reward's weights (``docs/env.md``), in the order of their vector."""
+
+    #: ``hp_cost / initial_hp``
+    hp: float
+    #: ``energy_cost / initial_energy``
+    energy: float
+    kill: float
+    win: float
+
+
+#: Index of each :class:`RewardWeights` field in its vector.
+RW = RewardWeights(*range(len(RewardWeights._fields)))
+
+
+def pack_env_params(world: ExploreConfig) -> FloatArray:
+    """The config's :class:`EnvParams` fields as the kernels' float vector."""
+    return np.array([float(getattr(world, f)) for f in EnvParams._fields], dtype=np.float64)
+
+
+def pack_reward_weights(cfg: EnvConfig, world: ExploreConfig) -> FloatArray:
+    """The reward's :class:`RewardWeights` as a float vector."""
+    weights = RewardWeights(hp=cfg.hp_cost / world.initial_hp,
+                            energy=cfg.energy_cost / world.initial_energy,
+                            kill=cfg.kill_reward, win=cfg.win_reward)  # fmt: skip
+    return np.array(weights, dtype=np.float64)
+
+
+# ---------------------------------------------------------------------------- orders
 @compiled
-def _best(key: float, best_key: float, best: int, j: int) -> tuple[float, int]:
-    if key < best_key:
-        return key, j
-    return best_key, best
-
-
-@compiled
-def _rule_key(rule: int, d2: float, energy: float, hp: float) -> float:
-    # attack ability t = gamma * e is monotone in energy (one gamma a side)
-    if rule == 0:
-        return d2
-    if rule == 1:
-        return energy
-    if rule == 2:
-        return -energy
-    return hp
-
-
-@compiled
-def perceived_by_team(pos, alive, n_e, sense2):  # type: ignore[no-untyped-def]
-    """``(n_a,)``: living aliens within sensing range of some living explorer."""
-    n = pos.shape[0]
-    out = np.zeros(n - n_e, dtype=np.bool_)
-    for j in range(n_e, n):
+def explorer_target(i, rule, pos, energy, hp, alive, n_e, sense2, team, seen):  # type: ignore[no-untyped-def]
+    """The alien (local index) that explorer ``i``'s rule ranks first among the aliens
+    it perceives (own sensing range, or the team's shared perception ``seen``), ties to
+    the lower index; -1 if none."""
+    best_key, t = np.inf, -1
+    for j in range(n_e, pos.shape[0]):
         if not alive[j]:
             continue
-        for i in range(n_e):
-            if alive[i]:
-                d2 = (pos[i, 0] - pos[j, 0]) ** 2 + (pos[i, 1] - pos[j, 1]) ** 2
-                if d2 <= sense2:
-                    out[j - n_e] = True
-                    break
-    return out
+        d2 = dist2(pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1])
+        if seen[j - n_e] if team else d2 <= sense2:  # (own range: in_range's test)
+            best_key, t = pick(rule_key(rule, d2, energy[j], hp[j]), best_key, t, j - n_e)
+    return t
 
 
 @compiled
@@ -67,35 +129,24 @@ def explorer_orders(  # type: ignore[no-untyped-def]
 ):  # fmt: skip
     """Fill the explorers' order arrays from their actions.
 
-    Returns 1 if an order changed, 0 if none did, -1 if an action is outside [0, 9].
-
-    Attack / Defend members are groups 1 / 2 (advance and retreat: group 0); a member's
-    target is the alien its rule ranks first among the aliens it perceives (own sensing
-    range, or the team's shared perception), ties to the lower index; -1 if none.
+    Returns 1 if an order changed, 0 if none did, -1 if an action is outside the table.
+    Attack / Defend members are groups 1 / 2 (advance and retreat: group 0), their
+    target :func:`explorer_target` under the action's rule; a dead explorer patrols.
     """
-    n = pos.shape[0]
     seen = perceived_by_team(pos, alive, n_e, sense2) if team else np.zeros(0, np.bool_)
     for i in range(n_e):
-        if actions[i] < 0 or actions[i] > 9:
+        if actions[i] < 0 or actions[i] >= N_EXPLORER_ACTIONS:
             return -1
     changed = 0
     for i in range(n_e):
         a = actions[i]
         f, t, g, m = PATROL, -1, 0, ADVANCE
-        if alive[i] and a == 9:
+        if alive[i] and a == A_RETREAT:
             m = RETREAT
-        elif alive[i] and 1 <= a <= 8:
-            f = ATTACK if a <= 4 else DEFEND
-            g = 1 if a <= 4 else 2
-            rule = (a - 1) % 4
-            best_key = np.inf
-            for j in range(n_e, n):
-                if not alive[j]:
-                    continue
-                d2 = (pos[i, 0] - pos[j, 0]) ** 2 + (pos[i, 1] - pos[j, 1]) ** 2
-                if (seen[j - n_e]) if team else (d2 <= sense2):
-                    best_key, t = _best(_rule_key(rule, d2, energy[j], hp[j]), best_key, t,
-                                        j - n_e)  # fmt: skip
+        elif alive[i] and a != A_ADVANCE:
+            f, g = (ATTACK, 1) if a < A_DEFEND else (DEFEND, 2)
+            rule = (a - A_ATTACK) % N_RULES
+            t = explorer_target(i, rule, pos, energy, hp, alive, n_e, sense2, team, seen)
         if formation[i] != f or target[i] != t or group[i] != g or move[i] != m:
             changed = 1
         formation[i], target[i], group[i], move[i] = f, t, g, m
@@ -103,17 +154,48 @@ def explorer_orders(  # type: ignore[no-untyped-def]
 
 
 @compiled
+def neighbours_target(j, pos, alive, n_e, sense2, cur_target, counts):  # type: ignore[no-untyped-def]
+    """Dependent alien ``j``'s target: the most common current target among the living
+    aliens it perceives, if it perceives that explorer too (ties: lower index); -1 if
+    none. ``counts`` is scratch of length ``n_e``."""
+    counts[:] = 0
+    for o in range(n_e, pos.shape[0]):
+        c = cur_target[o]
+        if o == j or not alive[o] or c < 0 or not alive[c]:
+            continue
+        if not in_range(pos[o, 0], pos[o, 1], pos[j, 0], pos[j, 1], sense2):
+            continue
+        if in_range(pos[c, 0], pos[c, 1], pos[j, 0], pos[j, 1], sense2):
+            counts[c] += 1
+    top = int(np.argmax(counts))
+    return top if counts[top] > 0 else -1
+
+
+@compiled
+def alien_target(j, rule, pos, energy, hp, alive, n_e, sense2):  # type: ignore[no-untyped-def]
+    """The explorer within alien ``j``'s sensing range that ``rule`` ranks first (ties:
+    lower index); -1 if none."""
+    best_key, t = np.inf, -1
+    for i in range(n_e):
+        if not alive[i]:
+            continue
+        d2 = dist2(pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1])
+        if d2 <= sense2:  # (in_range's test)
+            best_key, t = pick(rule_key(rule, d2, energy[i], hp[i]), best_key, t, i)
+    return t
+
+
+@compiled
 def alien_orders(actions, pos, energy, hp, alive, n_e, sense2, cur_target, target, mode):  # type: ignore[no-untyped-def]
     """Fill the aliens' order arrays (local indices) from their actions.
 
-    Hold: no target. Rules 1-4: the explorer within the alien's sensing range ranked
-    first. Dependent: the most common current target among the aliens within its sensing
-    range, if it perceives that explorer (ties: lower index), else its nearest explorer.
-    Returns 1 if an order changed, 0 if none did, -1 if an action is outside [0, 5].
+    Hold (or dead): no target. Target actions: :func:`alien_target` under the action's
+    rule. Dependent: :func:`neighbours_target`, else its nearest explorer. Returns 1 if
+    an order changed, 0 if none did, -1 if an action is outside the table.
     """
     n = pos.shape[0]
     for k in range(n - n_e):
-        if actions[n_e + k] < 0 or actions[n_e + k] > 5:
+        if actions[n_e + k] < 0 or actions[n_e + k] >= N_ALIEN_ACTIONS:
             return -1
     changed = 0
     counts = np.zeros(n_e, dtype=np.int64)
@@ -121,36 +203,61 @@ def alien_orders(actions, pos, energy, hp, alive, n_e, sense2, cur_target, targe
         k = j - n_e
         a = actions[j]
         t0, m0 = target[k], mode[k]
-        target[k], mode[k] = -1, INDEPENDENT
-        if not alive[j] or a == 0:
-            changed |= t0 != -1 or m0 != INDEPENDENT
-            continue
-        rule = 0 if a == 5 else a - 1
-        best_key = np.inf
-        t = -1
-        for i in range(n_e):
-            if not alive[i]:
-                continue
-            d2 = (pos[i, 0] - pos[j, 0]) ** 2 + (pos[i, 1] - pos[j, 1]) ** 2
-            if d2 <= sense2:
-                best_key, t = _best(_rule_key(rule, d2, energy[i], hp[i]), best_key, t, i)
-        if a == 5:
-            mode[k] = DEPENDENT
-            counts[:] = 0
-            for o in range(n_e, n):
-                c = cur_target[o]
-                if o == j or not alive[o] or c < 0 or not alive[c]:
-                    continue
-                if (pos[o, 0] - pos[j, 0]) ** 2 + (pos[o, 1] - pos[j, 1]) ** 2 > sense2:
-                    continue
-                if (pos[c, 0] - pos[j, 0]) ** 2 + (pos[c, 1] - pos[j, 1]) ** 2 <= sense2:
-                    counts[c] += 1
-            top = int(np.argmax(counts))
-            if counts[top] > 0:
-                t = top
-        target[k] = t
-        changed |= t0 != t or m0 != mode[k]
+        t, md = -1, INDEPENDENT
+        if alive[j] and a != A_HOLD:
+            rule = NEAREST if a == A_DEPENDENT else a - A_TARGET
+            t = alien_target(j, rule, pos, energy, hp, alive, n_e, sense2)
+        if alive[j] and a == A_DEPENDENT:
+            md = DEPENDENT
+            top = neighbours_target(j, pos, alive, n_e, sense2, cur_target, counts)
+            t = top if top >= 0 else t
+        target[k], mode[k] = t, md
+        changed |= t0 != t or m0 != md
     return changed
+
+
+# ---------------------------------------------------------------------- observations
+@compiled
+def nearest_k(g, enemies, k, pos, alive, n_e, rng, team, seen, d2s, idx):  # type: ignore[no-untyped-def]
+    """The ``k`` nearest living allies (``enemies`` False) or enemies of agent ``g``
+    within its sensing range ``rng`` (or, for an explorer with team perception, any
+    enemy the team perceives), nearest first (ties: lower index): written to ``idx``
+    (their squared distances to ``d2s``); returns how many."""
+    explorer = g < n_e
+    lo, hi = (0, n_e) if explorer != enemies else (n_e, pos.shape[0])  # the wanted side
+    m = 0  # top-k by insertion (k is small): d2s / idx sorted ascending
+    for o in range(lo, hi):
+        if o == g or not alive[o]:
+            continue
+        d2 = dist2(pos[o, 0], pos[o, 1], pos[g, 0], pos[g, 1])
+        if d2 > rng * rng and not (enemies and team and explorer and seen[o - n_e]):
+            continue
+        if m == k and (k == 0 or d2 >= d2s[k - 1]):
+            continue
+        p_ = min(m, k - 1)
+        while p_ > 0 and d2s[p_ - 1] > d2:
+            d2s[p_], idx[p_] = d2s[p_ - 1], idx[p_ - 1]
+            p_ -= 1
+        d2s[p_], idx[p_] = d2, o
+        m = min(m + 1, k)
+    return m
+
+
+@compiled
+def others_block(row, base, g, enemies, m, idx, tg, pos, hp, energy, q, rng):  # type: ignore[no-untyped-def]
+    """Write the ``m`` slots ``idx[:m]`` (``ALLY_FIELDS`` / ``ENEMY_FIELDS``) at
+    ``row[base:]``."""
+    width = N_ENEMY if enemies else N_ALLY
+    for r in range(m):
+        o = idx[r]
+        c = base + r * width
+        row[c + OTHER.present] = 1.0
+        row[c + OTHER.dx] = (pos[o, 0] - pos[g, 0]) / rng
+        row[c + OTHER.dy] = (pos[o, 1] - pos[g, 1]) / rng
+        row[c + OTHER.hp] = hp[o] / q[Q.initial_hp]
+        row[c + OTHER.energy] = energy[o] / q[Q.initial_energy]
+        if enemies:
+            row[c + OTHER.is_target] = o == tg
 
 
 @compiled
@@ -158,10 +265,16 @@ def build_obs(  # type: ignore[no-untyped-def]
     out, agents, pos, hp, energy, alive, formation, move, target, n_e, q, time_frac, k_a,
     k_e, team,
 ):  # fmt: skip
-    """Write one observation row per entry of ``agents`` (global indices) into ``out``."""
+    """Write one observation row per entry of ``agents`` (global indices) into ``out``:
+    the own block, then ``k_a`` ally and ``k_e`` enemy slots (:func:`nearest_k`,
+    :func:`others_block`; zeros when dead or absent). (The own block is written here,
+    not in a function: a call with this many array arguments per agent costs more than
+    the block.)
+    """
     n = pos.shape[0]
     out[:] = 0.0
-    seen = perceived_by_team(pos, alive, n_e, q[Q_E_SENSE] ** 2) if team else np.zeros(0, np.bool_)
+    e_range = q[Q.explorer_sensing_range]
+    seen = perceived_by_team(pos, alive, n_e, e_range**2) if team else np.zeros(0, np.bool_)
     d2s = np.empty(n)
     idx = np.empty(n, dtype=np.int64)
     for r in range(agents.shape[0]):
@@ -169,62 +282,55 @@ def build_obs(  # type: ignore[no-untyped-def]
         if not alive[g]:
             continue
         side = 0 if g < n_e else 1
-        rng = q[Q_E_SENSE] if side == 0 else q[Q_A_SENSE]
-        row = out[r]
-        row[0], row[1] = pos[g, 0] / q[Q_W], pos[g, 1] / q[Q_H]
-        row[2], row[3] = hp[g] / q[Q_HP0], energy[g] / q[Q_E0]
-        row[4] = (q[Q_TX] - pos[g, 0]) / q[Q_W]
-        row[5] = (q[Q_TY] - pos[g, 1]) / q[Q_H]
+        rng = e_range if side == 0 else q[Q.alien_sensing_range]
+        row = out[r]  # the own block (OWN_FIELDS), then the others
+        row[OWN.x], row[OWN.y] = pos[g, 0] / q[Q.map_width], pos[g, 1] / q[Q.map_height]
+        row[OWN.hp], row[OWN.energy] = hp[g] / q[Q.initial_hp], energy[g] / q[Q.initial_energy]
+        row[OWN.treasure_dx] = (q[Q.treasure_x] - pos[g, 0]) / q[Q.map_width]
+        row[OWN.treasure_dy] = (q[Q.treasure_y] - pos[g, 1]) / q[Q.map_height]
         if side == 0:
             f = formation[g]
-            row[6], row[7], row[8] = f == PATROL, f == ATTACK, f == DEFEND
-            row[9] = move[g] == RETREAT
+            row[OWN.patrol], row[OWN.attack] = f == PATROL, f == ATTACK
+            row[OWN.defend], row[OWN.retreat] = f == DEFEND, move[g] == RETREAT
         t = target[g]
         tg = -1 if t < 0 else (t + n_e if side == 0 else t)
-        row[10] = tg >= 0 and alive[tg]
-        row[11] = time_frac
-        row[12] = side
-        base = 13
-        for block in range(2):
-            k = k_a if block == 0 else k_e
-            width = 5 if block == 0 else 6
-            m = 0  # top-k by insertion (k is small): d2s / idx sorted ascending
-            for o in range(n):
-                if o == g or not alive[o] or ((o < n_e) == (side == 0)) != (block == 0):
-                    continue
-                d2 = (pos[o, 0] - pos[g, 0]) ** 2 + (pos[o, 1] - pos[g, 1]) ** 2
-                if d2 > rng * rng and not (block == 1 and team and side == 0 and seen[o - n_e]):
-                    continue
-                if m == k and (k == 0 or d2 >= d2s[k - 1]):
-                    continue
-                p_ = min(m, k - 1)
-                while p_ > 0 and d2s[p_ - 1] > d2:
-                    d2s[p_], idx[p_] = d2s[p_ - 1], idx[p_ - 1]
-                    p_ -= 1
-                d2s[p_], idx[p_] = d2, o
-                m = min(m + 1, k)
-            for r_ in range(m):
-                o = idx[r_]
-                c = base + r_ * width
-                row[c] = 1.0
-                row[c + 1] = (pos[o, 0] - pos[g, 0]) / rng
-                row[c + 2] = (pos[o, 1] - pos[g, 1]) / rng
-                row[c + 3] = hp[o] / q[Q_HP0]
-                row[c + 4] = energy[o] / q[Q_E0]
-                if block == 1:
-                    row[c + 5] = o == tg
-            base += k * width
+        row[OWN.has_target] = tg >= 0 and alive[tg]
+        row[OWN.time] = time_frac
+        row[OWN.side] = side
+        m = nearest_k(g, False, k_a, pos, alive, n_e, rng, team, seen, d2s, idx)
+        others_block(row, N_OWN, g, False, m, idx, tg, pos, hp, energy, q, rng)
+        m = nearest_k(g, True, k_e, pos, alive, n_e, rng, team, seen, d2s, idx)
+        others_block(row, N_OWN + k_a * N_ALLY, g, True, m, idx, tg, pos, hp, energy, q, rng)
 
 
+@compiled
+def build_state(out, pos, hp, energy, alive, formation, move, n_e, q, time_frac):  # type: ignore[no-untyped-def]
+    """The centralised state: ``N_STATE`` values an agent (``STATE_FIELDS``), then the
+    time."""
+    n = pos.shape[0]
+    for g in range(n):
+        c = N_STATE * g
+        out[c + STATE.x] = pos[g, 0] / q[Q.map_width]
+        out[c + STATE.y] = pos[g, 1] / q[Q.map_height]
+        out[c + STATE.hp] = hp[g] / q[Q.initial_hp]
+        out[c + STATE.energy] = energy[g] / q[Q.initial_energy]
+        out[c + STATE.alive] = alive[g]
+        live_e = g < n_e and alive[g]
+        out[c + STATE.attack] = live_e and formation[g] == ATTACK
+        out[c + STATE.defend] = live_e and formation[g] == DEFEND
+        out[c + STATE.retreat] = live_e and move[g] == RETREAT
+    out[N_STATE * n] = time_frac
+
+
+# --------------------------------------------------------------------------- rewards
 @compiled
 def step_report(  # type: ignore[no-untyped-def]
     live, hp0, en0, alive0, hp, energy, alive, n_e, w, outcome, end, cut, reward, term, trunc,
 ):  # fmt: skip
     """Per living agent: reward, terminated, truncated (see ``docs/env.md``).
 
-    ``w`` = (hp weight / initial HP, energy weight / initial energy, kill reward, win
-    reward); ``outcome`` = 1 explorers won, -1 explorers lost, 0 not over. Returns the
-    number of agents still in play.
+    ``w``: the :class:`RewardWeights` vector; ``outcome`` = 1 explorers won, -1
+    explorers lost, 0 not over. Returns the number of agents still in play.
     """
     n = hp.shape[0]
     kills_e = 0  # explorers killed this step
@@ -238,11 +344,11 @@ def step_report(  # type: ignore[no-untyped-def]
     keep = 0
     for r in range(live.shape[0]):
         g = live[r]
-        x = -w[0] * (hp0[g] - hp[g]) - w[1] * (en0[g] - energy[g])
+        x = -w[RW.hp] * (hp0[g] - hp[g]) - w[RW.energy] * (en0[g] - energy[g])
         if g < n_e:
-            x += w[2] * kills_a + (w[3] if outcome > 0 else 0.0)
+            x += w[RW.kill] * kills_a + (w[RW.win] if outcome > 0 else 0.0)
         else:
-            x += w[2] * kills_e + (w[3] if outcome < 0 else 0.0)
+            x += w[RW.kill] * kills_e + (w[RW.win] if outcome < 0 else 0.0)
         reward[r] = x
         term[r] = end or not alive[g]
         trunc[r] = cut and not term[r]
@@ -251,29 +357,21 @@ def step_report(  # type: ignore[no-untyped-def]
     return keep
 
 
-@compiled
-def build_state(out, pos, hp, energy, alive, formation, move, n_e, q, time_frac):  # type: ignore[no-untyped-def]
-    """The centralised state: 8 values an agent (``STATE_FIELDS``) then the time."""
-    n = pos.shape[0]
-    for g in range(n):
-        c = 8 * g
-        out[c] = pos[g, 0] / q[Q_W]
-        out[c + 1] = pos[g, 1] / q[Q_H]
-        out[c + 2] = hp[g] / q[Q_HP0]
-        out[c + 3] = energy[g] / q[Q_E0]
-        out[c + 4] = alive[g]
-        live_e = g < n_e and alive[g]
-        out[c + 5] = live_e and formation[g] == ATTACK
-        out[c + 6] = live_e and formation[g] == DEFEND
-        out[c + 7] = live_e and move[g] == RETREAT
-    out[8 * n] = time_frac
-
-
 __all__ = [
+    "RW",
+    "EnvParams",
+    "Q",
+    "RewardWeights",
     "alien_orders",
+    "alien_target",
     "build_obs",
     "build_state",
     "explorer_orders",
-    "perceived_by_team",
+    "explorer_target",
+    "nearest_k",
+    "neighbours_target",
+    "others_block",
+    "pack_env_params",
+    "pack_reward_weights",
     "step_report",
 ]

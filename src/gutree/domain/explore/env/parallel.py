@@ -1,11 +1,12 @@
 """The Explore domain as a PettingZoo ``ParallelEnv`` (``explore_v0``).
 
 A thin layer over :class:`~gutree.domain.explore.sim.Simulator`: an env step turns each
-agent's discrete macro-action into orders (:mod:`env_obs`), hands them to the simulator
+agent's discrete macro-action into orders (:mod:`.observations`), hands them to the simulator
 (``apply_explorer_orders`` / ``apply_alien_orders``), runs ``ticks_per_step`` ticks and
 reads observations, rewards and terminations off the simulator's arrays. No rule of the
 game is coded here. Spaces, the action table, the observation layout and the reward are
-in :mod:`env_spaces` and ``docs/env.md``.
+in :mod:`.spaces` and ``docs/env.md``. At an episode's end every agent's info carries
+the outcome and the costs (:mod:`.episode`).
 
 >>> from gutree.domain.explore.env.parallel import parallel_env
 >>> env = parallel_env(learnable="both", config={"n_explorers": 5, "n_aliens": 5})
@@ -15,6 +16,7 @@ in :mod:`env_spaces` and ``docs/env.md``.
 from __future__ import annotations
 
 from collections.abc import Mapping
+from dataclasses import dataclass
 from typing import Any, ClassVar
 
 import numpy as np
@@ -25,20 +27,14 @@ from pettingzoo.utils.conversions import parallel_to_aec, parallel_to_aec_wrappe
 from gutree.domain.explore.baselines import NearestExplorers, SelfInterestedAliens
 from gutree.domain.explore.config import ExploreConfig
 from gutree.domain.explore.contract import AlienOrders, ExplorerOrders
+from gutree.domain.explore.env.episode import episode_info
 from gutree.domain.explore.env.observations import (
-    N_Q,
-    Q_A_SENSE,
-    Q_E0,
-    Q_E_SENSE,
-    Q_H,
-    Q_HP0,
-    Q_TX,
-    Q_TY,
-    Q_W,
     alien_orders,
     build_obs,
     build_state,
     explorer_orders,
+    pack_env_params,
+    pack_reward_weights,
     step_report,
 )
 from gutree.domain.explore.env.spaces import (
@@ -47,10 +43,15 @@ from gutree.domain.explore.env.spaces import (
     EnvConfig,
     make_spaces,
 )
+from gutree.domain.explore.env.viewer import HumanViewer
 from gutree.domain.explore.sim.simulator import Simulator
 from gutree.domain.explore.sim.state import C_TIMED_OUT
 
 ObsDict = dict[str, np.ndarray]
+StepResult = tuple[
+    ObsDict, dict[str, float], dict[str, bool], dict[str, bool], dict[str, dict[str, Any]]
+]
+RENDER_MODES = ("human", "rgb_array")
 
 
 def _world(config: ExploreConfig | Mapping[str, Any] | None) -> ExploreConfig:
@@ -59,6 +60,28 @@ def _world(config: ExploreConfig | Mapping[str, Any] | None) -> ExploreConfig:
     if isinstance(config, ExploreConfig):
         return config
     return ExploreConfig.from_dict(config)
+
+
+@dataclass(frozen=True, slots=True)
+class _Buffers:
+    """The env's fixed arrays, built once (:meth:`ExploreParallelEnv._build_buffers`)."""
+
+    #: the kernels' config vector (:func:`~.observations.pack_env_params`)
+    q: np.ndarray
+    #: the reward weights (:func:`~.observations.pack_reward_weights`)
+    weights: np.ndarray
+    #: every agent's last action (global index)
+    actions: np.ndarray
+    #: the explorers' formation, target, group and move orders being built
+    explorer_orders: np.ndarray
+    #: the aliens' target and mode orders being built
+    alien_orders: np.ndarray
+    #: communication rounds charged per explorer
+    comm: np.ndarray
+    #: per live agent: reward, terminated, truncated
+    reward: np.ndarray
+    term: np.ndarray
+    trunc: np.ndarray
 
 
 class ExploreParallelEnv(ParallelEnv[str, np.ndarray, int]):  # type: ignore[misc]
@@ -70,16 +93,17 @@ class ExploreParallelEnv(ParallelEnv[str, np.ndarray, int]):  # type: ignore[mis
         The world: an :class:`ExploreConfig`, a mapping for ``ExploreConfig.from_dict``,
         or ``None`` for the paper's defaults (25 vs 25).
     render_mode
-        ``None`` or ``"rgb_array"``.
+        ``None``, ``"rgb_array"`` (:meth:`render` returns the frame) or ``"human"``
+        (:meth:`render` shows it in a matplotlib window, without blocking).
     trace_every
         Record a simulator trace every ``k`` ticks (0 = off), for
         :func:`gutree.render.render_replay` via :meth:`trace`.
     **options
-        Fields of :class:`~gutree.domain.explore.env_spaces.EnvConfig`.
+        Fields of :class:`~gutree.domain.explore.env.spaces.EnvConfig`.
     """
 
     metadata: ClassVar[dict[str, Any]] = {
-        "render_modes": ["rgb_array"],
+        "render_modes": list(RENDER_MODES),
         "name": "explore_v0",
         "is_parallelizable": True,
         "render_fps": 10,
@@ -92,14 +116,29 @@ class ExploreParallelEnv(ParallelEnv[str, np.ndarray, int]):  # type: ignore[mis
         trace_every: int = 0,
         **options: Any,
     ) -> None:
-        if render_mode not in (None, "rgb_array"):
-            raise ValueError(f"render_mode: must be None or 'rgb_array', got {render_mode!r}")
+        if render_mode is not None and render_mode not in RENDER_MODES:
+            raise ValueError(f"render_mode: must be None or one of {RENDER_MODES}, "
+                             f"got {render_mode!r}")  # fmt: skip
         self.world = _world(config)
         self.options = EnvConfig.from_dict(options)
         self.render_mode = render_mode
         self.trace_every = int(trace_every)
+        self._n_e = self.world.n_explorers
+        self._build_agents()
+        self._build_spaces()
+        self._buf = self._build_buffers()
+        self._viewer: HumanViewer | None = None
+        self._seedseq: np.random.SeedSequence | None = None
+        self._sim: Simulator | None = None
+        self.agents: list[str] = []
+        self._cycles = 0
+        #: Env steps before truncation (0 = only the step limit); settable.
+        self.max_cycles = self.options.max_cycles
+
+    # ---------------------------------------------------------------- builders
+    def _build_agents(self) -> None:
+        """Agent names, which sides learn, and each name's global slot."""
         w, o = self.world, self.options
-        self._n_e, n = w.n_explorers, w.n_agents
         names_e = [f"explorer_{i}" for i in range(w.n_explorers)]
         names_a = [f"alien_{j}" for j in range(w.n_aliens)]
         self._learn_e = o.learnable in ("explorers", "both")
@@ -109,7 +148,10 @@ class ExploreParallelEnv(ParallelEnv[str, np.ndarray, int]):  # type: ignore[mis
         )
         self._slot = {a: i for i, a in enumerate(names_e + names_a)}
         self._global_all = np.array([self._slot[a] for a in self.possible_agents], np.int64)
-        obs_box, act_e, act_a, self.state_space = make_spaces(o, w)
+
+    def _build_spaces(self) -> None:
+        """One observation Box and one Discrete action space per agent, the state Box."""
+        obs_box, act_e, act_a, self.state_space = make_spaces(self.options, self.world)
         self.observation_spaces = {
             a: spaces.Box(obs_box.low, obs_box.high, dtype=np.float32) for a in self.possible_agents
         }
@@ -117,25 +159,20 @@ class ExploreParallelEnv(ParallelEnv[str, np.ndarray, int]):  # type: ignore[mis
             a: spaces.Discrete(act_e.n if a.startswith("explorer") else act_a.n)
             for a in self.possible_agents
         }
-        self._q = np.zeros(N_Q)
-        self._q[[Q_W, Q_H, Q_TX, Q_TY]] = w.map_width, w.map_height, w.treasure_x, w.treasure_y
-        self._q[[Q_E_SENSE, Q_A_SENSE]] = w.explorer_sensing_range, w.alien_sensing_range
-        self._q[[Q_HP0, Q_E0]] = w.initial_hp, w.initial_energy
-        self._actions = np.zeros(n, dtype=np.int64)
-        self._ord = np.zeros((4, w.n_explorers), dtype=np.int64)
-        self._ord_a = np.zeros((2, w.n_aliens), dtype=np.int64)
-        self._comm = np.zeros(w.n_explorers, dtype=np.int64)
-        self._rew = np.zeros(n)
-        self._term = np.zeros(n, dtype=np.bool_)
-        self._trunc = np.zeros(n, dtype=np.bool_)
-        self._w = np.array([o.hp_cost / w.initial_hp, o.energy_cost / w.initial_energy,
-                            o.kill_reward, o.win_reward])  # fmt: skip
-        self._seedseq: np.random.SeedSequence | None = None
-        self._sim: Simulator | None = None
-        self.agents: list[str] = []
-        self._cycles = 0
-        #: Env steps before truncation (0 = only the step limit); settable.
-        self.max_cycles = o.max_cycles
+
+    def _build_buffers(self) -> _Buffers:
+        w, n = self.world, self.world.n_agents
+        return _Buffers(
+            q=pack_env_params(w),
+            weights=pack_reward_weights(self.options, w),
+            actions=np.zeros(n, dtype=np.int64),
+            explorer_orders=np.zeros((4, w.n_explorers), dtype=np.int64),
+            alien_orders=np.zeros((2, w.n_aliens), dtype=np.int64),
+            comm=np.zeros(w.n_explorers, dtype=np.int64),
+            reward=np.zeros(n),
+            term=np.zeros(n, dtype=np.bool_),
+            trunc=np.zeros(n, dtype=np.bool_),
+        )
 
     # ------------------------------------------------------------------ spaces
     def observation_space(self, agent: str) -> spaces.Space[Any]:
@@ -171,80 +208,93 @@ class ExploreParallelEnv(ParallelEnv[str, np.ndarray, int]):  # type: ignore[mis
         e_pol = None if self._learn_e else NearestExplorers()
         a_pol = None if self._learn_a else SelfInterestedAliens()
         self._sim = Simulator(self.world, e_pol, a_pol, rng, trace_every=self.trace_every)
-        self._actions[:] = 0
+        self._buf.actions[:] = 0
         self._cycles = 0
         self.agents = self.possible_agents[:]
         self._live = self._global_all.copy()
         return self._observe(self._live), {a: {} for a in self.agents}
 
     # -------------------------------------------------------------------- step
-    def step(
-        self, actions: Mapping[str, Any]
-    ) -> tuple[
-        ObsDict, dict[str, float], dict[str, bool], dict[str, bool], dict[str, dict[str, Any]]
-    ]:
+    def step(self, actions: Mapping[str, Any]) -> StepResult:
         """Apply the macro-actions, run ``ticks_per_step`` ticks, report per agent.
 
         An agent without an action in ``actions`` keeps its previous one (initially 0).
+        Phases: record the actions, turn them into orders (:meth:`_order_explorers`,
+        :meth:`_order_aliens`), run the simulator, report (:meth:`_report`).
         """
         sim = self.simulator
         if not self.agents:
             return {}, {}, {}, {}, {}
-        slot, act = self._slot, self._actions
+        slot, act = self._slot, self._buf.actions
         for name, a in actions.items():
             act[slot[name]] = a
-        s, w, o, n_e = sim.state, self.world, self.options, self._n_e
+        s = sim.state
         hp0, en0, alive0 = s.hp.copy(), s.energy.copy(), s.alive.copy()  # before comm costs
         if self._learn_e:
-            team = o.perception == "team"
-            f, t, g, m = self._ord  # start from the orders in force: detect changes
-            f[:], t[:], g[:] = s.formation[:n_e], s.target[:n_e], s.group[:n_e]
-            m[:] = s.move[:n_e]
-            code = explorer_orders(act, s.pos, s.energy, s.hp, s.alive, n_e,
-                                   w.explorer_sensing_range**2, team, f, t, g, m)  # fmt: skip
-            if code < 0:
-                top = N_EXPLORER_ACTIONS - 1
-                raise ValueError(f"actions: explorer actions must be integers in [0, {top}], "
-                                 f"got {act[:n_e].tolist()}")  # fmt: skip
-            if code:
-                self._comm[:] = np.where(s.alive[:n_e], o.comm_rounds, 0) if team else 0
-                sim.apply_explorer_orders(ExplorerOrders(f, t, g, self._comm, m))
+            self._order_explorers(sim)
         if self._learn_a:
-            ta, ma = self._ord_a
-            ta[:], ma[:] = s.target[n_e:], s.mode[n_e:]
-            code = alien_orders(act, s.pos, s.energy, s.hp, s.alive, n_e,
-                                w.alien_sensing_range**2, s.target, ta, ma)  # fmt: skip
-            if code < 0:
-                raise ValueError(f"actions: alien actions must be integers in [0, "
-                                 f"{N_ALIEN_ACTIONS - 1}], got {act[n_e:].tolist()}")  # fmt: skip
-            if code:
-                sim.apply_alien_orders(AlienOrders(ta, ma))
-        sim.step(o.ticks_per_step)
+            self._order_aliens(sim)
+        sim.step(self.options.ticks_per_step)
         self._cycles += 1
         return self._report(hp0, en0, alive0)
 
-    def _report(
-        self, hp0: np.ndarray, en0: np.ndarray, alive0: np.ndarray
-    ) -> tuple[
-        ObsDict, dict[str, float], dict[str, bool], dict[str, bool], dict[str, dict[str, Any]]
-    ]:
-        sim, n_e = self.simulator, self._n_e
+    def _order_explorers(self, sim: Simulator) -> None:
+        """The explorers' actions as orders; charged communication if they changed."""
+        s, o, n_e, act = sim.state, self.options, self._n_e, self._buf.actions
+        team = o.perception == "team"
+        f, t, g, m = self._buf.explorer_orders  # start from the orders in force: changes
+        f[:], t[:], g[:] = s.formation[:n_e], s.target[:n_e], s.group[:n_e]
+        m[:] = s.move[:n_e]
+        code = explorer_orders(act, s.pos, s.energy, s.hp, s.alive, n_e,
+                               self.world.explorer_sensing_range**2, team, f, t, g, m)  # fmt: skip
+        if code < 0:
+            top = N_EXPLORER_ACTIONS - 1
+            raise ValueError(f"actions: explorer actions must be integers in [0, {top}], "
+                             f"got {act[:n_e].tolist()}")  # fmt: skip
+        if code:
+            comm = self._buf.comm
+            comm[:] = np.where(s.alive[:n_e], o.comm_rounds, 0) if team else 0
+            sim.apply_explorer_orders(ExplorerOrders(f, t, g, comm, m))
+
+    def _order_aliens(self, sim: Simulator) -> None:
+        """The aliens' actions as orders."""
+        s, n_e, act = sim.state, self._n_e, self._buf.actions
+        ta, ma = self._buf.alien_orders
+        ta[:], ma[:] = s.target[n_e:], s.mode[n_e:]
+        code = alien_orders(act, s.pos, s.energy, s.hp, s.alive, n_e,
+                            self.world.alien_sensing_range**2, s.target, ta, ma)  # fmt: skip
+        if code < 0:
+            raise ValueError(f"actions: alien actions must be integers in [0, "
+                             f"{N_ALIEN_ACTIONS - 1}], got {act[n_e:].tolist()}")  # fmt: skip
+        if code:
+            sim.apply_alien_orders(AlienOrders(ta, ma))
+
+    def _report(self, hp0: np.ndarray, en0: np.ndarray, alive0: np.ndarray) -> StepResult:
+        """Observations, rewards, terminations, truncations and infos of the agents that
+        were in play; the agents that are done leave. At the episode's end every info
+        carries :func:`~.episode.episode_info`."""
+        sim, n_e, b = self.simulator, self._n_e, self._buf
         s = sim.state
         timed_out = bool(s.counters[C_TIMED_OUT] > 0)
         outcome = 0 if not sim.done else (1 if sim.won else -1)
         end = sim.done and not timed_out
-        cut = timed_out or (self.max_cycles > 0 and self._cycles >= self.max_cycles)
+        max_cut = self.max_cycles > 0 and self._cycles >= self.max_cycles
+        cut = timed_out or max_cut
         live = self._live
         m = live.shape[0]
-        reward, term_arr, trunc_arr = self._rew[:m], self._term[:m], self._trunc[:m]
+        reward, term_arr, trunc_arr = b.reward[:m], b.term[:m], b.trunc[:m]
         keep_n = step_report(live, hp0, en0, alive0, s.hp, s.energy, s.alive, n_e,
-                             self._w, outcome, end, cut, reward, term_arr, trunc_arr)  # fmt: skip
+                             b.weights, outcome, end, cut, reward, term_arr, trunc_arr)  # fmt: skip
         names = self.agents
         obs = self._observe(live)
         rewards = dict(zip(names, reward.tolist(), strict=True))
         terms = dict(zip(names, term_arr.tolist(), strict=True))
         truncs = dict(zip(names, trunc_arr.tolist(), strict=True))
-        infos: dict[str, dict[str, Any]] = {a: {} for a in names}
+        if keep_n == 0:
+            final = episode_info(sim, max_cut)
+            infos: dict[str, dict[str, Any]] = {a: dict(final) for a in names}
+        else:
+            infos = {a: {} for a in names}
         if keep_n < m:
             keep = ~(term_arr | trunc_arr)
             self.agents = [a for a, k in zip(names, keep.tolist(), strict=True) if k]
@@ -259,7 +309,7 @@ class ExploreParallelEnv(ParallelEnv[str, np.ndarray, int]):  # type: ignore[mis
         s, o = self.simulator.state, self.options
         out = np.empty((live.shape[0], o.obs_dim), dtype=np.float32)
         build_obs(out, live, s.pos, s.hp, s.energy, s.alive, s.formation, s.move, s.target,
-                  self._n_e, self._q, self._time(), o.k_allies, o.k_enemies,
+                  self._n_e, self._buf.q, self._time(), o.k_allies, o.k_enemies,
                   o.perception == "team")  # fmt: skip
         return dict(zip(self.agents, out, strict=True))
 
@@ -268,26 +318,36 @@ class ExploreParallelEnv(ParallelEnv[str, np.ndarray, int]):  # type: ignore[mis
         s = self.simulator.state
         out = np.empty(self.state_space.shape, dtype=np.float32)
         build_state(out, s.pos, s.hp, s.energy, s.alive, s.formation, s.move, self._n_e,
-                    self._q, self._time())  # fmt: skip
+                    self._buf.q, self._time())  # fmt: skip
         return out
 
     # ------------------------------------------------------------- rendering
     def render(self) -> np.ndarray | None:
-        """An ``(H, W, 3)`` uint8 frame with ``render_mode="rgb_array"``; else ``None``."""
-        if self.render_mode != "rgb_array":
+        """With ``render_mode="rgb_array"``, an ``(H, W, 3)`` uint8 frame; with
+        ``"human"``, the frame shown in a matplotlib window (non-blocking; ``None``);
+        else ``None``."""
+        if self.render_mode is None:
             return None
         from gutree.render.frame import render_state  # lazy: optional rendering layer
 
-        sim = self.simulator
-        return render_state(sim.state, self.world, caption="explore_v0")
+        frame = render_state(self.simulator.state, self.world, caption="explore_v0")
+        if self.render_mode == "rgb_array":
+            return frame
+        if self._viewer is None:
+            self._viewer = HumanViewer(title="explore_v0")
+        self._viewer.show(frame)
+        return None
 
     def trace(self) -> Any:
         """The simulator's trace of this episode (``trace_every > 0``), else ``None``."""
         return self.simulator.trace()
 
     def close(self) -> None:
-        """Release the episode."""
+        """Release the episode (and close the window of ``render_mode="human"``)."""
         self._sim = None
+        if self._viewer is not None:
+            self._viewer.close()
+            self._viewer = None
 
 
 def parallel_env(**kwargs: Any) -> ExploreParallelEnv:

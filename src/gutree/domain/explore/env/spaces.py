@@ -1,4 +1,4 @@
-"""Configuration, action table and observation layout of the PettingZoo env (``env.py``).
+"""Configuration, action table and observation layout of the PettingZoo env (:mod:`.parallel`).
 
 Everything a learner needs to interpret a vector is a constant of this module and is
 documented in ``docs/env.md``.
@@ -24,16 +24,19 @@ import dataclasses
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 from gymnasium import spaces
 
 from gutree.domain.explore.config import ExploreConfig
+from gutree.domain.explore.targeting import RULES
 from gutree.errors import ConfigError, check_known_keys
 
-#: Rule order shared by both sides' targeting actions (``targeting.RULES``).
-RULE_NAMES = ("nearest", "lowest", "highest", "lowest-hp")
+#: Rule order of both sides' targeting actions: a view of the one list
+#: (:data:`gutree.domain.explore.targeting.RULES`; a rule's code is its index).
+RULE_NAMES: tuple[str, ...] = RULES
+N_RULES = len(RULE_NAMES)
 EXPLORER_ACTIONS = (
     "advance",
     *(f"attack-{r}" for r in RULE_NAMES),
@@ -43,17 +46,66 @@ EXPLORER_ACTIONS = (
 ALIEN_ACTIONS = ("hold", *(f"target-{r}" for r in RULE_NAMES), "dependent")
 N_EXPLORER_ACTIONS = len(EXPLORER_ACTIONS)
 N_ALIEN_ACTIONS = len(ALIEN_ACTIONS)
-A_ADVANCE, A_RETREAT = 0, 9
-A_HOLD, A_DEPENDENT = 0, 5
+#: Explorer actions: advance, then attack by rule code ``a - A_ATTACK``, defend by rule
+#: code ``a - A_DEFEND``, retreat.
+A_ADVANCE, A_ATTACK, A_DEFEND = 0, 1, 1 + N_RULES
+A_RETREAT = N_EXPLORER_ACTIONS - 1
+#: Alien actions: hold, target by rule code ``a - A_TARGET``, dependent.
+A_HOLD, A_TARGET = 0, 1
+A_DEPENDENT = N_ALIEN_ACTIONS - 1
 
-#: Own block of an observation.
-OWN_FIELDS = (
-    "x", "y", "hp", "energy", "treasure_dx", "treasure_dy", "patrol", "attack", "defend",
-    "retreat", "has_target", "time", "side",
-)  # fmt: skip
-ALLY_FIELDS = ("present", "dx", "dy", "hp", "energy")
-ENEMY_FIELDS = ("present", "dx", "dy", "hp", "energy", "is_target")
-STATE_FIELDS = ("x", "y", "hp", "energy", "alive", "attack", "defend", "retreat")
+
+class OwnFields(NamedTuple):
+    """Own block of an observation (one float each; flags are 0 / 1)."""
+
+    x: float
+    y: float
+    hp: float
+    energy: float
+    treasure_dx: float
+    treasure_dy: float
+    patrol: float
+    attack: float
+    defend: float
+    retreat: float
+    has_target: float
+    time: float
+    side: float
+
+
+class OtherFields(NamedTuple):
+    """One ally (the first five fields) or enemy (all six) slot of an observation."""
+
+    present: float
+    dx: float
+    dy: float
+    hp: float
+    energy: float
+    is_target: float
+
+
+class StateFields(NamedTuple):
+    """One agent's block of the centralised state."""
+
+    x: float
+    y: float
+    hp: float
+    energy: float
+    alive: float
+    attack: float
+    defend: float
+    retreat: float
+
+
+#: Places of the fields in their blocks, read as ``row[OWN.hp]`` in compiled code
+#: (numba folds a field of a global ``NamedTuple`` of ints into a constant).
+OWN = OwnFields(*range(len(OwnFields._fields)))
+OTHER = OtherFields(*range(len(OtherFields._fields)))
+STATE = StateFields(*range(len(StateFields._fields)))
+OWN_FIELDS: tuple[str, ...] = OwnFields._fields
+ENEMY_FIELDS: tuple[str, ...] = OtherFields._fields
+ALLY_FIELDS: tuple[str, ...] = tuple(f for f in ENEMY_FIELDS if f != "is_target")
+STATE_FIELDS: tuple[str, ...] = StateFields._fields
 N_OWN, N_ALLY, N_ENEMY, N_STATE = (
     len(OWN_FIELDS), len(ALLY_FIELDS), len(ENEMY_FIELDS), len(STATE_FIELDS)
 )  # fmt: skip
@@ -141,16 +193,16 @@ def observation_bounds(cfg: EnvConfig, world: ExploreConfig) -> tuple[np.ndarray
     """
     low = np.zeros(cfg.obs_dim, dtype=np.float32)
     high = np.ones(cfg.obs_dim, dtype=np.float32)
-    low[4:6] = -1.0
+    low[OWN.treasure_dx : OWN.treasure_dy + 1] = -1.0
     sense = min(world.explorer_sensing_range, world.alien_sensing_range)
     reach = float(max(world.map_width, world.map_height) / sense)
     base = N_OWN
     for _ in range(cfg.k_allies):
-        low[base + 1 : base + 3] = -1.0
+        low[base + OTHER.dx : base + OTHER.dy + 1] = -1.0
         base += N_ALLY
     for _ in range(cfg.k_enemies):
-        low[base + 1 : base + 3] = -reach
-        high[base + 1 : base + 3] = reach
+        low[base + OTHER.dx : base + OTHER.dy + 1] = -reach
+        high[base + OTHER.dx : base + OTHER.dy + 1] = reach
         base += N_ENEMY
     return low, high
 
@@ -169,13 +221,24 @@ def make_spaces(
 __all__ = [
     "ALIEN_ACTIONS",
     "ALLY_FIELDS",
+    "A_ADVANCE",
+    "A_ATTACK",
+    "A_DEFEND",
+    "A_DEPENDENT",
+    "A_HOLD",
+    "A_RETREAT",
+    "A_TARGET",
     "ENEMY_FIELDS",
     "EXPLORER_ACTIONS",
     "LEARNABLE",
     "N_ALIEN_ACTIONS",
     "N_EXPLORER_ACTIONS",
+    "OTHER",
+    "OWN",
     "OWN_FIELDS",
     "PERCEPTION",
+    "RULE_NAMES",
+    "STATE",
     "STATE_FIELDS",
     "EnvConfig",
     "make_spaces",
