@@ -142,7 +142,8 @@ def test_one_list_of_rules_with_codes_and_views() -> None:
     from gutree.domain.explore.gut.features_kernel import RANKED_RULES
 
     assert [rule_code(r) for r in RULES] == list(range(len(RULES)))
-    assert tuple(rule_code(r) for r in RULES) == (NEAREST, LOWEST, HIGHEST, LOWEST_HP)
+    named = ("nearest", "lowest", "highest", "lowest-hp")
+    assert tuple(rule_code(r) for r in named) == (NEAREST, LOWEST, HIGHEST, LOWEST_HP)
     assert RULE_NAMES == RULES
     assert TARGET_RULES == GUT_RULES == ("nearest", "lowest", "highest")
     assert RANKED_RULES == (NEAREST, LOWEST, HIGHEST)
