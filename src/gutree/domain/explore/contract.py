@@ -51,7 +51,7 @@ Example, a team that engages the first perceived alien (a complete policy)::
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Protocol, TypeVar, runtime_checkable
 
 import numpy as np
 
@@ -67,7 +67,22 @@ if TYPE_CHECKING:
 
 
 @dataclass(frozen=True)
-class ExplorerView:
+class SideView:
+    """The fields every view has: the tick and the side's own state (``positions`` (n,
+    2); ``hp``, ``energy``, ``unit_attack_cost`` (energy per attack), ``attack_ability``
+    ``t = gamma * e`` (n,); ``alive`` (n,) bool), n being the side's agents."""
+
+    tick: int
+    positions: FloatArray
+    hp: FloatArray
+    energy: FloatArray
+    alive: BoolArray
+    unit_attack_cost: FloatArray
+    attack_ability: FloatArray
+
+
+@dataclass(frozen=True)
+class ExplorerView(SideView):
     """What the explorers can know when they decide (ground truth; information models
     in ``gutree.policies`` decide what a policy may use).
 
@@ -111,13 +126,6 @@ class ExplorerView:
         is built by hand); the simulator always fills them.
     """
 
-    tick: int
-    positions: FloatArray
-    hp: FloatArray
-    energy: FloatArray
-    alive: BoolArray
-    unit_attack_cost: FloatArray
-    attack_ability: FloatArray
     defence_ability: FloatArray
     formation: IntArray
     group: IntArray
@@ -149,8 +157,8 @@ class ExplorerView:
 
     @property
     def n_aliens(self) -> int:
-        """Number of aliens (living or dead)."""
-        return int(self.alien_hp.shape[0])
+        """Number of aliens (living or dead): one entry each in ``alien_hp``."""
+        return len(self.alien_hp)
 
 
 _ORDER_FIELDS = ("formation", "target", "group", "comm_rounds", "move")
@@ -227,7 +235,7 @@ class ExplorerOrders:
 
 
 @dataclass(frozen=True)
-class AlienView:
+class AlienView(SideView):
     """What the aliens can know (each alien its own perception; they do not communicate).
 
     Attributes
@@ -249,13 +257,6 @@ class AlienView:
         Living aliens whose target is missing, dead or out of their sensing range.
     """
 
-    tick: int
-    positions: FloatArray
-    hp: FloatArray
-    energy: FloatArray
-    alive: BoolArray
-    unit_attack_cost: FloatArray
-    attack_ability: FloatArray
     target: IntArray
     mode: IntArray
     perceived: BoolArray
@@ -282,34 +283,33 @@ class AlienOrders:
         _check_int_array("AlienOrders.mode", self.mode, n_aliens, 0, 1)
 
 
+ViewT = TypeVar("ViewT", contravariant=True)
+OrdersT = TypeVar("OrdersT", covariant=True)
+
+
 @runtime_checkable
-class ExplorerPolicy(Protocol):
-    """The explorers' decision maker (GUT (NC/PC/FC), QMIX-greedy, defaults, ...)."""
+class Policy(Protocol[ViewT, OrdersT]):
+    """A side's decision maker: ``name``, ``reset`` and ``decide`` (module docstring)."""
 
     @property
     def name(self) -> str:
-        """Registry name, e.g. ``"gut-fc"``."""
+        """Registry name, e.g. ``"gut-fc"`` or ``"self"``."""
 
     def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
         """Prepare for a new trial (called once before the first decision)."""
 
-    def decide(self, view: ExplorerView, rng: np.random.Generator) -> ExplorerOrders:
-        """Return orders for every explorer given ``view``."""
+    def decide(self, view: ViewT, rng: np.random.Generator) -> OrdersT:
+        """Return orders for every agent of the side given ``view``."""
 
 
 @runtime_checkable
-class AlienPolicy(Protocol):
+class ExplorerPolicy(Policy[ExplorerView, ExplorerOrders], Protocol):
+    """The explorers' decision maker (GUT (NC/PC/FC), QMIX-greedy, the baselines, ...)."""
+
+
+@runtime_checkable
+class AlienPolicy(Policy[AlienView, AlienOrders], Protocol):
     """The aliens' decision maker (self-interested, QMIX-style, ...)."""
-
-    @property
-    def name(self) -> str:
-        """Registry name, e.g. ``"self"``."""
-
-    def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
-        """Prepare for a new trial (called once before the first decision)."""
-
-    def decide(self, view: AlienView, rng: np.random.Generator) -> AlienOrders:
-        """Return orders for every alien given ``view``."""
 
 
 def _check_int_array(name: str, arr: object, n: int, low: int, high: int) -> None:

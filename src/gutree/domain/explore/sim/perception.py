@@ -21,6 +21,8 @@ explorer (shared perception); information models decide what a policy may use.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from gutree._jit import compiled
@@ -115,6 +117,18 @@ def _ro(a: np.ndarray) -> np.ndarray:
     return a
 
 
+def _own(s: ExploreState, side: slice) -> dict[str, Any]:
+    """The fields both views share: the tick and the side's own positions, HP, energy and
+    alive flags (read-only copies)."""
+    return {
+        "tick": s.tick,
+        "positions": _ro(s.pos[side]),
+        "hp": _ro(s.hp[side]),
+        "energy": _ro(s.energy[side]),
+        "alive": _ro(s.alive[side]),
+    }
+
+
 def explorer_view(s: ExploreState, c: ExploreConfig) -> ExplorerView:
     """The explorers' view of ``s`` (read-only copies)."""
     n_e = s.n_explorers
@@ -124,11 +138,7 @@ def explorer_view(s: ExploreState, c: ExploreConfig) -> ExplorerView:
     mask: FloatArray = seen.astype(np.float64)
     hp_lost = c.initial_hp - s.hp[e]
     return ExplorerView(
-        tick=s.tick,
-        positions=_ro(s.pos[e]),
-        hp=_ro(s.hp[e]),
-        energy=_ro(s.energy[e]),
-        alive=_ro(s.alive[e]),
+        **_own(s, e),
         unit_attack_cost=_ro(np.full(n_e, c.explorer_attack_cost)),
         attack_ability=_ro(c.explorer_gamma * s.energy[e]),
         defence_ability=_ro(c.explorer_delta * s.energy[e]),
@@ -165,11 +175,7 @@ def alien_view(s: ExploreState, c: ExploreConfig) -> AlienView:
     tgt = s.target[a]
     valid = (tgt >= 0) & perceived[np.arange(tgt.size), np.maximum(tgt, 0)]
     return AlienView(
-        tick=s.tick,
-        positions=_ro(s.pos[a]),
-        hp=_ro(s.hp[a]),
-        energy=_ro(s.energy[a]),
-        alive=_ro(s.alive[a]),
+        **_own(s, a),
         unit_attack_cost=_ro(np.full(s.n_aliens, c.alien_attack_cost)),
         attack_ability=_ro(c.alien_gamma * s.energy[a]),
         target=_ro(tgt),

@@ -8,17 +8,12 @@ mid-run and resumes with the same trajectory.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
+from gutree.domain.explore import contract
 from gutree.domain.explore.config import ExploreConfig
-from gutree.domain.explore.contract import (
-    AlienOrders,
-    AlienPolicy,
-    AlienView,
-    ExplorerOrders,
-    ExplorerPolicy,
-    ExplorerView,
-)
 from gutree.domain.explore.sim.loop import run_state
 from gutree.domain.explore.sim.mountains import mountain_polygons
 from gutree.domain.explore.sim.params import EV_ALIEN, EV_DONE, EV_EXPLORER, pack_params
@@ -87,8 +82,8 @@ class Simulator:
     def __init__(
         self,
         config: ExploreConfig,
-        explorer_policy: ExplorerPolicy | None,
-        alien_policy: AlienPolicy | None,
+        explorer_policy: contract.ExplorerPolicy | None,
+        alien_policy: contract.AlienPolicy | None,
         rng_or_seed: RngLike,
         trace_every: int | None = None,
     ) -> None:
@@ -172,35 +167,34 @@ class Simulator:
 
     def _handle(self, ev: int) -> bool:
         """Serve the events; return True if one waits for an external decision."""
-        s = self.state
         external = False
-        if ev & EV_EXPLORER:
-            s.counters[C_E_EVENT] = 0.0
-            if self.explorer_policy is None:
-                self.needs_explorer_decision = True
-                external = True
-            else:
-                orders = self.explorer_policy.decide(self.explorer_view(), self.rng)
-                self.apply_explorer_orders(orders)
-        if ev & EV_ALIEN:
-            s.counters[C_A_EVENT] = 0.0
-            if self.alien_policy is None:
-                self.needs_alien_decision = True
-                external = True
-            else:
-                self.apply_alien_orders(self.alien_policy.decide(self.alien_view(), self.rng))
+        explorers = (self.explorer_policy, self.explorer_view, self.apply_explorer_orders)
+        if ev & EV_EXPLORER and self._serve(C_E_EVENT, *explorers):
+            self.needs_explorer_decision = external = True
+        aliens = (self.alien_policy, self.alien_view, self.apply_alien_orders)
+        if ev & EV_ALIEN and self._serve(C_A_EVENT, *aliens):
+            self.needs_alien_decision = external = True
         return external
 
+    def _serve(self, counter: int, policy: Any, view: Any, apply: Any) -> bool:
+        """Clear a side's pending event and let its policy decide; True if it has none
+        (an external driver decides)."""
+        self.state.counters[counter] = 0.0
+        if policy is None:
+            return True
+        apply(policy.decide(view(), self.rng))
+        return False
+
     # -------------------------------------------------------------- views, orders
-    def explorer_view(self) -> ExplorerView:
+    def explorer_view(self) -> contract.ExplorerView:
         """What the explorers can know now."""
         return explorer_view(self.state, self.config)
 
-    def alien_view(self) -> AlienView:
+    def alien_view(self) -> contract.AlienView:
         """What the aliens can know now."""
         return alien_view(self.state, self.config)
 
-    def apply_explorer_orders(self, orders: ExplorerOrders) -> None:
+    def apply_explorer_orders(self, orders: contract.ExplorerOrders) -> None:
         """Put explorer orders in force; charge their communication rounds (one decision).
 
         The formation units are fixed here (:func:`formations.formation_units`): living
@@ -230,7 +224,7 @@ class Simulator:
         if self._trace is not None:
             self._trace.decision(s)
 
-    def apply_alien_orders(self, orders: AlienOrders) -> None:
+    def apply_alien_orders(self, orders: contract.AlienOrders) -> None:
         """Put alien orders in force (aliens do not communicate: no energy charged)."""
         s = self.state
         n_e = s.n_explorers
@@ -285,8 +279,8 @@ class Simulator:
 
 def run_trial(
     config: ExploreConfig,
-    explorer_policy: ExplorerPolicy,
-    alien_policy: AlienPolicy,
+    explorer_policy: contract.ExplorerPolicy,
+    alien_policy: contract.AlienPolicy,
     rng_or_seed: RngLike,
 ) -> TrialResult:
     """Play one trial to the end; the experiments layer's entry point."""
@@ -295,8 +289,8 @@ def run_trial(
 
 def trace_trial(
     config: ExploreConfig,
-    explorer_policy: ExplorerPolicy,
-    alien_policy: AlienPolicy,
+    explorer_policy: contract.ExplorerPolicy,
+    alien_policy: contract.AlienPolicy,
     rng_or_seed: RngLike,
     trace_every: int = 10,
 ) -> tuple[TrialResult, Trace]:

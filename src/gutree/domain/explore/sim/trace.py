@@ -48,6 +48,7 @@ from gutree.domain.explore.sim.state import ExploreState
 class Trace:
     """A recorded trial (see the module docstring for the format)."""
 
+    # the frames
     every: int
     ticks: NDArray[np.int64]
     positions: NDArray[np.float32]
@@ -57,10 +58,7 @@ class Trace:
     formation: NDArray[np.int8]
     target: NDArray[np.int16]
     group: NDArray[np.int8]
-    decision_ticks: NDArray[np.int64]
-    decision_formation: NDArray[np.int16]
-    decision_target: NDArray[np.int16]
-    decision_group: NDArray[np.int16]
+    # the scene
     n_explorers: int
     n_aliens: int
     treasure: NDArray[np.float64]
@@ -68,6 +66,11 @@ class Trace:
     mountains: NDArray[np.float64]
     map_size: NDArray[np.float64]
     circling_radius: float
+    # the decisions
+    decision_ticks: NDArray[np.int64]
+    decision_formation: NDArray[np.int16]
+    decision_target: NDArray[np.int16]
+    decision_group: NDArray[np.int16]
 
     @property
     def n_frames(self) -> int:
