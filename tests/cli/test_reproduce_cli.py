@@ -26,12 +26,12 @@ def test_reproduce_quick_writes_everything_and_resumes(
     args = ["reproduce", "--quick", "--workers", "1", "--seed", "3", "--out", str(out), "--quiet"]
     code, stdout, err = run_cli(args, capsys)
     assert code == 0, err
-    assert "72 trials run" in stdout and "trials/s" in stdout
+    assert "84 trials run" in stdout and "trials/s" in stdout
     for name in ("trials.parquet", "trials.csv", "report.md", "report.html"):
         assert (out / name).is_file()
     assert list((out / "tables").glob("*.md")) and list((out / "figures").glob("*.svg"))
     code, stdout, _ = run_cli(args, capsys)
-    assert code == 0 and "0 trials run" in stdout and "72 already finished" in stdout
+    assert code == 0 and "0 trials run" in stdout and "84 already finished" in stdout
 
 
 @pytest.mark.slow

@@ -12,7 +12,7 @@ from experiments_fake_trial import fake_trial_record
 from gutree.experiments import agreement as agr
 from gutree.experiments import paper
 from gutree.experiments.backends import LocalBackend
-from gutree.experiments.grids import sweep_cells
+from gutree.experiments.grids import paper_cells, sweep_cells
 from gutree.experiments.reproduce import reproduce
 from gutree.experiments.store import load_records
 from gutree.experiments.sweep import sweep
@@ -32,13 +32,13 @@ def run_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
         trial_fn=fake_trial_record,
         progress=False,
     )
-    assert result.stats.ran == 36 * 4
+    assert result.stats.ran == len(paper_cells()) * 4 == 42 * 4
     return out
 
 
 def test_records_and_files(run_dir: Path) -> None:
     records = load_records(run_dir)
-    assert len(records) == 144
+    assert len(records) == 42 * 4
     for name in (
         "trials.parquet",
         "trials.csv",
@@ -135,7 +135,7 @@ def test_rerun_is_a_noop_and_identical(run_dir: Path) -> None:
         trial_fn=fake_trial_record,
         progress=False,
     )
-    assert again.stats.ran == 0 and again.stats.skipped == 144
+    assert again.stats.ran == 0 and again.stats.skipped == 42 * 4
     assert load_records(run_dir) == before
 
 

@@ -42,9 +42,11 @@ def test_root_seed_out_of_range(bad: object) -> None:
 
 def test_paper_cells() -> None:
     inter = interaction_cells()
-    assert len(inter) == 12
+    assert len(inter) == 18  # the paper's 12, and the two baselines at each ratio
     assert {(c.explorers, c.aliens) for c in inter} == {(20, 30), (25, 25), (30, 20)}
-    assert {c.policy for c in inter} == {"gut-nc", "qmix-greedy", "gut-pc", "gut-fc"}
+    assert {c.policy for c in inter} == {
+        "gut-nc", "qmix-greedy", "gut-pc", "gut-fc", "rush", "nearest"
+    }  # fmt: skip
     assert all(
         c.info == "complete" and c.mountains == 0 and c.alien_policy == "self" for c in inter
     )
@@ -58,7 +60,7 @@ def test_paper_cells() -> None:
         for c in mount
     )
     ids = [c.cell_id for c in paper_cells()]
-    assert len(ids) == len(set(ids)) == 36
+    assert len(ids) == len(set(ids)) == 42  # 36 of the paper, 6 of the baselines
 
 
 def test_sweep_cells_cross_product_and_errors() -> None:

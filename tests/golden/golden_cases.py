@@ -30,20 +30,26 @@ TRIAL_CASES: tuple[tuple[str, str, int, int], ...] = (
     ("gut-nc", "qmix-greedy", 2, 8),
     ("qmix-greedy", "self", 0, 9),
     ("qmix-greedy", "self", 2, 10),
+    ("rush", "self", 0, 13),
+)
+#: The same in the explore_v1 world (its rules on: docs/explore-domain.md).
+V1_CASES: tuple[tuple[str, str, int, int], ...] = (
+    ("gut-fc", "self", 0, 14),
+    ("nearest", "self", 2, 15),
+    ("gut-nc", "self", 0, 16),
 )
 TRACE_CASE = ("gut-fc", "self", 2, 11)
 ENV_STEPS = 50
 
 
-def _config(mountains: int) -> ExploreConfig:
-    return ExploreConfig.from_dict({"n_explorers": 25, "n_aliens": 25, "n_mountains": mountains})
+def _config(mountains: int, world: str = "explore_v0") -> ExploreConfig:
+    fields = {"n_explorers": 25, "n_aliens": 25, "n_mountains": mountains}
+    if world == "explore_v1":
+        return ExploreConfig.explore_v1(**fields)
+    return ExploreConfig.from_dict(fields)
 
 
 def _explorer(name: str) -> Any:
-    if name == "nearest":
-        from gutree.domain.explore import NearestExplorers
-
-        return NearestExplorers()
     return make_explorer_policy(name)
 
 
@@ -58,12 +64,21 @@ def _sha(arrays: dict[str, np.ndarray]) -> str:
     return h.hexdigest()
 
 
+def trial_key(case: tuple[str, str, int, int], world: str = "explore_v0") -> str:
+    pol, alien, mountains, seed = case
+    prefix = "" if world == "explore_v0" else f"{world}/"
+    return f"{prefix}{pol}/{alien}/m{mountains}/s{seed}"
+
+
+def trial_record(case: tuple[str, str, int, int], world: str = "explore_v0") -> dict[str, Any]:
+    pol, alien, mountains, seed = case
+    config = _config(mountains, world)
+    return run_trial(config, _explorer(pol), make_alien_policy(alien), seed).to_record()
+
+
 def trial_records() -> dict[str, dict[str, Any]]:
-    out = {}
-    for pol, alien, mountains, seed in TRIAL_CASES:
-        result = run_trial(_config(mountains), _explorer(pol), make_alien_policy(alien), seed)
-        out[f"{pol}/{alien}/m{mountains}/s{seed}"] = result.to_record()
-    return out
+    cases = [(c, "explore_v0") for c in TRIAL_CASES] + [(c, "explore_v1") for c in V1_CASES]
+    return {trial_key(c, w): trial_record(c, w) for c, w in cases}
 
 
 def trace_record() -> dict[str, Any]:

@@ -14,15 +14,13 @@ import pytest
 EXPECTED = json.loads(gc.GOLDEN.read_text())
 
 
+CASES = [(c, "explore_v0") for c in gc.TRIAL_CASES] + [(c, "explore_v1") for c in gc.V1_CASES]
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("case", gc.TRIAL_CASES, ids=lambda c: "/".join(map(str, c)))
-def test_trial_records_are_unchanged(case: tuple[str, str, int, int]) -> None:
-    pol, alien, mountains, seed = case
-    key = f"{pol}/{alien}/m{mountains}/s{seed}"
-    result = gc.run_trial(
-        gc._config(mountains), gc._explorer(pol), gc.make_alien_policy(alien), seed
-    )
-    assert result.to_record() == EXPECTED["trials"][key]
+@pytest.mark.parametrize(("case", "world"), CASES, ids=lambda c: "/".join(map(str, c)))
+def test_trial_records_are_unchanged(case: tuple[str, str, int, int], world: str) -> None:
+    assert gc.trial_record(case, world) == EXPECTED["trials"][gc.trial_key(case, world)]
 
 
 def test_trace_is_unchanged() -> None:

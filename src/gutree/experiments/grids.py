@@ -18,6 +18,8 @@ from gutree.errors import ConfigError
 from gutree.experiments.spec import Cell, Scalar, freeze_overrides
 
 INTERACTION_POLICIES: tuple[str, ...] = ("gut-nc", "qmix-greedy", "gut-pc", "gut-fc")
+#: The obvious baselines played beside the paper's policies (not in the paper).
+INTERACTION_BASELINES: tuple[str, ...] = ("rush", "nearest")
 INTERACTION_RATIOS: tuple[tuple[int, int], ...] = ((20, 30), (25, 25), (30, 20))
 PAPER_INFOS: tuple[str, ...] = ("complete", "linear", "poly")
 EXTRA_INFOS: tuple[str, ...] = ("learned",)
@@ -27,10 +29,13 @@ MOUNTAIN_COUNT = 2
 
 
 def interaction_cells() -> list[Cell]:
-    """The 12 cells of the interaction experiment (ratio-major, policy-minor)."""
+    """The 18 cells of the interaction experiment (ratio-major, policy-minor): the
+    paper's four policies and the two baselines."""
     return [
         Cell("interaction", e, a, policy, "self", "complete", 0)
-        for (e, a), policy in product(INTERACTION_RATIOS, INTERACTION_POLICIES)
+        for (e, a), policy in product(
+            INTERACTION_RATIOS, INTERACTION_POLICIES + INTERACTION_BASELINES
+        )
     ]
 
 

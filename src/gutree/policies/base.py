@@ -36,6 +36,13 @@ class PolicyBase:
                 f"{type(self).__name__}.info: must be an InfoModel, got {type(self.info).__name__}"
             )
 
+    @property
+    def needs_watch(self) -> tuple[float, float]:
+        """The HP and energy below which a need is unmet (the simulator decides again the
+        tick an explorer falls below one: contract, ``needs_watch``)."""
+        c = self.needs_config
+        return c.safety_threshold * c.hp_max, c.basic_threshold * c.energy_max
+
     def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
         """Reset the information model for a new trial."""
         self.info.reset(config, rng)

@@ -24,7 +24,7 @@ from functools import partial
 from types import MappingProxyType
 from typing import Any
 
-from gutree.domain.explore.baselines import SelfInterestedAliens
+from gutree.domain.explore.baselines import NearestExplorers, RushExplorers, SelfInterestedAliens
 from gutree.domain.explore.contract import AlienPolicy, ExplorerPolicy
 from gutree.needs.config import NeedsConfig
 from gutree.policies.aliens import QmixGreedyAliens
@@ -38,11 +38,26 @@ from gutree.policies.qmix_greedy import QmixGreedy
 ExplorerFactory = Callable[..., ExplorerPolicy]
 AlienFactory = Callable[..., AlienPolicy]
 
+
+def _baseline(cls: Callable[..., ExplorerPolicy]) -> ExplorerFactory:
+    """A baseline's factory: it reads the view's truth, so ``info`` and ``needs_config``
+    are accepted and ignored (the factory contract)."""
+
+    def factory(info: Any = None, needs_config: Any = None, **options: Any) -> ExplorerPolicy:
+        del info, needs_config
+        return cls(**options)
+
+    factory.__name__ = factory.__qualname__ = cls.__name__
+    return factory
+
+
 _EXPLORERS: dict[str, ExplorerFactory] = {
     "gut-nc": GutNC,
     "qmix-greedy": QmixGreedy,
     "gut-pc": GutPC,
     "gut-fc": GutFC,
+    "rush": _baseline(RushExplorers),
+    "nearest": _baseline(NearestExplorers),
 }
 _ALIENS: dict[str, AlienFactory] = {"self": SelfInterestedAliens, "qmix-greedy": QmixGreedyAliens}
 #: Explorer policies by name (read-only view; add with :func:`register_explorer_policy`).

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-from gutree.domain.explore.baselines import NearestExplorers, SelfInterestedAliens
+from gutree.domain.explore.baselines import NearestExplorers, RushExplorers, SelfInterestedAliens
 from gutree.domain.explore.codes import (
     ADVANCE,
     ATTACK,
@@ -86,6 +86,7 @@ __all__ = [
     "ExplorerView",
     "KnowledgeSummary",
     "NearestExplorers",
+    "RushExplorers",
     "SelfInterestedAliens",
     "Simulator",
     "Trace",

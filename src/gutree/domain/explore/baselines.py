@@ -1,8 +1,8 @@
-"""The two default policies: :class:`NearestExplorers` and :class:`SelfInterestedAliens`.
-
-``NearestExplorers`` is the explorer baseline ``nearest`` of the registry and the team the
-calibration used; ``SelfInterestedAliens`` is the alien policy ``self`` of the paper. Both
-implement the protocols of :mod:`gutree.domain.explore.contract`.
+"""The simple policies: the explorer baselines :class:`NearestExplorers` (``nearest``) and
+:class:`RushExplorers` (``rush``), and the paper's self-interested aliens
+:class:`SelfInterestedAliens` (``self``). They implement the protocols of
+:mod:`gutree.domain.explore.contract`; the baselines stand beside the paper's policies in
+the interaction table, so that a reader sees whether the GUT beats the obvious answers.
 """
 
 from __future__ import annotations
@@ -88,6 +88,27 @@ class NearestExplorers:
 
 
 @dataclass(frozen=True)
+class RushExplorers:
+    """Baseline ``rush``: every explorer advances to the treasure in Patrol formation and
+    never engages (no target, so no attack; no communication). The obvious answer to a
+    domain that is won by reaching the treasure: it measures what fighting is worth."""
+
+    @property
+    def name(self) -> str:
+        """``"rush"``."""
+        return "rush"
+
+    def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
+        """Stateless: nothing to prepare."""
+        del config, rng
+
+    def decide(self, view: ExplorerView, rng: np.random.Generator) -> ExplorerOrders:
+        """Patrol, no target, advance: the same orders whatever it perceives."""
+        del rng
+        return ExplorerOrders.patrol(view.n_explorers)
+
+
+@dataclass(frozen=True)
 class SelfInterestedAliens:
     """Default alien policy ("self"): self-interested, no communication.
 
@@ -143,4 +164,4 @@ class SelfInterestedAliens:
         return AlienOrders(target.astype(np.int64), mode.astype(np.int64))
 
 
-__all__ = ["NearestExplorers", "SelfInterestedAliens"]
+__all__ = ["NearestExplorers", "RushExplorers", "SelfInterestedAliens"]

@@ -20,6 +20,33 @@ from gutree.limits import ALIENS, EXPLORERS
 
 #: Team sizes and their limits (``gutree.limits``, shared with config files and flags).
 _TEAMS = (("n_explorers", EXPLORERS), ("n_aliens", ALIENS))
+#: The disengagement rules (rules/disengage.py): ``never`` - explore_v0's fight to the end;
+#: ``survivors`` - once the living explorers are no more than the aliens holding a target;
+#: ``fraction`` - once they are no more than ``disengage_fraction`` of the team.
+DISENGAGE = ("never", "survivors", "fraction")
+#: The world versions: explore_v0 (every explore_v1 rule off) and explore_v1.
+WORLDS = ("explore_v0", "explore_v1")
+#: explore_v1: the Unity prototype's layout at scale 1 (one scale for the map and the
+#: ranges), formation neighbours two body radii and a margin apart, and its rules on.
+V1: dict[str, Any] = {
+    "map_width": 240.0,
+    "map_height": 160.0,
+    "start_x": 20.0,
+    "start_y": 80.0,
+    "treasure_x": 220.0,
+    "treasure_y": 80.0,
+    "alien_zone_x_min": 60.0,
+    "alien_zone_x_max": 190.0,
+    "alien_zone_margin": 15.0,
+    "formation_spacing": 7.0,
+    "bodies": True,
+    "disengage": "fraction",
+    "needs_events": True,
+    "patrol_arm": 3,
+}
+#: The fields whose values make a world explore_v1 (any one differing from explore_v0).
+V1_RULES = ("bodies", "disengage", "needs_events", "patrol_arm")
+
 #: Fields that must be integers >= 1.
 _POSITIVE_INT = ("attack_period", "step_limit", "mountain_sides")
 #: Fields that must be integers >= 0.
@@ -58,6 +85,7 @@ _NONNEGATIVE = (
     "explorer_hp_per_hit",
     "alien_hp_per_hit",
     "mountain_gap",
+    "disengage_fraction",
 )
 
 
@@ -121,6 +149,12 @@ class ExploreConfig:
     mountain_gap: float = 24.0
     mountain_position: float = 0.5
     edge_tie_wait: int = 20
+    # the rules of explore_v1, off in explore_v0 (docs/explore-domain.md, "World versions")
+    bodies: bool = False
+    disengage: str = "never"
+    disengage_fraction: float = 0.2
+    needs_events: bool = False
+    patrol_arm: int = 0
     # timing
     step_limit: int = 60_000
     redecision_period: int = 0
@@ -154,6 +188,18 @@ class ExploreConfig:
     def replace(self, **changes: Any) -> ExploreConfig:
         """Return a copy with ``changes`` applied (validated like :meth:`from_dict`)."""
         return ExploreConfig.from_dict({**self.to_dict(), **changes})
+
+    @classmethod
+    def explore_v1(cls, **changes: Any) -> ExploreConfig:
+        """The explore_v1 world (:data:`V1` over the defaults), with ``changes`` applied."""
+        return cls.from_dict({**V1, **changes})
+
+    @property
+    def world(self) -> str:
+        """``explore_v1`` if any of its rules is on (:data:`V1_RULES`), else ``explore_v0``."""
+        base = ExploreConfig.__dataclass_fields__
+        v1 = any(getattr(self, f) != base[f].default for f in V1_RULES)
+        return WORLDS[1] if v1 else WORLDS[0]
 
     @property
     def n_agents(self) -> int:
@@ -225,6 +271,24 @@ def _validate_relations(cfg: ExploreConfig) -> None:
     if cfg.weak_modifier > cfg.strong_modifier:
         raise _fail("weak_modifier", f"<= strong_modifier = {cfg.strong_modifier}",
                     cfg.weak_modifier)  # fmt: skip
+    if cfg.bodies and cfg.formation_spacing < 2 * cfg.explorer_body_radius:
+        raise _fail("formation_spacing", f">= 2 * explorer_body_radius = "
+                    f"{2 * cfg.explorer_body_radius} with bodies (neighbours must not overlap)",
+                    cfg.formation_spacing)  # fmt: skip
+    for name in ("bodies", "needs_events"):
+        if not isinstance(getattr(cfg, name), bool):
+            raise _fail(name, "true or false", getattr(cfg, name))
+    if (
+        isinstance(cfg.patrol_arm, bool)
+        or not isinstance(cfg.patrol_arm, int)
+        or not (0 <= cfg.patrol_arm <= 10)
+    ):
+        raise _fail("patrol_arm", "an integer in [0, 10] (0: one arrow, arms of a third of "
+                    "the team)", cfg.patrol_arm)  # fmt: skip
+    if not 0 <= cfg.disengage_fraction < 1:
+        raise _fail("disengage_fraction", "in [0, 1)", cfg.disengage_fraction)
+    if cfg.disengage not in DISENGAGE:
+        raise _fail("disengage", f"one of {', '.join(DISENGAGE)}", cfg.disengage)
     if cfg.mountain_sides < 3:
         raise _fail("mountain_sides", ">= 3", cfg.mountain_sides)
     if cfg.n_mountains > 2:
@@ -232,6 +296,12 @@ def _validate_relations(cfg: ExploreConfig) -> None:
     if not (isinstance(cfg.mountain_position, float | int) and 0 < cfg.mountain_position < 1):
         raise _fail("mountain_position", "in (0, 1) (a fraction of the start-to-treasure line)",
                     cfg.mountain_position)  # fmt: skip
+    _validate_layout(cfg)
+
+
+def _validate_layout(cfg: ExploreConfig) -> None:
+    from gutree.domain.explore.sim.world import layout_problem  # the layout lives there
+
     dist = math.hypot(cfg.treasure_x - cfg.start_x, cfg.treasure_y - cfg.start_y)
     if dist <= cfg.circling_radius:
         raise _fail(
@@ -239,3 +309,6 @@ def _validate_relations(cfg: ExploreConfig) -> None:
             f"< start-to-treasure distance = {dist:.6g} (else the trial is won at tick 0)",
             cfg.circling_radius,
         )
+    problem = layout_problem(cfg)
+    if problem is not None:
+        raise ConfigError(problem)

@@ -19,8 +19,11 @@ side) everywhere in this module.
   (orders of dead explorers are ignored). Randomness comes only from ``rng``.
 
 Optional, per order: ``comm_rounds`` (0 = no communication, no energy charged),
-``move`` (ADVANCE by default), ``group`` (0). To be usable by name, register a factory
-(``gutree.policies.register_explorer_policy``), which is called with ``info=`` and
+``move`` (ADVANCE by default), ``group`` (0). Optional attribute ``needs_watch``: a pair
+``(hp, energy)``; an explorer whose HP (energy) falls below it is a decision event at the
+next tick (a policy that gates on the needs hierarchy declares its thresholds so). To
+be usable by name, register a factory (``gutree.policies.register_explorer_policy``),
+which is called with ``info=`` and
 ``needs_config=`` (accept and ignore them if unused); check it with
 ``gutree.policies.check_explorer_policy``. An alien policy (:class:`AlienPolicy`) is the
 same with :class:`AlienView` and :class:`AlienOrders`.

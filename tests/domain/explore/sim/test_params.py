@@ -32,6 +32,8 @@ NOT_IN_KERNELS = {
     "mountain_gap": "mountains.mountain_polygons",
     "mountain_position": "mountains.mountain_polygons",
     "trace_every": "Simulator (the trace recorder)",
+    "disengage": "pack_params, as its code disengage_rule",
+    "needs_events": "Simulator (sets watch_hp / watch_energy from the policy)",
 }
 RULES = Path(params.__file__).parent
 

@@ -2,10 +2,12 @@
 
 One tick is the phases of :mod:`.rules`, in order::
 
-    sense     perception and Algorithm 1's triggers        (rules/sense.py)
-    move      explorers, then aliens                       (rules/movement.py)
-    fight     attacks, damage, deaths                      (rules/combat.py)
-    outcome   won, lost, timed out                         (rules/outcome.py)
+    sense      perception and Algorithm 1's triggers       (rules/sense.py)
+    disengage  the team breaks off the fight               (rules/disengage.py)
+    move       explorers, then aliens                      (rules/movement.py)
+    separate   bodies pushed apart                         (rules/bodies.py)
+    fight      attacks, damage, deaths                     (rules/combat.py)
+    outcome    won, lost, timed out                        (rules/outcome.py)
 
 :func:`run_ticks` loops over ticks and returns to Python only when a policy must decide
 (before acting on that tick) or the trial ends, so the hot path never touches Python
@@ -23,8 +25,11 @@ from __future__ import annotations
 from gutree._jit import compiled
 from gutree.domain.explore.codes import FloatArray
 from gutree.domain.explore.sim.params import EV_ALIEN, EV_DONE, EV_EXPLORER
+from gutree.domain.explore.sim.params import INDEX as I
+from gutree.domain.explore.sim.rules.bodies import separate
 from gutree.domain.explore.sim.rules.combat import fight
-from gutree.domain.explore.sim.rules.movement import move_aliens, move_explorers
+from gutree.domain.explore.sim.rules.disengage import disengage
+from gutree.domain.explore.sim.rules.movement import move_aliens, move_explorers, pay_moves
 from gutree.domain.explore.sim.rules.outcome import outcome
 from gutree.domain.explore.sim.rules.sense import sense
 from gutree.domain.explore.sim.state import C_DONE, C_TICK, ExploreState
@@ -37,9 +42,13 @@ def tick(  # type: ignore[no-untyped-def]
     polys_e, polys_a, n_e,
 ):  # fmt: skip
     """One tick after sensing: the phases in order."""
+    disengage(alive, target, counters, p, n_e)
+    start = pos.copy()
     move_explorers(pos, heading, energy, alive, unit, target, formation, slot, move,
                    edge_dir, edge_wait, moves, counters, p, polys_e, n_e)  # fmt: skip
     move_aliens(pos, heading, energy, alive, target, moves, counters, p, polys_a, n_e)
+    if separate(pos, alive, p, polys_e, polys_a, n_e) >= 0 and p[I.bodies] > 0:
+        pay_moves(start, pos, energy, moves, counters, p, n_e)
     fight(pos, hp, energy, alive, target, formation, move, cooldown, hits, attacks,
           died_pending, hp_uc, counters, p, n_e)  # fmt: skip
     counters[C_TICK] += 1
@@ -49,8 +58,8 @@ def tick(  # type: ignore[no-untyped-def]
 @compiled
 def run_ticks(  # type: ignore[no-untyped-def]
     pos, heading, hp, energy, alive, unit, target, formation, slot, move, cooldown,
-    edge_dir, edge_wait, moves, hits, attacks, unseen, known, new_pending, died_pending, hp_uc,
-    counters, p, polys_e, polys_a, n_e, max_ticks, skip_sense, stop_mask,
+    edge_dir, edge_wait, moves, hits, attacks, need, unseen, known, new_pending, died_pending,
+    hp_uc, counters, p, polys_e, polys_a, n_e, max_ticks, skip_sense, stop_mask,
 ):  # fmt: skip
     """Run up to ``max_ticks`` ticks; return at an event in ``stop_mask`` (before acting
     on that tick, so the caller decides and resumes with ``skip_sense=True``) or at the
@@ -61,7 +70,8 @@ def run_ticks(  # type: ignore[no-untyped-def]
         if counters[C_DONE] > 0:
             return EV_DONE, ran
         if not skip:
-            ev = sense(pos, alive, target, move, unseen, known, new_pending, counters, p, n_e)
+            ev = sense(pos, hp, energy, alive, target, move, need, unseen, known, new_pending,
+                       counters, p, n_e)  # fmt: skip
             if ev & stop_mask:
                 return ev, ran
         skip = False
@@ -87,7 +97,8 @@ def run_state(
     ev, ran = run_ticks(
         s.pos, s.heading, s.hp, s.energy, s.alive, s.unit, s.target, s.formation, s.slot,
         s.move, s.cooldown, s.edge_dir, s.edge_wait, s.moves, s.hits_received, s.attacks,
-        s.unseen, s.known, s.new_pending, s.died_pending, s.hp_uc, s.counters, p, polys_e, polys_a,
+        s.need, s.unseen, s.known, s.new_pending, s.died_pending, s.hp_uc, s.counters, p,
+        polys_e, polys_a,
         s.n_explorers, max_ticks, skip_sense, stop_mask,
     )  # fmt: skip
     return int(ev), int(ran)

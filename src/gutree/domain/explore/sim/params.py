@@ -26,7 +26,7 @@ from typing import NamedTuple
 import numpy as np
 
 from gutree.domain.explore.codes import FloatArray
-from gutree.domain.explore.config import ExploreConfig
+from gutree.domain.explore.config import DISENGAGE, ExploreConfig
 
 #: Event bits returned by the tick loop (:func:`gutree.domain.explore.sim.loop.run_ticks`).
 EV_EXPLORER, EV_ALIEN, EV_DONE = 1, 2, 4
@@ -67,13 +67,23 @@ class Params(NamedTuple):
     map_height: float
     #: derived: :func:`retreat_clear_ticks`
     retreat_clear_ticks: float
+    patrol_arm: float
+    #: 1.0 when bodies may not overlap (``ExploreConfig.bodies``, a bool)
+    bodies: float
+    #: derived: ``ExploreConfig.disengage`` as its index in ``DISENGAGE``
+    disengage_rule: float
+    disengage_fraction: float
+    #: set by the simulator from the explorer policy (contract: ``needs_watch``): an
+    #: explorer whose HP (energy) falls below it triggers a decision; -1 = not watched
+    watch_hp: float
+    watch_energy: float
 
 
 #: Index of each field in the float vector the kernels take (``p[I.step_length]``).
 INDEX = Params(*range(len(Params._fields)))
 
 #: ``Params`` fields that are not config fields (computed by :func:`pack_params`).
-DERIVED = ("retreat_clear_ticks",)
+DERIVED = ("retreat_clear_ticks", "disengage_rule", "watch_hp", "watch_energy")
 
 
 def retreat_clear_ticks(c: ExploreConfig) -> int:
@@ -84,12 +94,23 @@ def retreat_clear_ticks(c: ExploreConfig) -> int:
 
 def pack_params(c: ExploreConfig) -> FloatArray:
     """The config's simulator fields as the kernels' float vector (order: ``Params``)."""
-    derived = {"retreat_clear_ticks": float(retreat_clear_ticks(c))}
+    derived = {
+        "retreat_clear_ticks": float(retreat_clear_ticks(c)),
+        "disengage_rule": float(DISENGAGE.index(c.disengage)),
+        "watch_hp": -1.0,
+        "watch_energy": -1.0,
+    }
     values = {
         name: derived[name] if name in derived else float(getattr(c, name))
         for name in Params._fields
     }
     return np.array([values[name] for name in Params._fields], dtype=np.float64)
+
+
+def watch_needs(p: FloatArray, levels: tuple[float, float] | None) -> None:
+    """Put the explorer policy's needs levels (HP, energy) into ``p`` (None: unwatched)."""
+    hp, energy = levels if levels is not None else (-1.0, -1.0)
+    p[int(INDEX.watch_hp)], p[int(INDEX.watch_energy)] = float(hp), float(energy)
 
 
 __all__ = ["DERIVED", "EV_ALIEN", "EV_DONE", "EV_EXPLORER", "Params", "pack_params",

@@ -47,6 +47,15 @@ class TrialResult:
         Survivors at the end.
     explorer_mean_energy, explorer_mean_hp : float
         Mean energy and HP of the surviving explorers at the end (0 if none).
+    attack_orders, defend_orders : int
+        Orders that gave a living explorer a target, by its formation (Attack, Defend),
+        summed over the explorers' decision events (a team decision counts each member):
+        attack share = attack_orders / (attack_orders + defend_orders), the statistic of
+        the authors' records.
+    disengaged_at : int
+        Tick at which the team disengaged (``ExploreConfig.disengage``), -1 if never.
+    world : str
+        The world version whose rules played (``explore_v1``).
     policy, alien_policy : str
         Names of the policies that played.
     """
@@ -73,6 +82,10 @@ class TrialResult:
     aliens_alive: int
     explorer_mean_energy: float
     explorer_mean_hp: float
+    attack_orders: int
+    defend_orders: int
+    disengaged_at: int
+    world: str
     policy: str
     alien_policy: str
 

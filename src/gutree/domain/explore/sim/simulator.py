@@ -13,10 +13,17 @@ from typing import Any
 import numpy as np
 
 from gutree.domain.explore import contract
+from gutree.domain.explore.codes import ATTACK, DEFEND
 from gutree.domain.explore.config import ExploreConfig
 from gutree.domain.explore.sim.loop import run_state
 from gutree.domain.explore.sim.mountains import mountain_polygons
-from gutree.domain.explore.sim.params import EV_ALIEN, EV_DONE, EV_EXPLORER, pack_params
+from gutree.domain.explore.sim.params import (
+    EV_ALIEN,
+    EV_DONE,
+    EV_EXPLORER,
+    pack_params,
+    watch_needs,
+)
 from gutree.domain.explore.sim.perception import alien_view, explorer_view
 from gutree.domain.explore.sim.result import TrialResult
 from gutree.domain.explore.sim.rules.formations import formation_units
@@ -27,8 +34,12 @@ from gutree.domain.explore.sim.state import (
     C_A_EVENT,
     C_A_HP,
     C_A_MOVES,
+    C_ATTACK_ORDERS,
     C_COMM,
     C_DECISIONS,
+    C_DEFEND_ORDERS,
+    C_DISENGAGE_TICK,
+    C_DISENGAGED,
     C_DONE,
     C_E_ATTACKS,
     C_E_ENERGY,
@@ -93,6 +104,8 @@ class Simulator:
         self.explorer_policy = explorer_policy
         self.alien_policy = alien_policy
         self._params = pack_params(config)
+        if config.needs_events:
+            watch_needs(self._params, getattr(explorer_policy, "needs_watch", None))
         self._polys_e = mountain_polygons(config, config.explorer_body_radius)
         self._polys_a = mountain_polygons(config, config.alien_body_radius)
         self._skip_sense = False
@@ -216,6 +229,9 @@ class Simulator:
         s.energy[:n_e] = new_e
         s.counters[C_COMM] += float(rounds.sum())
         s.counters[C_DECISIONS] += 1.0
+        engaged = s.alive[:n_e] & (orders.target >= 0)
+        s.counters[C_ATTACK_ORDERS] += float((engaged & (orders.formation == ATTACK)).sum())
+        s.counters[C_DEFEND_ORDERS] += float((engaged & (orders.formation == DEFEND)).sum())
         s.counters[C_LAST_DEC] = float(s.tick)
         s.counters[C_E_EVENT] = 0.0
         s.new_pending[:] = False
@@ -272,6 +288,10 @@ class Simulator:
             aliens_alive=int(s.alive[n_e:].sum()),
             explorer_mean_energy=float(s.energy[:n_e][alive_e].mean()) if alive_e.any() else 0.0,
             explorer_mean_hp=float(s.hp[:n_e][alive_e].mean()) if alive_e.any() else 0.0,
+            attack_orders=int(k[C_ATTACK_ORDERS]),
+            defend_orders=int(k[C_DEFEND_ORDERS]),
+            disengaged_at=int(k[C_DISENGAGE_TICK]) if k[C_DISENGAGED] > 0 else -1,
+            world=c.world,
             policy=self.explorer_policy.name if self.explorer_policy else "external",
             alien_policy=self.alien_policy.name if self.alien_policy else "external",
         )

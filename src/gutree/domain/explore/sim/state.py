@@ -23,7 +23,8 @@ C_E_MOVES, C_A_MOVES, C_E_ATTACKS, C_A_ATTACKS = 5, 6, 7, 8
 C_DECISIONS, C_A_DECISIONS, C_COMM = 9, 10, 11
 C_WON, C_DONE, C_WIN_TICK = 12, 13, 14
 C_E_EVENT, C_A_EVENT, C_LAST_DEC, C_TIMED_OUT = 15, 16, 17, 18
-N_COUNTERS = 19
+C_ATTACK_ORDERS, C_DEFEND_ORDERS, C_DISENGAGED, C_DISENGAGE_TICK = 19, 20, 21, 22
+N_COUNTERS = 23
 
 
 @dataclass
@@ -66,6 +67,9 @@ class ExploreState:
         Ticks spent stopped on an Edge tie.
     moves, hits_received, attacks : (n,) float64
         Per-agent movement steps (fractional), hits received and attacks made.
+    need : (n_e,) int64
+        The needs level last sensed for explorer i (0 met, 1 basic unmet, 2 safety unmet
+        against the policy's ``needs_watch`` levels): a rise is a decision event.
     unseen : (n_e,) int64
         Consecutive ticks in which explorer i perceived no living alien (0 = it perceived
         one at the last sense; 1 at the start): the retreat-over and contact decision
@@ -81,7 +85,8 @@ class ExploreState:
     counters : (N_COUNTERS,) float64
         Tick, energy / HP spent per side, moves, attacks, decisions, communication
         rounds, won, done, win tick, pending explorer / alien events, tick of the last
-        explorer decision, timed out (indices ``C_*`` in this module).
+        explorer decision, timed out, attack / defend orders given, disengaged and the
+        tick it happened (indices ``C_*`` in this module).
     """
 
     pos: FloatArray
@@ -103,6 +108,7 @@ class ExploreState:
     moves: FloatArray
     hits_received: FloatArray
     attacks: FloatArray
+    need: IntArray
     unseen: IntArray
     known: BoolArray
     new_pending: BoolArray
@@ -164,6 +170,7 @@ def empty_state(n_explorers: int, n_aliens: int) -> ExploreState:
         moves=np.zeros(n),
         hits_received=np.zeros(n),
         attacks=np.zeros(n),
+        need=np.zeros(n_explorers, dtype=np.int64),
         unseen=np.ones(n_explorers, dtype=np.int64),
         known=np.zeros(n_aliens, dtype=np.bool_),
         new_pending=np.zeros(n_aliens, dtype=np.bool_),

@@ -40,7 +40,13 @@ from gutree.domain.explore.codes import HOLD, RETREAT
 from gutree.domain.explore.sim.params import INDEX as I
 from gutree.domain.explore.sim.rules.edge import edge_side, push_out, ray_hit, tie_break
 from gutree.domain.explore.sim.rules.formations import slot_offset
-from gutree.domain.explore.sim.state import C_A_ENERGY, C_A_MOVES, C_E_ENERGY, C_E_MOVES
+from gutree.domain.explore.sim.state import (
+    C_A_ENERGY,
+    C_A_MOVES,
+    C_DISENGAGED,
+    C_E_ENERGY,
+    C_E_MOVES,
+)
 
 
 @compiled
@@ -73,30 +79,34 @@ def _group_stats(pos, alive, energy, unit, slot, n_e):  # type: ignore[no-untype
 
 
 @compiled
-def _mean_offset(formation: int, n: int, spacing: float) -> tuple[float, float]:
+def _mean_offset(formation: int, n: int, spacing: float, arm: int) -> tuple[float, float]:
     mx = 0.0
     my = 0.0
     for s in range(n):
-        ox, oy = slot_offset(formation, s, n, spacing)
+        ox, oy = slot_offset(formation, s, n, spacing, arm)
         mx += ox
         my += oy
     return mx / max(n, 1), my / max(n, 1)
 
 
 @compiled
-def _desired(i, pos, alive, unit, target, formation, slot, move, cnt, cen, p, n_e):  # type: ignore[no-untyped-def]
-    """Point explorer i heads for and the route length checked for mountains."""
+def _desired(i, pos, alive, unit, target, formation, slot, move, cnt, cen, p, n_e, free):  # type: ignore[no-untyped-def]
+    """Point explorer i heads for and the route length checked for mountains; ``free``:
+    the team has disengaged (every moving explorer heads for the treasure)."""
     if move[i] == HOLD:
         return pos[i, 0], pos[i, 1], 0.0
-    if move[i] == RETREAT:
+    if move[i] == RETREAT and not free:
         return p[I.start_x], p[I.start_y], p[I.explorer_sensing_range]
     g = unit[i]
+    if g < 0 and free:
+        return p[I.treasure_x], p[I.treasure_y], p[I.explorer_sensing_range]
     if g < 0:
         return pos[i, 0], pos[i, 1], 0.0
     sp = p[I.formation_spacing]
-    ox, oy = slot_offset(formation[i], slot[i], cnt[g], sp)
+    arm = int(p[I.patrol_arm])
+    ox, oy = slot_offset(formation[i], slot[i], cnt[g], sp, arm)
     t = target[i]
-    if t >= 0 and alive[t + n_e]:
+    if t >= 0 and alive[t + n_e] and not free:
         tx, ty = pos[t + n_e, 0], pos[t + n_e, 1]
         if (tx - pos[i, 0]) ** 2 + (ty - pos[i, 1]) ** 2 <= p[I.explorer_attack_range] ** 2:
             return pos[i, 0], pos[i, 1], 0.0
@@ -124,7 +134,7 @@ def _desired(i, pos, alive, unit, target, formation, slot, move, cnt, cen, p, n_
     fx, fy, d = _unit(p[I.treasure_x] - cen[g, 0], p[I.treasure_y] - cen[g, 1])
     if d == 0.0:
         fx, fy = 1.0, 0.0
-    mx, my = _mean_offset(formation[i], cnt[g], sp)
+    mx, my = _mean_offset(formation[i], cnt[g], sp, arm)
     ox -= mx
     oy -= my
     dx = cen[g, 0] + ox * fx - oy * fy + fx * sp
@@ -140,6 +150,7 @@ def move_explorers(  # type: ignore[no-untyped-def]
     """Move every living explorer with energy one tick (Adapting The Edge included)."""
     cnt, cen = _group_stats(pos, alive, energy, unit, slot, n_e)
     step = p[I.step_length]
+    free = counters[C_DISENGAGED] > 0
     want = np.zeros(n_e, dtype=np.bool_)
     clear = np.zeros(n_e, dtype=np.bool_)
     u = np.zeros((n_e, 2))
@@ -152,7 +163,7 @@ def move_explorers(  # type: ignore[no-untyped-def]
         if energy[i] <= 0.0:
             continue
         dx, dy, route = _desired(i, pos, alive, unit, target, formation, slot, move, cnt,
-                                 cen, p, n_e)  # fmt: skip
+                                 cen, p, n_e, free)  # fmt: skip
         ux, uy, d = _unit(dx - pos[i, 0], dy - pos[i, 1])
         if d < 1e-9:
             continue
@@ -190,16 +201,23 @@ def move_explorers(  # type: ignore[no-untyped-def]
         new[i, 1] = min(max(ny, 0.0), p[I.map_height])
     for i in range(n_e):
         if want[i]:
-            _commit(i, new[i, 0], new[i, 1], pos, heading, energy, moves, counters, step,
-                    p[I.explorer_move_cost], C_E_ENERGY, C_E_MOVES)  # fmt: skip
+            _commit(i, new[i, 0], new[i, 1], pos, heading, energy, moves, counters,
+                    _pay_step(p), p[I.explorer_move_cost], C_E_ENERGY, C_E_MOVES)  # fmt: skip
 
 
 @compiled
 def _commit(i, nx, ny, pos, heading, energy, moves, counters, step, cost, c_energy, c_moves):  # type: ignore[no-untyped-def]
+    """Move agent i to (nx, ny) and pay for it; with bodies (``step < 0``) only move: the
+    tick's net displacement is paid after the bodies are separated (:func:`pay_moves`)."""
     dx = nx - pos[i, 0]
     dy = ny - pos[i, 1]
     length = math.hypot(dx, dy)
     if length <= 1e-12:
+        return
+    if step < 0.0:
+        heading[i] = math.atan2(dy, dx)
+        pos[i, 0] = nx
+        pos[i, 1] = ny
         return
     frac = length / step
     new_e = max(0.0, energy[i] - cost * frac)
@@ -229,5 +247,30 @@ def move_aliens(pos, heading, energy, alive, target, moves, counters, p, polys, 
         nx, ny = push_out(pos[j, 0] + ux * length, pos[j, 1] + uy * length, polys)
         nx = min(max(nx, 0.0), p[I.map_width])
         ny = min(max(ny, 0.0), p[I.map_height])
-        _commit(j, nx, ny, pos, heading, energy, moves, counters, step, p[I.alien_move_cost],
-                C_A_ENERGY, C_A_MOVES)  # fmt: skip
+        _commit(j, nx, ny, pos, heading, energy, moves, counters, _pay_step(p),
+                p[I.alien_move_cost], C_A_ENERGY, C_A_MOVES)  # fmt: skip
+
+
+@compiled
+def _pay_step(p):  # type: ignore[no-untyped-def]
+    """The step length a move is paid against, -1 when the bodies pay later."""
+    return -1.0 if p[I.bodies] > 0 else p[I.step_length]
+
+
+@compiled
+def pay_moves(start, pos, energy, moves, counters, p, n_e):  # type: ignore[no-untyped-def]
+    """With bodies: every agent pays ``move_cost`` per ``step_length`` of its net
+    displacement this tick (its own move, then the pushes of the crowd), energy floored
+    at 0; jostling in place costs nothing."""
+    step = p[I.step_length]
+    for k in range(pos.shape[0]):
+        length = math.hypot(pos[k, 0] - start[k, 0], pos[k, 1] - start[k, 1])
+        if length <= 1e-12 or energy[k] <= 0.0:
+            continue
+        frac = length / step
+        cost = p[I.explorer_move_cost] if k < n_e else p[I.alien_move_cost]
+        new_e = max(0.0, energy[k] - cost * frac)
+        counters[C_E_ENERGY if k < n_e else C_A_ENERGY] += energy[k] - new_e
+        energy[k] = new_e
+        moves[k] += frac
+        counters[C_E_MOVES if k < n_e else C_A_MOVES] += frac

@@ -10,6 +10,10 @@ without a living target that starts perceiving one (``beta != 0`` again, e.g. a 
 alien met after a retreat). Edge triggers fire once per change, so they cannot repeat
 while nothing changes.
 
+A needs event (explore_v1): a living explorer whose HP falls below the explorer policy's
+safety level or whose energy falls below its basic level (``needs_watch`` of the policy
+contract), at the first sense after it happened.
+
 Alien events (``EV_ALIEN``): a living alien whose target is missing, dead or out of its
 sensing range perceives an explorer (an alien that perceives none drops its target), or
 a pending explorer death (``C_A_EVENT``).
@@ -28,7 +32,9 @@ from gutree.domain.explore.sim.state import C_A_EVENT, C_E_EVENT, C_LAST_DEC, C_
 
 
 @compiled
-def sense(pos, alive, target, move, unseen, known, new_pending, counters, p, n_e):  # type: ignore[no-untyped-def]
+def sense(  # type: ignore[no-untyped-def]
+    pos, hp, energy, alive, target, move, need, unseen, known, new_pending, counters, p, n_e,
+):  # fmt: skip
     """Perceive, update the aliens' knowledge and targets; return the event bits."""
     n = pos.shape[0]
     seen = np.zeros(n - n_e, dtype=np.bool_)
@@ -39,6 +45,7 @@ def sense(pos, alive, target, move, unseen, known, new_pending, counters, p, n_e
     ev = _first_sightings(seen, known, new_pending)
     ev |= _alien_targets(pos, alive, target, sees, p[I.alien_sensing_range] ** 2, n_e)
     ev |= _explorer_edges(alive, target, move, unseen, now, p[I.retreat_clear_ticks], n_e)
+    ev |= _needs_edges(hp, energy, alive, need, p[I.watch_hp], p[I.watch_energy], n_e)
     if counters[C_E_EVENT] > 0:
         ev |= EV_EXPLORER
     if counters[C_A_EVENT] > 0:
@@ -92,4 +99,22 @@ def _explorer_edges(alive, target, move, unseen, now, clear_ticks, n_e):  # type
             if move[i] == ADVANCE and free and now[i] and unseen[i] > 0:
                 ev |= EV_EXPLORER
         unseen[i] = 0 if now[i] else unseen[i] + 1
+    return ev
+
+
+@compiled
+def _needs_edges(hp, energy, alive, need, watch_hp, watch_energy, n_e):  # type: ignore[no-untyped-def]
+    """A living explorer whose needs level rose since the last sense (its HP fell below
+    the policy's safety level, or its energy below the basic level) triggers a decision
+    at once (explore_v1; the policy's needs gating then applies). ``need`` is updated."""
+    ev = 0
+    for i in range(n_e):
+        level = 0
+        if hp[i] < watch_hp:
+            level = 2
+        elif energy[i] < watch_energy:
+            level = 1
+        if alive[i] and level > need[i]:
+            ev |= EV_EXPLORER
+        need[i] = level
     return ev

@@ -1,0 +1,97 @@
+"""Bodies that do not overlap (explore_v1), phase 2c of a tick (compiled).
+
+Every agent is a disc (explorers ``explorer_body_radius`` 3, aliens ``alien_body_radius``
+5; the Unity prototype's colliders). With ``ExploreConfig.bodies`` on, after both sides
+have moved, every pair of living bodies that overlaps is pushed apart along the line of
+their centres, each by half the overlap (a position-based collision response: no energy
+is charged, no movement step counted), pairs in index order; a pushed agent is kept on
+the map and out of the mountains. Passes repeat until no pair overlaps by more than
+:data:`TOLERANCE`, at most :data:`MAX_PASSES` times. A tick moves an agent at most one
+``step_length``, so in open ground one or two passes suffice; in a crowd pressed towards
+one point (a team converging on its target) the pushes propagate slowly along chains of
+contacts and a residual overlap may remain: measured over whole trials, at most 0.003 map
+units (0.05% of an explorer's diameter); the test bounds it at :data:`STATED_OVERLAP`.
+400 passes removed it entirely but made a trial 20 to 40 times slower. So a crowd limits
+who can reach a target, as colliders do: around an alien, only the explorers of the ring
+of bodies within attack range can hit it.
+"""
+
+from __future__ import annotations
+
+import math
+
+from gutree._jit import compiled
+from gutree.domain.explore.sim.params import INDEX as I
+from gutree.domain.explore.sim.rules.edge import push_out
+
+#: Overlap (map units) below which two bodies count as touching, not overlapping.
+TOLERANCE = 1e-9
+#: Passes a tick at most.
+MAX_PASSES = 64
+#: The overlap two living bodies may keep after a tick (map units; see above).
+STATED_OVERLAP = 0.01
+
+
+@compiled
+def _radius(k: int, n_e: int, e_body: float, a_body: float) -> float:
+    return e_body if k < n_e else a_body
+
+
+@compiled
+def separate(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
+    """Push overlapping bodies apart (module docstring); returns the passes made."""
+    if p[I.bodies] <= 0:
+        return 0
+    for k in range(MAX_PASSES):
+        if not _one_pass(pos, alive, p, polys_e, polys_a, n_e):
+            return k
+    return MAX_PASSES
+
+
+@compiled
+def _one_pass(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
+    e_body, a_body = p[I.explorer_body_radius], p[I.alien_body_radius]
+    n = pos.shape[0]
+    pushed = False
+    for i in range(n):
+        if not alive[i]:
+            continue
+        r_i = _radius(i, n_e, e_body, a_body)
+        for j in range(i + 1, n):
+            if not alive[j]:
+                continue
+            reach = r_i + _radius(j, n_e, e_body, a_body)
+            dx = pos[j, 0] - pos[i, 0]
+            dy = pos[j, 1] - pos[i, 1]
+            d2 = dx * dx + dy * dy
+            if d2 >= (reach - TOLERANCE) * (reach - TOLERANCE):
+                continue
+            d = math.sqrt(d2)
+            ux, uy = (dx / d, dy / d) if d > 1e-12 else (1.0, 0.0)
+            half = 0.5 * (reach - d) + TOLERANCE
+            _place(i, pos[i, 0] - ux * half, pos[i, 1] - uy * half, pos, p, polys_e, polys_a, n_e)
+            _place(j, pos[j, 0] + ux * half, pos[j, 1] + uy * half, pos, p, polys_e, polys_a, n_e)
+            _finish(i, j, reach, ux, uy, pos, p, polys_e, polys_a, n_e)
+            pushed = True
+    return pushed
+
+
+@compiled
+def _finish(i, j, reach, ux, uy, pos, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
+    """If the map's edge or a mountain held one of the pair, the other takes the rest of
+    the overlap (first j, then i)."""
+    for k, sign in ((j, 1.0), (i, -1.0)):
+        d = math.hypot(pos[j, 0] - pos[i, 0], pos[j, 1] - pos[i, 1])
+        rest = reach - d + TOLERANCE
+        if rest <= TOLERANCE:
+            return
+        _place(k, pos[k, 0] + sign * ux * rest, pos[k, 1] + sign * uy * rest, pos, p,
+               polys_e, polys_a, n_e)  # fmt: skip
+
+
+@compiled
+def _place(k, x, y, pos, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
+    """Put agent k at (x, y), out of the mountains and on the map."""
+    x, y = push_out(x, y, polys_e if k < n_e else polys_a)
+    pos[k, 0] = min(max(x, 0.0), p[I.map_width])
+    pos[k, 1] = min(max(y, 0.0), p[I.map_height])
