@@ -14,7 +14,7 @@ from gutree.experiments.names import allowed, check_names
 from gutree.experiments.replay import check_replay_path, render_replay
 from gutree.experiments.seeds import check_root_seed
 from gutree.experiments.spec import Cell, TrialSpec, freeze_overrides, make_spec
-from gutree.experiments.trial import default_trial_fn
+from gutree.experiments.trial import default_trial_fn, outgrown_note, spec_config
 from gutree.limits import ALIENS, EXPLORERS
 
 #: The value of each flag left out (and absent from the config file).
@@ -104,6 +104,9 @@ def register(app: typer.Typer) -> None:
             seed=pick(seed, cfg, "seed", int(DEFAULTS["seed"])),
             overrides=cfg.get("explore"),
         )
+        note = outgrown_note(spec_config(spec))
+        if note is not None:
+            typer.echo(note, err=True)
         if render is not None:
             check_replay_path(render)
             check_out_file("--render", render)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import sys
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -13,7 +14,7 @@ from gutree.experiments.runner import RunStats, run_specs
 from gutree.experiments.seeds import check_root_seed
 from gutree.experiments.spec import Cell, expand_specs, make_spec
 from gutree.experiments.store import CSV_NAME, LOG_NAME, MANIFEST_NAME, PARQUET_NAME
-from gutree.experiments.trial import TrialFn, spec_config
+from gutree.experiments.trial import TrialFn, outgrown_note, spec_config
 
 
 @dataclass(frozen=True)
@@ -55,8 +56,13 @@ def sweep(
     start = time.perf_counter()
     check_root_seed(seed)
     specs = expand_specs(cells, trials, seed)
+    notes = []
     for cell in cells:  # a bad cell fails here, not after the cells before it have run
-        spec_config(make_spec(cell, 0, seed))
+        note = outgrown_note(spec_config(make_spec(cell, 0, seed)))
+        if note is not None and note not in notes:
+            notes.append(note)
+    for note in notes:
+        print(note, file=sys.stderr)
     manifest = {
         "kind": kind,
         "root_seed": seed,

@@ -22,6 +22,7 @@ from typing import Any
 import numpy as np
 
 from gutree.domain.explore import AlienPolicy, ExploreConfig, ExplorerPolicy, run_trial
+from gutree.domain.explore.config import LAYOUT
 from gutree.errors import ConfigError, GutreeError
 from gutree.experiments.seeds import trial_rng
 from gutree.experiments.spec import TrialSpec
@@ -62,12 +63,25 @@ def make_record(spec: TrialSpec, metrics: Mapping[str, Any]) -> Record:
 
 
 def spec_config(spec: TrialSpec) -> ExploreConfig:
-    """The simulator config of a spec: its overrides plus team sizes and mountains."""
+    """The simulator config of a spec: its overrides plus team sizes and mountains, on a
+    map scaled for the teams when they outgrow the default one and no layout field is
+    overridden (:meth:`ExploreConfig.for_teams`; :func:`outgrown_note` says so)."""
     values: dict[str, Any] = dict(spec.overrides)
-    values["n_explorers"] = spec.explorers
-    values["n_aliens"] = spec.aliens
     values["n_mountains"] = spec.mountains
-    return ExploreConfig.from_dict(values)
+    if any(field in values for field in (*LAYOUT, "patrol_arm")):
+        return ExploreConfig.from_dict(
+            {**values, "n_explorers": spec.explorers, "n_aliens": spec.aliens}
+        )
+    return ExploreConfig.for_teams(spec.explorers, spec.aliens, **values)
+
+
+def outgrown_note(config: ExploreConfig) -> str | None:
+    """The line telling that ``config``'s teams outgrew the default map (else None)."""
+    if config.map_scale <= 1.0:
+        return None
+    return (f"note: {config.n_explorers} explorers vs {config.n_aliens} aliens outgrow the "
+            f"default map: ExploreConfig.for_teams scales it by {config.map_scale:.2f} "
+            "with Patrol arrows of ten")  # fmt: skip
 
 
 def trial_parts(spec: TrialSpec) -> tuple[ExploreConfig, ExplorerPolicy, AlienPolicy]:

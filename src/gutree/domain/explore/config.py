@@ -44,8 +44,22 @@ V1: dict[str, Any] = {
     "needs_events": True,
     "patrol_arm": 3,
 }
-#: The fields whose values make a world explore_v1 (any one differing from explore_v0).
-V1_RULES = ("bodies", "disengage", "needs_events", "patrol_arm")
+#: The rules whose values make a world explore_v1 (any one differing from explore_v0).
+V1_RULES = ("bodies", "disengage", "needs_events")
+#: The layout's lengths, scaled together by :meth:`ExploreConfig.for_teams`.
+LAYOUT = (
+    "map_width",
+    "map_height",
+    "start_x",
+    "start_y",
+    "treasure_x",
+    "treasure_y",
+    "alien_zone_x_min",
+    "alien_zone_x_max",
+    "alien_zone_margin",
+)
+#: The team size of the paper's reference cell: for_teams keeps its density of aliens.
+REFERENCE_TEAM = 25
 
 #: Fields that must be integers >= 1.
 _POSITIVE_INT = ("attack_period", "step_limit", "mountain_sides")
@@ -194,6 +208,33 @@ class ExploreConfig:
         """The explore_v1 world (:data:`V1` over the defaults), with ``changes`` applied."""
         return cls.from_dict({**V1, **changes})
 
+    @classmethod
+    def for_teams(cls, n_explorers: int, n_aliens: int, **changes: Any) -> ExploreConfig:
+        """A sensible world for any team sizes (issue "start layouts that make sense").
+
+        The default layout when it holds the teams (every paper cell keeps today's map);
+        otherwise the layout's lengths (:data:`LAYOUT`) scaled by ``s = sqrt(max(n_e,
+        n_a) / 25)``, so that the alien zone holds the aliens at the density of the 25v25
+        cell, and the explorers in Patrol arrows of ten (``patrol_arm = 3``: bounded
+        arms, more arrows and rows for larger teams). ``changes`` apply on top (before
+        scaling, a changed layout field is scaled too).
+        """
+        base = {**changes, "n_explorers": n_explorers, "n_aliens": n_aliens}
+        try:
+            return cls.from_dict(base)
+        except ConfigError as exc:
+            if "would start at" not in str(exc):
+                raise
+        scale = max(1.0, math.sqrt(max(n_explorers, n_aliens) / REFERENCE_TEAM))
+        defaults = cls.__dataclass_fields__
+        lengths = {f: float(base.get(f, defaults[f].default)) * scale for f in LAYOUT}
+        return cls.from_dict({**base, **lengths, "patrol_arm": base.get("patrol_arm") or 3})
+
+    @property
+    def map_scale(self) -> float:
+        """The map's width against the default map's (1 for the default layout)."""
+        return self.map_width / _DEFAULT_MAP_WIDTH
+
     @property
     def world(self) -> str:
         """``explore_v1`` if any of its rules is on (:data:`V1_RULES`), else ``explore_v0``."""
@@ -205,6 +246,9 @@ class ExploreConfig:
     def n_agents(self) -> int:
         """Explorers plus aliens (explorers are indices ``0 .. n_explorers - 1``)."""
         return self.n_explorers + self.n_aliens
+
+
+_DEFAULT_MAP_WIDTH = ExploreConfig.map_width
 
 
 def _fail(name: str, rule: str, value: object) -> ConfigError:

@@ -59,7 +59,7 @@ def layout_problem(config: ExploreConfig) -> str | None:
          "inside a mountain"),
         (_near_treasure(pos, c), f"{sizes}, start_x, treasure_x, circling_radius",
          f"within circling_radius = {c.circling_radius} of the treasure (won at tick 0)"),
-        (_in_alien_zone(pos, c) & (c.world != "explore_v0"),
+        (_in_alien_zone(pos, c) & (c.patrol_arm > 0),
          f"{sizes}, start_x, alien_zone_x_min, alien_zone_margin",
          f"inside the alien zone (x in [{c.alien_zone_x_min}, {c.alien_zone_x_max}])"),
     )  # fmt: skip

@@ -9,8 +9,10 @@ group's frame (x forward, y to the left), ``spacing`` apart:
   explore_v0 (``patrol_arm = 0``) there is one arrow, its arms a third of the team each
   (32 map units at 25 explorers). In explore_v1 (``patrol_arm = 3``, the figure's arrow
   of ten) the arms hold ``patrol_arm`` members and a larger team gets more arrows,
-  standing side by side one arrow's span plus ``spacing`` apart, centred on the axis:
-  slot ``s`` is member ``s % (1 + 3 * patrol_arm)`` of arrow ``s // (1 + 3 * patrol_arm)``.
+  standing side by side one arrow's span plus ``spacing`` apart, centred on the axis, at
+  most ``max(3, ceil(sqrt(arrows)))`` to a row, further rows ``(patrol_arm + 2) *
+  spacing`` behind: slot ``s`` is member ``s % (1 + 3 * patrol_arm)`` of arrow
+  ``s // (1 + 3 * patrol_arm)``.
 - **Attack**: a triangle with its apex towards the target; row ``r`` holds ``r + 1``
   members (``attacking.png``).
 - **Defend**: a regular polygon, one member a vertex, edge length ``spacing``, the front
@@ -92,12 +94,17 @@ def _patrol_offset(slot: int, n: int, spacing: float, arm: int) -> tuple[float, 
     the first arrow's column tip is the front point (largest x = 0)."""
     size = 1 + 3 * arm
     arrows = (n + size - 1) // size
+    per_row = max(3, math.ceil(math.sqrt(arrows)))  # arrows abreast in a row
+    cols = min(arrows, per_row)
     a = slot // size
     k = slot % size
     first = min(n, size)  # the first arrow is the fullest: its column is the longest
     front = ((first - 2) // 3 + 1) * spacing
     width = 2.0 * arm * spacing * _COS45 + spacing  # one arrow's span plus a gap
-    y0 = (a - (arrows - 1) / 2.0) * width
+    stride = (arm + 2) * spacing  # rows behind: no member nearer than spacing
+    row, col = a // per_row, a % per_row
+    y0 = (col - (cols - 1) / 2.0) * width
+    front += row * stride
     if k == 0:
         return -front, y0
     depth = (k - 1) // 3 + 1

@@ -1,0 +1,66 @@
+"""Start layouts that make sense at every team size, 1 to the limit on both sides
+(sampled, not the full grid): every start position is valid, no trial ends before tick 2,
+and a bad size is refused naming the field."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from gutree.domain.explore import ExploreConfig, NearestExplorers, SelfInterestedAliens, Simulator
+from gutree.domain.explore.sim.world import layout_problem, start_positions
+from gutree.errors import ConfigError
+from gutree.limits import MAX_ALIENS, MAX_EXPLORERS
+
+SIZES = st.one_of(st.integers(1, 40), st.integers(1, MAX_EXPLORERS))
+
+
+@pytest.mark.slow
+@settings(max_examples=40)
+@given(SIZES, SIZES)
+def test_every_team_size_gets_a_valid_start_and_plays_past_tick_1(n_e: int, n_a: int) -> None:
+    n_a = min(n_a, MAX_ALIENS)
+    cfg = ExploreConfig.for_teams(n_e, n_a)
+    assert layout_problem(cfg) is None
+    pos = start_positions(cfg)
+    assert pos.shape == (n_e, 2)
+    assert (pos >= 0).all() and (pos[:, 0] <= cfg.map_width).all()
+    d2 = (pos[:, 0] - cfg.treasure_x) ** 2 + (pos[:, 1] - cfg.treasure_y) ** 2
+    assert (d2 > cfg.circling_radius**2).all()
+    if cfg.map_scale > 1.0:  # the scaled world keeps the explorers out of the alien zone
+        assert pos[:, 0].max() < cfg.alien_zone_x_min
+    sim = Simulator(cfg, NearestExplorers(), SelfInterestedAliens(), 0)
+    sim.step(2)
+    assert not sim.done and sim.tick == 2
+
+
+def test_the_paper_cells_keep_the_default_map() -> None:
+    for n_e, n_a in ((20, 30), (20, 25), (25, 25), (25, 20), (30, 20)):
+        cfg = ExploreConfig.for_teams(n_e, n_a)
+        assert cfg.map_scale == 1.0 and cfg == ExploreConfig(n_explorers=n_e, n_aliens=n_a)
+
+
+@pytest.mark.parametrize(
+    ("n_e", "n_a", "message"),
+    [
+        (0, 25, "ExploreConfig.n_explorers: must be an integer in [1, 1000], got 0"),
+        (25, MAX_ALIENS + 1, f"ExploreConfig.n_aliens: must be an integer in [1, 1000], "
+         f"got {MAX_ALIENS + 1}"),
+    ],
+)  # fmt: skip
+def test_a_bad_team_size_is_refused_naming_the_field(n_e: int, n_a: int, message: str) -> None:
+    with pytest.raises(ConfigError) as err:
+        ExploreConfig.for_teams(n_e, n_a)
+    assert str(err.value) == message
+
+
+def test_large_teams_form_rows_of_arrows() -> None:
+    cfg = ExploreConfig.for_teams(1000, 1000)
+    pos = start_positions(cfg)
+    depth = np.ptp(pos[:, 0])
+    assert cfg.patrol_arm == 3 and depth < cfg.alien_zone_x_min
+    d = np.hypot(*(pos[:, None, :] - pos[None, :, :]).transpose(2, 0, 1))
+    np.fill_diagonal(d, np.inf)
+    assert d.min() >= cfg.formation_spacing - 1e-9  # no two explorers closer than spacing
