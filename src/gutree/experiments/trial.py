@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 
 from gutree.domain.explore import AlienPolicy, ExploreConfig, ExplorerPolicy, run_trial
-from gutree.domain.explore.config import LAYOUT
+from gutree.domain.explore.config import LAYOUT_FIELDS
 from gutree.errors import ConfigError, GutreeError
 from gutree.experiments.seeds import trial_rng
 from gutree.experiments.spec import TrialSpec
@@ -68,7 +68,7 @@ def spec_config(spec: TrialSpec) -> ExploreConfig:
     overridden (:meth:`ExploreConfig.for_teams`; :func:`outgrown_note` says so)."""
     values: dict[str, Any] = dict(spec.overrides)
     values["n_mountains"] = spec.mountains
-    if any(field in values for field in (*LAYOUT, "patrol_arm")):
+    if any(field in values for field in (*LAYOUT_FIELDS, "patrol_arm")):
         return ExploreConfig.from_dict(
             {**values, "n_explorers": spec.explorers, "n_aliens": spec.aliens}
         )

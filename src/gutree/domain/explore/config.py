@@ -26,9 +26,9 @@ _TEAMS = (("n_explorers", EXPLORERS), ("n_aliens", ALIENS))
 DISENGAGE = ("never", "survivors", "fraction")
 #: The world versions: explore_v0 (every explore_v1 rule off) and explore_v1.
 WORLDS = ("explore_v0", "explore_v1")
-#: explore_v1: the Unity prototype's layout at scale 1 (one scale for the map and the
-#: ranges), formation neighbours two body radii and a margin apart, and its rules on.
-V1: dict[str, Any] = {
+#: The Unity prototype's layout at scale 1 (docs/reference.md: start about 200 units from
+#: the treasure, map 240 x 160); explore_v0's map is it scaled by 0.7 (docs/calibration.md).
+UNITY_LAYOUT: dict[str, float] = {
     "map_width": 240.0,
     "map_height": 160.0,
     "start_x": 20.0,
@@ -38,6 +38,11 @@ V1: dict[str, Any] = {
     "alien_zone_x_min": 60.0,
     "alien_zone_x_max": 190.0,
     "alien_zone_margin": 15.0,
+}
+#: explore_v1: the Unity layout at scale 1 (one scale for the map and the ranges),
+#: formation neighbours two body radii and a margin apart, and its rules on.
+V1: dict[str, Any] = {
+    **UNITY_LAYOUT,
     "formation_spacing": 7.0,
     "bodies": True,
     "disengage": "fraction",
@@ -47,17 +52,7 @@ V1: dict[str, Any] = {
 #: The rules whose values make a world explore_v1 (any one differing from explore_v0).
 V1_RULES = ("bodies", "disengage", "needs_events")
 #: The layout's lengths, scaled together by :meth:`ExploreConfig.for_teams`.
-LAYOUT = (
-    "map_width",
-    "map_height",
-    "start_x",
-    "start_y",
-    "treasure_x",
-    "treasure_y",
-    "alien_zone_x_min",
-    "alien_zone_x_max",
-    "alien_zone_margin",
-)
+LAYOUT_FIELDS = tuple(UNITY_LAYOUT)
 #: The team size of the paper's reference cell: for_teams keeps its density of aliens.
 REFERENCE_TEAM = 25
 
@@ -213,7 +208,7 @@ class ExploreConfig:
         """A sensible world for any team sizes (issue "start layouts that make sense").
 
         The default layout when it holds the teams (every paper cell keeps today's map);
-        otherwise the layout's lengths (:data:`LAYOUT`) scaled by ``s = sqrt(max(n_e,
+        otherwise the layout's lengths (:data:`LAYOUT_FIELDS`) scaled by ``s = sqrt(max(n_e,
         n_a) / 25)``, so that the alien zone holds the aliens at the density of the 25v25
         cell, and the explorers in Patrol arrows of ten (``patrol_arm = 3``: bounded
         arms, more arrows and rows for larger teams). ``changes`` apply on top (before
@@ -227,7 +222,7 @@ class ExploreConfig:
                 raise
         scale = max(1.0, math.sqrt(max(n_explorers, n_aliens) / REFERENCE_TEAM))
         defaults = cls.__dataclass_fields__
-        lengths = {f: float(base.get(f, defaults[f].default)) * scale for f in LAYOUT}
+        lengths = {f: float(base.get(f, defaults[f].default)) * scale for f in LAYOUT_FIELDS}
         return cls.from_dict({**base, **lengths, "patrol_arm": base.get("patrol_arm") or 3})
 
     @property

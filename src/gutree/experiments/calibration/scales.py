@@ -16,21 +16,11 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
-from gutree.domain.explore.config import ExploreConfig
+from gutree.domain.explore.config import UNITY_LAYOUT, ExploreConfig
 from gutree.errors import ConfigError
 
-#: The Unity prototype's layout at scale 1 (start about 200 units from the treasure).
-LAYOUT: dict[str, float] = {
-    "map_width": 240.0,
-    "map_height": 160.0,
-    "start_x": 20.0,
-    "start_y": 80.0,
-    "treasure_x": 220.0,
-    "treasure_y": 80.0,
-    "alien_zone_x_min": 60.0,
-    "alien_zone_x_max": 190.0,
-    "alien_zone_margin": 15.0,
-}
+#: The Unity prototype's layout at scale 1 (defined with the config).
+LAYOUT: dict[str, float] = UNITY_LAYOUT
 #: Decimals of a field set by a scale (so that 0.7 x 240 is exactly 168.0).
 FIELD_DECIMALS = 6
 
