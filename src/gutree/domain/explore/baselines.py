@@ -21,8 +21,16 @@ if TYPE_CHECKING:
     from gutree.domain.explore.config import ExploreConfig
 
 
+class _Stateless:
+    """A policy with no per-trial state: ``reset`` has nothing to prepare."""
+
+    def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
+        """Stateless: nothing to prepare."""
+        del config, rng
+
+
 @dataclass(frozen=True)
-class NearestExplorers:
+class NearestExplorers(_Stateless):
     """Default explorer policy: the whole team engages the perceived alien ranked first by
     ``rule`` (default "nearest": smallest mean distance to the living explorers; also
     "lowest", "highest" attack ability, "lowest-hp"; ranking by
@@ -58,10 +66,6 @@ class NearestExplorers:
         """The targeting rule (``"nearest"`` by default)."""
         return self.rule
 
-    def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
-        """Stateless: nothing to prepare."""
-        del config, rng
-
     def decide(self, view: ExplorerView, rng: np.random.Generator) -> ExplorerOrders:
         """Nearest perceived alien(s) to the team centroid; Patrol if none."""
         del rng
@@ -88,7 +92,7 @@ class NearestExplorers:
 
 
 @dataclass(frozen=True)
-class RushExplorers:
+class RushExplorers(_Stateless):
     """Baseline ``rush``: every explorer advances to the treasure in Patrol formation and
     never engages (no target, so no attack; no communication). The obvious answer to a
     domain that is won by reaching the treasure: it measures what fighting is worth."""
@@ -98,10 +102,6 @@ class RushExplorers:
         """``"rush"``."""
         return "rush"
 
-    def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
-        """Stateless: nothing to prepare."""
-        del config, rng
-
     def decide(self, view: ExplorerView, rng: np.random.Generator) -> ExplorerOrders:
         """Patrol, no target, advance: the same orders whatever it perceives."""
         del rng
@@ -109,7 +109,7 @@ class RushExplorers:
 
 
 @dataclass(frozen=True)
-class SelfInterestedAliens:
+class SelfInterestedAliens(_Stateless):
     """Default alien policy ("self"): self-interested, no communication.
 
     An alien keeps a valid target (alive and within its sensing range). An alien that
@@ -133,10 +133,6 @@ class SelfInterestedAliens:
     def name(self) -> str:
         """``"self"``."""
         return "self"
-
-    def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
-        """Stateless: nothing to prepare."""
-        del config, rng
 
     def decide(self, view: AlienView, rng: np.random.Generator) -> AlienOrders:
         """Keep valid targets; otherwise nearest (Independent) or neighbours' (Dependent)."""
