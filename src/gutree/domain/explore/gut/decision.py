@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 
 from gutree.domain.explore.gut.features import TARGET_RULES, ExploreFeatures
+from gutree.domain.explore.gut.models import check_decision_model, stopped_level
 from gutree.domain.explore.gut.summary import KnowledgeSummary
 from gutree.needs.config import NeedsConfig
 from gutree.needs.hierarchy import LEVEL_NAMES, gate_formation, needs_levels
@@ -37,7 +38,18 @@ _KEYS = (
     "member_needs",
     "member_formations",
     "tree",
+    "decision_model",
 )
+#: What :meth:`ExploreDecision.explain` says of each decision model.
+_MODEL_TEXT = {
+    "paper": "paper (explorers are the level-1 rows; the rule decides)",
+    "authors-code": (
+        "authors-code (level 1: floor(1000 W) with the aliens' modifiers on the rows, the "
+        "row player's strategy read as the explorers'; 'nearest' ranked as 'lowest'; pure "
+        "equilibria only, a mixed unit stops the descent at its first strategies; "
+        "level 3: +H)"
+    ),
+}
 
 
 @dataclass(frozen=True, eq=False)
@@ -67,6 +79,9 @@ class ExploreDecision:
         ``"safety-unmet"``) and formation after gating (retreat / defend override).
     tree
         The tree decision (None when patrolling).
+    decision_model
+        The decision model that decided: ``"paper"`` or ``"authors-code"``
+        (docs/explore-gut.md, "Decision models").
     """
 
     formation: str
@@ -83,6 +98,7 @@ class ExploreDecision:
     member_needs: tuple[str, ...]
     member_formations: tuple[str, ...]
     tree: Decision | None
+    decision_model: str = "paper"
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready dict; :meth:`from_dict` round-trips it."""
@@ -100,9 +116,10 @@ class ExploreDecision:
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> ExploreDecision:
-        """Inverse of :meth:`to_dict`; unknown or missing keys raise ValueError."""
+        """Inverse of :meth:`to_dict`; unknown or missing keys raise ValueError
+        (``decision_model`` may be missing: records written before it were ``"paper"``)."""
         unknown = sorted(set(data) - set(_KEYS))
-        missing = [k for k in _KEYS if k not in data]
+        missing = [k for k in _KEYS if k not in data and k != "decision_model"]
         if unknown or missing:
             raise ValueError(f"ExploreDecision.from_dict: unknown {unknown}, missing {missing}")
         tree = data["tree"]
@@ -121,6 +138,9 @@ class ExploreDecision:
             member_needs=tuple(str(v) for v in data["member_needs"]),
             member_formations=tuple(str(v) for v in data["member_formations"]),
             tree=None if tree is None else Decision.from_dict(tree),
+            decision_model=check_decision_model(
+                data.get("decision_model", "paper"), "ExploreDecision.decision_model"
+            ),
         )
 
     def summary_line(self) -> str:
@@ -136,6 +156,13 @@ class ExploreDecision:
     def explain(self) -> str:
         """Readable text: the tree's explanation followed by the domain reading."""
         parts = [] if self.tree is None else [self.tree.explain()]
+        parts.append("decision model: " + _MODEL_TEXT[self.decision_model])
+        stop = None if self.tree is None else stopped_level(self.tree)
+        if stop is not None and self.decision_model == "authors-code":
+            parts.append(
+                f"descent stopped at level {stop + 1} (mixed equilibrium): it and the "
+                "levels below take their first strategies"
+            )
         parts.append("decision: " + self.summary_line())
         gated = [
             f"explorer {i}: {need} -> {form}"
@@ -163,7 +190,10 @@ def member_levels(summary: KnowledgeSummary, config: NeedsConfig) -> list[int]:
 
 
 def patrol_decision(
-    summary: KnowledgeSummary, config: NeedsConfig, levels: list[int] | None = None
+    summary: KnowledgeSummary,
+    config: NeedsConfig,
+    levels: list[int] | None = None,
+    decision_model: str = "paper",
 ) -> ExploreDecision:
     """Algorithm 1 with no alien known: Patrol, one group, no tree call."""
     levels = member_levels(summary, config) if levels is None else levels
@@ -179,6 +209,7 @@ def patrol_decision(
         alien_coordination=None,
         alien_strategies=(),
         tree=None,
+        decision_model=decision_model,
         **_members(summary, "patrol", levels),
     )
 
@@ -190,10 +221,13 @@ def to_explore_decision(
     index: int,
     config: NeedsConfig,
     levels: list[int] | None = None,
+    decision_model: str = "paper",
 ) -> ExploreDecision:
     """Read a tree decision for ``summary`` (row ``index`` of ``features``).
 
-    ``levels`` are the explorers' needs codes if already computed (else computed here).
+    ``levels`` are the explorers' needs codes if already computed (else computed here);
+    ``decision_model`` names the model that decided (the labels are read the same way:
+    under ``"authors-code"`` the tree's rows are already the recorded explorers' choice).
     """
     levels = member_levels(summary, config) if levels is None else levels
     (f_row, f_col), (r_row, r_col), (g_row, g_col) = tree.path
@@ -214,5 +248,6 @@ def to_explore_decision(
         alien_coordination=COORDINATION[g_col],
         alien_strategies=tuple(tuple(np.asarray(s.col_strategy).tolist()) for s in tree.steps),
         tree=tree,
+        decision_model=decision_model,
         **_members(summary, formation, levels),
     )

@@ -19,6 +19,8 @@ Rules (:mod:`gutree.domain.explore.targeting`): the explorers rank the aliens as
 (nearest = smallest mean distance to the known explorers; lowest / highest attack
 ability); the aliens, who do not cooperate, each take their own nearest explorer under
 "Nearest", and the explorer of lowest / highest attack ability under the other two rules.
+Under the decision model ``"authors-code"`` (``merged_lists``) the explorers' "nearest"
+and "lowest" rankings are one list (docs/explore-gut.md, "Decision models").
 """
 
 from __future__ import annotations
@@ -60,15 +62,22 @@ class ExploreFeatures:
     alien_rank: IntArray  # (B, 3, M): aliens ranked by each explorers' rule
 
 
-def explore_features(batch: BatchedSummary, config: NeedsConfig) -> ExploreFeatures:
-    """Compute the features of B summaries, each with at least one explorer and alien."""
+def explore_features(
+    batch: BatchedSummary, config: NeedsConfig, merged_lists: bool = False
+) -> ExploreFeatures:
+    """Compute the features of B summaries, each with at least one explorer and alien.
+
+    ``merged_lists`` (the decision model ``"authors-code"``): the explorers' "nearest" and
+    "lowest ability" rows use one list, ranked by attack ability, ties by mean distance
+    (:func:`~gutree.domain.explore.gut.features_kernel.merged_ranking`).
+    """
     c = config
     ex, al = batch.explorers, batch.aliens
     b = batch.batch_size
     status, out = features_kernel(
         ex.xy, ex.hp, ex.energy, ex.attack_cost, ex.mask,
         al.xy, al.hp, al.energy, al.attack_cost, al.mask,
-        pack_needs(c), _bands(c.w_bands), _bands(c.area_bands), _scales(c),
+        pack_needs(c, merged_lists), _bands(c.w_bands), _bands(c.area_bands), _scales(c),
     )  # fmt: skip
     if status < 0:
         if -status <= b:

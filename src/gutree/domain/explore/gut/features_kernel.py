@@ -58,6 +58,9 @@ class Needs(NamedTuple):
     pooled: float
     #: 1 when defence is ``delta * hp`` (``ability_model == "energy-hp"``), else 0
     defence_by_hp: float
+    #: 1 when the explorers' "nearest" and "lowest" lists are one list (the decision
+    #: model ``"authors-code"``, :func:`merged_ranking`), else 0
+    merged_lists: float
 
 
 #: Index of each :class:`Needs` field in the kernel's vector.
@@ -65,12 +68,13 @@ NEEDS = Needs(*range(len(Needs._fields)))
 N = NEEDS
 
 
-def pack_needs(c: NeedsConfig) -> np.ndarray:
-    """The kernel's settings vector of ``c`` (order: :class:`Needs`)."""
+def pack_needs(c: NeedsConfig, merged_lists: bool = False) -> np.ndarray:
+    """The kernel's settings vector of ``c`` (order: :class:`Needs`); ``merged_lists``
+    ranks "nearest" as "lowest" (:func:`merged_ranking`)."""
     return np.array(
         [c.explorer_gamma, c.explorer_delta, c.alien_gamma, c.alien_delta, c.a1,
          c.distance_scale, W_RULES.index(c.w_rule), c.pooled,
-         c.ability_model == "energy-hp"],
+         c.ability_model == "energy-hp", merged_lists],
         dtype=np.float64,
     )  # fmt: skip
 
@@ -157,16 +161,41 @@ def distances(exy, axy, b, n, m, dist):  # type: ignore[no-untyped-def]
 
 
 @compiled
-def explorer_rankings(dist, n, m, t_a, h_a, mean_d, keys, order, alien_rank, b):  # type: ignore[no-untyped-def]
+def merged_ranking(mean_d, t_a, h_a, m, keys, order):  # type: ignore[no-untyped-def]
+    """The authors' code's one candidate list for "nearest" and "lowest ability": the
+    aliens ranked by mean distance (the "nearest" sort), then re-sorted, stably, by
+    attack ability ``t = gamma * e`` (the "lowest" sort, the last one). So the order is
+    ascending ``t``, ties by ascending mean distance, then by index; padded aliens last.
+    Writes it into ``order``; ``keys`` is scratch."""
+    ranking(NEAREST, mean_d, t_a, h_a, m, keys, order)
+    size = order.shape[0]
+    for p in range(size):
+        keys[p] = t_a[order[p]] if order[p] < m else np.inf
+    for p in range(1, size):  # insertion sort, strict >: equal keys keep their order
+        key, j, q = keys[p], order[p], p
+        while q > 0 and keys[q - 1] > key:
+            keys[q] = keys[q - 1]
+            order[q] = order[q - 1]
+            q -= 1
+        keys[q] = key
+        order[q] = j
+
+
+@compiled
+def explorer_rankings(dist, n, m, t_a, h_a, mean_d, keys, order, alien_rank, b, merged):  # type: ignore[no-untyped-def]
     """``alien_rank[b, r]``: the aliens ranked by the explorers' rule ``RANKED_RULES[r]``
-    as a team (padded aliens last); ``mean_d``, ``keys`` and ``order`` are scratch."""
+    as a team (padded aliens last); with ``merged``, the "nearest" and "lowest" rows are
+    both :func:`merged_ranking`. ``mean_d``, ``keys`` and ``order`` are scratch."""
     for j in range(m):
         s = 0.0
         for i in range(n):
             s += dist[i, j]
         mean_d[j] = s / n
     for r in range(len(RANKED_RULES)):
-        ranking(RANKED_RULES[r], mean_d, t_a, h_a, m, keys, order)
+        if merged and (RANKED_RULES[r] == NEAREST or RANKED_RULES[r] == LOWEST):
+            merged_ranking(mean_d, t_a, h_a, m, keys, order)
+        else:
+            ranking(RANKED_RULES[r], mean_d, t_a, h_a, m, keys, order)
         for j in range(order.shape[0]):
             alien_rank[b, r, j] = order[j]
 
@@ -247,6 +276,7 @@ def features_kernel(  # type: ignore[no-untyped-def]
     order = np.zeros(mmax, dtype=np.int64)
     term_a, tre = np.zeros(3), np.zeros(3)
     by_hp = v[N.defence_by_hp] != 0.0
+    merged = v[N.merged_lists] != 0.0
     for b in range(bsz):
         n, st_e, sr_e, sc_e = abilities(emask, een, ehp, ecost, b, v[N.explorer_gamma],
                                         v[N.explorer_delta], by_hp, t_e, r_e, h_e)  # fmt: skip
@@ -261,7 +291,7 @@ def features_kernel(  # type: ignore[no-untyped-def]
         if not ok:
             return -(bsz + b + 1), out
         distances(exy, axy, b, n, m, dist)
-        explorer_rankings(dist, n, m, t_a, h_a, mean_d, keys, order, alien_rank, b)
+        explorer_rankings(dist, n, m, t_a, h_a, mean_d, keys, order, alien_rank, b, merged)
         alien_picks(dist, n, m, t_e, r_e, h_e, term_a, tre)
         level23_inputs(b, dist, n, m, alien_rank, term_a, tre, t_a, r_a, acost,
                        v[N.distance_scale], d, q, tr_m, tr_e)  # fmt: skip

@@ -13,6 +13,10 @@ how    One group, Two groups, Three groups         Independent, Dependent     -H
 
 Every situation has its own child unit: 1 + 4 + 36 = 41 units. The payoff signs of levels
 2 and 3 follow ``NeedsConfig.utility_sign``.
+
+``decision_model="authors-code"`` (:mod:`.models`) decides as the authors' code did: level 1
+is ``floor(1000 W)`` transposed, the "nearest" row ranks as "lowest", the descent follows
+pure equilibria only and level 3 is ``+H``.
 """
 
 from __future__ import annotations
@@ -25,12 +29,14 @@ import numpy.typing as npt
 
 from gutree.domain.explore.gut.decision import ExploreDecision, patrol_decision, to_explore_decision
 from gutree.domain.explore.gut.features import ExploreFeatures, explore_features
+from gutree.domain.explore.gut.models import W_SCALE, check_decision_model, decide_pure
 from gutree.domain.explore.gut.summary import KnowledgeSummary, stack
 from gutree.needs.config import NeedsConfig
 from gutree.needs.energy import energy_cost
 from gutree.needs.hierarchy import needs_levels
 from gutree.needs.hp import hp_cost
 from gutree.tree import GUT, Level
+from gutree.tree.gut import RULES as TREE_RULES
 
 LEVEL1_LABELS = ("Attack", "Defend")
 LEVEL2_LABELS = ("Nearest", "Lowest ability", "Highest ability")
@@ -49,10 +55,17 @@ def _features(states: object) -> ExploreFeatures:
 
 
 class _What:
-    """Level 1: W per (explorers', aliens') Attack/Defend."""
+    """Level 1: W per (explorers', aliens') Attack/Defend; with ``transposed`` (the
+    authors' code) ``floor(1000 W)`` with the aliens' modifiers on the rows."""
+
+    def __init__(self, transposed: bool = False) -> None:
+        self._transposed = transposed
 
     def __call__(self, states: object, batch_size: int, paths: npt.NDArray[np.int64]) -> FloatArray:
-        w = _features(states).w[:, None]  # (B, 1, 2, 2): level 1 has one unit
+        w = _features(states).w
+        if self._transposed:
+            w = np.floor(W_SCALE * w).transpose(0, 2, 1)
+        w = w[:, None]  # (B, 1, 2, 2): level 1 has one unit
         return w if paths.shape[0] == 1 else np.repeat(w, paths.shape[0], axis=1)
 
 
@@ -97,12 +110,13 @@ class _Whom:
 
 
 class _How:
-    """Level 3: -H (paper sign) per (groups, alien coordination)."""
+    """Level 3: -H (paper sign) per (groups, alien coordination); ``+H`` with ``plus``
+    (the authors' code) whatever the config's sign."""
 
-    def __init__(self, config: NeedsConfig) -> None:
+    def __init__(self, config: NeedsConfig, plus: bool = False) -> None:
         c = config
         self._config = config
-        self._sign = -1.0 if config.utility_sign == "paper" else 1.0
+        self._sign = -1.0 if config.utility_sign == "paper" and not plus else 1.0
         self._closed = config.utility_form == "closed"
         # closed form: H = c0 + c1 rho_e phi_m k tr_e - c1 rho_a phi_e g tr_m
         self._ke = self._sign * c.c1 * c.rho_explorer * c.phi_alien
@@ -134,14 +148,17 @@ DEFAULT_CONFIG = NeedsConfig()
 
 
 @functools.lru_cache(maxsize=32)
-def build_explore_gut(config: NeedsConfig | None = None) -> GUT:
-    """The three-level Explore GUT for ``config`` (cached per config: configs are frozen)."""
+def build_explore_gut(config: NeedsConfig | None = None, decision_model: str = "paper") -> GUT:
+    """The three-level Explore GUT for ``config`` and ``decision_model`` (cached: configs
+    are frozen). Under ``"authors-code"`` level 1 is transposed and cut to integers and
+    level 3 is ``+H`` (:mod:`.models`)."""
     cfg = DEFAULT_CONFIG if config is None else config
+    authors = check_decision_model(decision_model) == "authors-code"
     return GUT(
         [
-            Level("what", LEVEL1_LABELS, LEVEL1_LABELS, _What()),
+            Level("what", LEVEL1_LABELS, LEVEL1_LABELS, _What(authors)),
             Level("whom", LEVEL2_LABELS, LEVEL2_LABELS, _Whom(cfg)),
-            Level("how", LEVEL3_ROWS, LEVEL3_COLS, _How(cfg)),
+            Level("how", LEVEL3_ROWS, LEVEL3_COLS, _How(cfg, authors)),
         ]
     )
 
@@ -151,12 +168,16 @@ def decide_explore(
     config: NeedsConfig | None = None,
     rule: str = "map",
     rng: np.random.Generator | None = None,
+    decision_model: str = "paper",
 ) -> list[ExploreDecision]:
     """Decide for each summary, all summaries with a known alien in ONE batched tree call.
 
     A summary without any known alien gives Patrol with one group and no tree call
-    (Algorithm 1, last lines).
+    (Algorithm 1, last lines). ``decision_model`` is ``"paper"`` (default: ``rule``
+    decides) or ``"authors-code"`` (:mod:`.models`: the authors' pure descent, which
+    ``rule`` does not change: every unit of this tree is pure).
     """
+    model = check_decision_model(decision_model)
     cfg = DEFAULT_CONFIG if config is None else config
     items = [summaries] if isinstance(summaries, KnowledgeSummary) else list(summaries)
     for i, s in enumerate(items):
@@ -172,10 +193,18 @@ def decide_explore(
     out: list[ExploreDecision | None] = [None] * len(items)
     if engaged:
         batch = everyone if len(engaged) == len(items) else stack([items[i] for i in engaged])
-        feats = explore_features(batch, cfg)
-        tree = build_explore_gut(cfg).decide(feats, len(engaged), rule, rng)
+        authors = model == "authors-code"
+        feats = explore_features(batch, cfg, merged_lists=authors)
+        gut = build_explore_gut(cfg, model)
+        if authors:
+            if rule not in TREE_RULES:
+                raise ValueError(f"rule: must be one of {TREE_RULES}, got {rule!r}")
+            tree = decide_pure(gut, feats, len(engaged))
+        else:
+            tree = gut.decide(feats, len(engaged), rule, rng)
         for j, i in enumerate(engaged):
-            out[i] = to_explore_decision(items[i], tree[j], feats, j, cfg, levels[i])
+            out[i] = to_explore_decision(items[i], tree[j], feats, j, cfg, levels[i], model)
     return [
-        d if d is not None else patrol_decision(items[i], cfg, levels[i]) for i, d in enumerate(out)
+        d if d is not None else patrol_decision(items[i], cfg, levels[i], model)
+        for i, d in enumerate(out)
     ]
