@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from gutree.domain.explore.gut.models import check_decision_model
 from gutree.needs.config import NeedsConfig
 from gutree.policies.info import CompleteInfo, InfoModel
 
@@ -20,17 +21,21 @@ TREE_RULES = ("map", "greedy", "sample")
 
 @dataclass
 class PolicyBase:
-    """``info`` (information model), ``needs_config`` (W/E/H, gating) and ``rule``."""
+    """``info`` (information model), ``needs_config`` (W/E/H, gating), ``rule`` and
+    ``decision_model`` (``"paper"`` or ``"authors-code"``: how the GUT policies read the
+    tree, docs/policies.md "Decision models")."""
 
     info: InfoModel = field(default_factory=CompleteInfo)
     needs_config: NeedsConfig = field(default_factory=NeedsConfig)
     rule: str = "map"
+    decision_model: str = "paper"
 
     def __post_init__(self) -> None:
         if self.rule not in TREE_RULES:
             raise ValueError(
                 f"{type(self).__name__}.rule: must be one of {TREE_RULES}, got {self.rule!r}"
             )
+        check_decision_model(self.decision_model, f"{type(self).__name__}.decision_model")
         if not isinstance(self.info, InfoModel):
             raise ValueError(
                 f"{type(self).__name__}.info: must be an InfoModel, got {type(self.info).__name__}"

@@ -68,7 +68,9 @@ class GutFC(PolicyBase):
         if engaged.size == 0:
             return out.build(self.needs_config)
         summaries = build_summaries(view, teams[engaged], known[engaged], self.info, rng)
-        decisions = decide_explore(summaries, self.needs_config, self.rule, rng)
+        decisions = decide_explore(
+            summaries, self.needs_config, self.rule, rng, self.decision_model
+        )
         for t, d in zip(engaged.tolist(), decisions, strict=True):
             targets = np.asarray(d.target_ids, dtype=np.int64)
             out.engage(np.flatnonzero(teams[t]), FORMATION_CODE[d.formation], targets)

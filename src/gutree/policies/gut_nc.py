@@ -46,7 +46,9 @@ class GutNC(PolicyBase):
             return out.build(self.needs_config)
         members = closed_neighbourhood(view.observation, alive)[deciders]
         summaries = build_summaries(view, members, known[deciders], self.info, rng, deciders)
-        decisions = decide_explore(summaries, self.needs_config, self.rule, rng)
+        decisions = decide_explore(
+            summaries, self.needs_config, self.rule, rng, self.decision_model
+        )
         for i, d in zip(deciders.tolist(), decisions, strict=True):
             targets = np.asarray(d.target_ids, dtype=np.int64)
             group = 0

@@ -54,7 +54,9 @@ class GutPC(PolicyBase):
         summaries = build_summaries(
             view, local[deciders], known[deciders], self.info, rng, deciders
         )
-        decisions = decide_explore(summaries, self.needs_config, self.rule, rng)
+        decisions = decide_explore(
+            summaries, self.needs_config, self.rule, rng, self.decision_model
+        )
         formation = np.zeros(view.n_explorers, dtype=np.int64)
         groups = np.zeros(view.n_explorers, dtype=np.int64)
         formation[deciders] = [FORMATION_CODE[d.formation] for d in decisions]

@@ -11,6 +11,12 @@ energies from the information model), abilities unmodulated; it attacks if
 ``W >= attack_threshold`` (default 0.5: winning at least as likely as not) and defends
 otherwise, and targets the known alien with the lowest HP (ties: lower index), chosen on
 its own (no agreement step). One group. No alien known: Patrol. Fully vectorised.
+
+``decision_model`` (of :class:`~gutree.policies.base.PolicyBase`) has no effect here: the
+authors' quirks are those of the GUT's descent (a transposed level-1 matrix, one candidate
+list, pure equilibria, the level-3 sign), and this rule solves no matrix game: it compares
+one unmodulated W with a threshold, and ``int(1000 W) >= 500`` exactly when ``W >= 0.5``
+(docs/policies.md, "Decision models").
 """
 
 from __future__ import annotations

@@ -138,8 +138,8 @@ def make_explorer_policy(
     """A fresh explorer policy by registered name (``gut-nc``, ``qmix-greedy``, ...).
 
     ``info`` is an information model or its name (built with ``info_options``);
-    ``options`` go to the policy (``rule``; ``attack_threshold`` for ``qmix-greedy``;
-    ``graph`` for ``gut-fc``).
+    ``options`` go to the policy (``rule``, ``decision_model``; ``attack_threshold`` for
+    ``qmix-greedy``; ``graph`` for ``gut-fc``).
     """
     factory = _lookup("explorer policy", EXPLORER_POLICIES, name)
     model = make_info_model(info, **dict(info_options or {})) if isinstance(info, str) else info
