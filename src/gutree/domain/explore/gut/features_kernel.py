@@ -4,7 +4,8 @@ One pass over each padded state, as named steps: the abilities (:func:`abilities
 level-1 W matrix (:func:`level1_w`, the same formula as
 :func:`gutree.needs.winning.level1_matrix`, which the tests use as its oracle), the
 distances (:func:`distances`), the explorers' rankings of the aliens
-(:func:`explorer_rankings`, through :func:`gutree.domain.explore.targeting.ranking`),
+(:func:`explorer_rankings`, through :func:`gutree.domain.explore.targeting.ranking`, or
+:func:`merged_ranking` for the decision model ``"authors-code"``),
 the aliens' rules over the explorers (:func:`alien_picks`, through
 :func:`~gutree.domain.explore.targeting.first_ranked`) and the level-2/3 inputs
 (:func:`level23_inputs`). Loops are compiled; no Python loop runs over agents or units.
