@@ -23,7 +23,8 @@ def test_record_layout_and_identity_wins() -> None:
     rec = make_record(SPEC, {"steps": np.int64(9), "won": np.bool_(True), "x": np.float64(1.5),
                              "policy": "SomeClass"})  # fmt: skip
     assert list(rec) == ["cell", "trial", "seed", "explorers", "aliens", "policy",
-                         "alien_policy", "info", "mountains", "won", "steps", "x"]  # fmt: skip
+                         "alien_policy", "info", "mountains", "won", "steps", "x",
+                         "decision_model"]  # fmt: skip
     assert rec["policy"] == "gut-fc" and rec["won"] is True and type(rec["x"]) is float
 
 

@@ -17,6 +17,7 @@ from typing import Any
 
 from gutree.cli.paths import read_text
 from gutree.domain.explore.config import ExploreConfig
+from gutree.domain.explore.gut.models import DECISION_MODELS
 from gutree.errors import ConfigError
 from gutree.experiments.backends import Backend, make_backend
 from gutree.limits import ALIENS, EXPLORERS
@@ -113,6 +114,7 @@ SWEEP = {
     "alien_policy": Key("str_list"),
     "info": Key("str_list"),
     "mountains": Key("int_list", 0, 16),
+    "decision_model": Key("choice", choices=DECISION_MODELS),
 }
 SIMULATE = {
     **COMMON,

@@ -10,6 +10,7 @@ import typer
 from gutree.cli.config_file import SWEEP, backend_from, load_config, pick
 from gutree.cli.paths import check_out_dir
 from gutree.cli.run_output import print_result
+from gutree.domain.explore.gut.models import check_decision_model
 from gutree.errors import ConfigError
 from gutree.experiments.grids import sweep_cells
 from gutree.experiments.names import check_names
@@ -77,6 +78,7 @@ def _names(cfg: dict[str, Any], cli: str | None, name: str, default: list[str] |
 def grid_cells(
     cfg: dict[str, Any], explorers: str | None, aliens: str | None, policies: str | None,
     alien_policy: str | None, info: str | None, mountains: str | None,
+    decision_model: str | None = None,
 ) -> list[Cell]:  # fmt: skip
     """The sweep's cells from the flags (which win) and the config file."""
     pols = _names(cfg, policies, "policies", None)
@@ -90,7 +92,15 @@ def grid_cells(
         infos,
         _ints(cfg, mountains, "mountains", 0, [0]),
         overrides=cfg.get("explore"),
+        decision_model=_decision_model(decision_model or cfg.get("decision_model", "paper")),
     )
+
+
+def _decision_model(value: str) -> str:
+    try:
+        return check_decision_model(value, "--decision-model")
+    except ValueError as exc:
+        raise ConfigError(str(exc)) from None
 
 
 def register(app: typer.Typer) -> None:
@@ -104,6 +114,9 @@ def register(app: typer.Typer) -> None:
         alien_policy: str | None = typer.Option(None, "--alien-policy", help="e.g. self"),
         info: str | None = typer.Option(None, "--info", help="e.g. complete,linear"),
         mountains: str | None = typer.Option(None, "--mountains", help="e.g. 0,2"),
+        decision_model: str | None = typer.Option(
+            None, "--decision-model", help="How GUT policies read their tree: paper, authors-code."
+        ),
         trials: int | None = typer.Option(None, "--trials", min=1, help="Trials per cell."),
         out: Path | None = typer.Option(None, "--out", help="Output directory."),
         seed: int | None = typer.Option(None, "--seed", help="Root seed."),
@@ -119,7 +132,9 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Run the cross product of the given values (not only the paper's cells)."""
         cfg = load_config(config, SWEEP)
-        cells = grid_cells(cfg, explorers, aliens, policies, alien_policy, info, mountains)
+        cells = grid_cells(
+            cfg, explorers, aliens, policies, alien_policy, info, mountains, decision_model
+        )
         out_dir = check_out_dir("--out", Path(pick(out, cfg, "out", None) or default_out_dir()))
         runner = backend_from(cfg, backend, workers, address)
         result = sweep(

@@ -16,6 +16,7 @@ from itertools import product
 
 from gutree.errors import ConfigError
 from gutree.experiments.spec import Cell, Scalar, freeze_overrides
+from gutree.policies.registry import takes_decision_model
 
 INTERACTION_POLICIES: tuple[str, ...] = ("gut-nc", "qmix-greedy", "gut-pc", "gut-fc")
 #: The obvious baselines played beside the paper's policies (not in the paper).
@@ -79,8 +80,10 @@ def sweep_cells(
     infos: Sequence[str] = ("complete",),
     mountains: Sequence[int] = (0,),
     overrides: Mapping[str, Scalar] | None = None,
+    decision_model: str = "paper",
 ) -> list[Cell]:
-    """The full cross product of the given values, as ``"sweep"`` cells."""
+    """The full cross product of the given values, as ``"sweep"`` cells; ``decision_model``
+    applies to the policies that read a GUT (the others keep ``paper``)."""
     for name, ints in (("explorers", explorers), ("aliens", aliens), ("mountains", mountains)):
         if not ints:
             raise ConfigError(f"{name}: must name at least one value")
@@ -90,8 +93,11 @@ def sweep_cells(
     _check_names("alien_policies", alien_policies)
     _check_names("info", infos)
     frozen = freeze_overrides(overrides)
+    reads_gut = (
+        {p for p in policies if takes_decision_model(p)} if decision_model != "paper" else set()
+    )
     return [
-        Cell("sweep", e, a, p, ap, i, m, frozen)
+        Cell("sweep", e, a, p, ap, i, m, frozen, decision_model if p in reads_gut else "paper")
         for e, a, p, ap, i, m in product(
             explorers, aliens, policies, alien_policies, infos, mountains
         )

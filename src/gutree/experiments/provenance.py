@@ -141,6 +141,7 @@ def spec_fields(spec: TrialSpec) -> dict[str, Any]:
         "alien_policy": spec.alien_policy,
         "info": spec.info,
         "mountains": spec.mountains,
+        "decision_model": spec.decision_model,
         "overrides": dict(spec.overrides),
     }
 

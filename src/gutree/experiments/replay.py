@@ -22,6 +22,8 @@ from gutree.render.replay import require_ffmpeg
 REPLAY_SUFFIXES = (".gif", ".mp4")
 #: Spec fields a cell's trials share (``run.json`` ``configs[cell]["spec"]``).
 SPEC_FIELDS = ("explorers", "aliens", "policy", "alien_policy", "info", "mountains")
+#: Spec fields with a default (older run.json files lack them).
+SPEC_DEFAULTS = {"decision_model": "paper"}
 
 
 class ReplayMismatch(GutreeError):
@@ -92,7 +94,8 @@ def _spec_of(cell: str, trial: int, stored: Record, config: Mapping[str, Any] | 
         fields, overrides = stored, ()
     else:
         raise ConfigError(f"--cell: {cell!r} has overrides but run.json holds no configs")
-    values = {name: fields[name] for name in SPEC_FIELDS}
+    values: dict[str, Any] = {name: fields[name] for name in SPEC_FIELDS}
+    values.update({k: fields.get(k, v) for k, v in SPEC_DEFAULTS.items()})
     return TrialSpec(
         cell=cell, trial=trial, seed=int(stored["seed"]), overrides=overrides, **values
     )

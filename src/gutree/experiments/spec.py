@@ -10,6 +10,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 
+from gutree.domain.explore.gut.models import check_decision_model
 from gutree.errors import ConfigError
 from gutree.experiments.seeds import trial_seed
 from gutree.limits import ALIENS, EXPLORERS
@@ -43,6 +44,9 @@ class Cell:
         Number of mountains (>= 0).
     overrides
         Simulator-config overrides, sorted ``(key, value)`` pairs.
+    decision_model
+        How the GUT policies read their tree (``paper`` or ``authors-code``,
+        ``docs/explore-gut.md``); the cell id names it when it is not ``paper``.
     """
 
     experiment: str
@@ -53,8 +57,10 @@ class Cell:
     info: str
     mountains: int = 0
     overrides: Overrides = field(default=())
+    decision_model: str = "paper"
 
     def __post_init__(self) -> None:
+        check_decision_model(self.decision_model, "decision_model")
         EXPLORERS.check("explorers", self.explorers)
         ALIENS.check("aliens", self.aliens)
         if self.mountains < 0:
@@ -74,6 +80,8 @@ class Cell:
         )
         if self.overrides:
             base += "/" + ",".join(f"{k}={v}" for k, v in self.overrides)
+        if self.decision_model != "paper":
+            base += f"/{self.decision_model}"
         return base
 
 
@@ -91,6 +99,7 @@ class TrialSpec:
     info: str
     mountains: int = 0
     overrides: Overrides = field(default=())
+    decision_model: str = "paper"
 
     @property
     def key(self) -> tuple[str, int]:
@@ -130,6 +139,7 @@ def make_spec(cell: Cell, trial: int, seed: int) -> TrialSpec:
         info=cell.info,
         mountains=cell.mountains,
         overrides=cell.overrides,
+        decision_model=cell.decision_model,
     )
 
 

@@ -48,7 +48,8 @@ def _scalar(name: str, value: Any) -> bool | int | float | str:
 
 
 def make_record(spec: TrialSpec, metrics: Mapping[str, Any]) -> Record:
-    """The record row: identity columns, ``won``, ``steps``, then the other metrics."""
+    """The record row: identity columns, ``won``, ``steps``, the other metrics, then the
+    decision model the GUT policies used (``paper`` unless the cell says otherwise)."""
     for required in ("won", "steps"):
         if required not in metrics:
             raise GutreeError(f"trial metrics: missing {required!r}")
@@ -59,6 +60,7 @@ def make_record(spec: TrialSpec, metrics: Mapping[str, Any]) -> Record:
         if name in record:
             continue
         record[name] = _scalar(name, value)
+    record["decision_model"] = spec.decision_model
     return record
 
 
@@ -88,7 +90,10 @@ def trial_parts(spec: TrialSpec) -> tuple[ExploreConfig, ExplorerPolicy, AlienPo
     """``(config, explorer_policy, alien_policy)`` of a spec, fresh objects from the
     registries of ``gutree.policies`` (the information model is the explorer policy's)."""
     config = spec_config(spec)
-    explorer_policy = make_explorer_policy(spec.policy, info=spec.info)
+    options: dict[str, Any] = {}
+    if spec.decision_model != "paper":
+        options["decision_model"] = spec.decision_model
+    explorer_policy = make_explorer_policy(spec.policy, info=spec.info, **options)
     alien_policy = make_alien_policy(spec.alien_policy)
     return config, explorer_policy, alien_policy
 

@@ -156,3 +156,10 @@ def make_alien_policy(name: str, **options: Any) -> AlienPolicy:
         "alien policy", name, _lookup("alien policy", ALIEN_POLICIES, name), options
     )
     return policy
+
+
+def takes_decision_model(name: str) -> bool:
+    """True if the explorer policy ``name`` reads a GUT (accepts ``decision_model``)."""
+    from gutree.policies.base import PolicyBase
+
+    return isinstance(make_explorer_policy(name), PolicyBase)
