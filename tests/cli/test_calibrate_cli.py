@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import csv
 import json
+import math
 import sys
 from pathlib import Path
 
@@ -108,14 +109,14 @@ def test_a_tiny_fit_prints_the_table_and_writes_its_files(
     assert lines[0].startswith("calibrate (fit): 25v25") and "3 of 3 evaluations" in lines[0]
     assert lines[1].startswith("scales: map_scale=")
     assert sum(1 for line in lines if line.startswith(("gut-fc ", "qmix-greedy ", "gut-nc "))) == 18
-    assert lines[-1].startswith("objective ") and "over 15 of 18 statistics" in lines[-1]
+    assert lines[-1].startswith("objective ") and "over 18 of 18 statistics" in lines[-1]
     data = json.loads((out / "calibration.json").read_text())
     assert data["mode"] == "fit" and data["seed"] == 4 and data["budget"] == 3
-    assert len(data["evaluations"]) == 3 and data["terms"] == 15
+    assert len(data["evaluations"]) == 3 and data["terms"] == 18
     with (out / "fit.csv").open() as handle:
         rows = list(csv.DictReader(handle))
     assert len(rows) == 18 and rows[0]["policy"] == "gut-fc" and rows[0]["statistic"] == "win_rate"
-    assert rows[5]["statistic"] == "attack_share" and rows[5]["z"] == ""
+    assert rows[5]["statistic"] == "attack_share" and math.isfinite(float(rows[5]["z"]))
     with (out / "evaluations.csv").open() as handle:
         evals = list(csv.DictReader(handle))
     assert [e["index"] for e in evals] == ["1", "2", "3"]

@@ -1,8 +1,9 @@
 """A fake trial function for the experiments tests (a fixture, not a simulator).
 
 ``fake_trial_record(spec)`` is a deterministic function of the spec's seed and sizes with
-the same columns as a real record. ``GUTREE_FAKE_DELAY`` (seconds) makes each trial sleep,
-so a subprocess can be killed in the middle of a run. Selected in subprocesses with
+the same columns as a real record (``rush`` gives no order: its attack share is
+undefined). ``GUTREE_FAKE_DELAY`` (seconds) makes each trial sleep, so a subprocess can be
+killed in the middle of a run. Selected in subprocesses with
 ``GUTREE_TRIAL_FN=experiments_fake_trial:fake_trial_record``.
 """
 
@@ -49,6 +50,8 @@ def fake_trial_record(spec: TrialSpec) -> dict[str, Any]:
         "aliens_killed": killed,
         "decisions": int(rng.integers(1, 50)),
         "communication_rounds": int(rng.integers(0, 500)),
+        "attack_orders": 0 if spec.policy == "rush" else int(rng.integers(0, 100)),
+        "defend_orders": 0 if spec.policy == "rush" else int(rng.integers(0, 100)),
         "policy": "ignored-by-record",
     }
     return make_record(spec, metrics)

@@ -37,8 +37,8 @@ def test_evaluate_is_the_fit_tables_candidate() -> None:
     fit = fit_scales(trials=2, seed=3, budget=1, trial_fn=fake_trial_record)
     only = evaluate_scales(TODAY, trials=2, seed=3, trial_fn=fake_trial_record)
     assert only.table == fit.table and only.scales == fit.scales == TODAY
-    # the fake records have no order counts: 5 statistics a policy
-    assert only.table.terms == 15
+    # the fake records carry order counts: all 6 statistics of each policy
+    assert only.table.terms == 18
 
 
 def test_real_trials_fill_the_fit_table() -> None:
