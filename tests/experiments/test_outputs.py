@@ -103,6 +103,30 @@ def test_the_report_opens_with_the_agreement_table(run_dir: Path) -> None:
     assert html.index("<h2>Where this run agrees with the paper</h2>") < html.index("<h2>Tables")
 
 
+def test_the_report_compares_the_reference_cell_with_the_authors(run_dir: Path) -> None:
+    md = (run_dir / "report.md").read_text()
+    agreement = md.index("## Where this run agrees with the paper")
+    section = md.index("## Against the authors' records")
+    assert agreement < section < md.index("## Tables")
+    authors = md[section : md.index("## Tables")]
+    rows = list(csv.DictReader((run_dir / "tables" / "authors.csv").open()))
+    assert len(rows) == 18 and {r["ours n"] for r in rows} == {"4"}
+    within = sum(r["within 2 SE"] == "yes" for r in rows)
+    assert f"**{within} of 18 statistics within 2 combined standard errors.**" in authors
+    assert "| GUT (NC) | attack share |" in authors
+    assert "### Attack share per policy and cell" in authors
+    assert "![attack_share](figures/attack_share.png)" in authors and "n/a (not 0)" in authors
+    png = run_dir / "figures" / "attack_share.png"
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 1000
+    html = (run_dir / "report.html").read_text()
+    h2 = html.index("<h2>Against the authors&#x27; records</h2>")
+    assert (
+        html.index("<h2>Where this run agrees with the paper</h2>") < h2 < html.index("<h2>Tables")
+    )
+    part = html[h2 : html.index("<h2>Tables")]
+    assert "<h3>Attack share per policy and cell</h3>" in part and "data:image/png;base64," in part
+
+
 def test_html_renders_the_landscape_and_every_policy(run_dir: Path) -> None:
     html = (run_dir / "report.html").read_text()
     land = html.split("<h2>Decision landscape</h2>", 1)[1]

@@ -7,8 +7,9 @@ from pathlib import Path
 from typing import Any
 
 from gutree.experiments import agreement as agr
+from gutree.experiments.authors import authors_share_values, authors_table, compare
 from gutree.experiments.claims import Claim, all_claims
-from gutree.experiments.figures import all_figures, sweep_figures
+from gutree.experiments.figures import all_figures, attack_share_figure, sweep_figures
 from gutree.experiments.landscape import landscape_section
 from gutree.experiments.report import Report, write_report
 from gutree.experiments.runinfo import footer_lines, read_run_json
@@ -50,6 +51,16 @@ def write_agreement(
     csv_path.write_text(agr.agreement_csv(rows), encoding="utf-8")
     claims_path.write_text(agr.claims_csv(claims), encoding="utf-8")
     return table, notes, [md, csv_path, claims_path]
+
+
+def write_authors(records: Sequence[Record], out_dir: Path) -> tuple[Table, list[str], list[Path]]:
+    """The table against the authors' records, its count line, ``authors.{md,csv}``."""
+    comparison = compare(records)
+    table = authors_table(comparison)
+    notes = [comparison.count_line()]
+    md, csv_path = write_table(table, out_dir / "tables")
+    md.write_text(table.markdown() + "\n" + "\n".join(notes) + "\n", encoding="utf-8")
+    return table, notes, [md, csv_path]
 
 
 def partial_note(run: dict[str, Any] | None, n_records: int) -> list[str]:
@@ -100,6 +111,9 @@ def analyse(
             summaries, report.claims, out_dir
         )
         files += written
+        report.authors, report.authors_notes, written = write_authors(records, out_dir)
+        report.authors_figures = attack_share_figure(records, authors_share_values(), fig_dir)
+        files += written + report.authors_figures
         report.landscape, report.landscape_figures = landscape_section(out_dir)
     else:
         report.landscape = ["(not part of a sweep report)"]

@@ -9,11 +9,12 @@ won trials ("per win"). A box with no value is drawn empty and labelled ``n/a``.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 
 from gutree.experiments import metrics as m
 from gutree.experiments import paper
+from gutree.experiments.calibration.objective import attack_share
 from gutree.experiments.summary import experiment_of, group_by_cell
 from gutree.experiments.trial import Record
 from gutree.policies import registry
@@ -81,6 +82,10 @@ def tick_labels(groups: Sequence[tuple[str, Sequence[float]]]) -> list[str]:
     return [f"{label}\nn={len(vals)}" for label, vals in groups]
 
 
+#: The face colour of a box drawn from the authors' records (ours keep matplotlib's).
+AUTHORS_COLOUR = "#f4a582"
+
+
 def box_panels(
     panels: Sequence[tuple[str, Sequence[tuple[str, list[float]]]]],
     ylabel: str,
@@ -88,20 +93,28 @@ def box_panels(
     out_dir: Path,
     name: str,
     footnote: str = "",
+    marked: frozenset[str] = frozenset(),
+    ylim: tuple[float, float] | None = None,
 ) -> list[Path]:
     """One subplot a panel, one box a (label, values) group, its n under its label; empty
-    groups say ``n/a``; ``footnote`` is printed under the panels."""
+    groups say ``n/a``; ``footnote`` is printed under the panels; the boxes of the groups
+    whose label is in ``marked`` are drawn hatched in :data:`AUTHORS_COLOUR`; ``ylim``, if
+    given, is every panel's y range."""
     plt = _pyplot()
     boxes = max((len(groups) for _, groups in panels), default=1)
     width = max(4.0, max(2.2, 0.65 * boxes) * len(panels))  # room for each box's label and n
     fig, axes = plt.subplots(1, len(panels), figsize=(width, 4.2), squeeze=False)  # type: ignore[attr-defined]
     for ax, (panel_title, groups) in zip(axes[0], panels, strict=True):
         data = [vals if vals else [float("nan")] for _, vals in groups]
-        ax.boxplot(data, tick_labels=tick_labels(groups), patch_artist=True)
-        for i, (_, vals) in enumerate(groups, start=1):
+        drawn = ax.boxplot(data, tick_labels=tick_labels(groups), patch_artist=True)
+        for i, ((label, vals), box) in enumerate(zip(groups, drawn["boxes"], strict=True), 1):
+            if label in marked:
+                box.set(facecolor=AUTHORS_COLOUR, hatch="//")
             if not vals:
                 ax.text(i, 0.5, "n/a", transform=ax.get_xaxis_transform(), ha="center")
         ax.set_title(panel_title, fontsize=10)
+        if ylim is not None:
+            ax.set_ylim(*ylim)
         ax.tick_params(axis="x", labelrotation=45, labelsize=8)
     axes[0][0].set_ylabel(ylabel)
     fig.suptitle(title, fontsize=11)
@@ -207,3 +220,53 @@ def all_figures(records: Sequence[Record], out_dir: Path) -> list[Path]:
             [r for r in records if experiment_of(str(r["cell"])) == "sweep"], out_dir
         )
     return paths
+
+
+#: The figure of the attack share per policy and interaction cell.
+ATTACK_SHARE = "attack_share"
+#: The ratio of the authors' records.
+AUTHORS_RATIO = (25, 25)
+
+
+def authors_label(policy: str) -> str:
+    """The box label of the authors' records of ``policy``."""
+    return f"{paper.POLICY_LABELS.get(policy, policy)}\n(authors')"
+
+
+def attack_share_groups(
+    cells: Sequence[list[Record]], authors: Mapping[str, list[float]]
+) -> list[tuple[str, list[float]]]:
+    """One group a policy run (registry order), each followed by the authors' group of that
+    policy when ``authors`` has one; the authors' groups of policies not run come last."""
+    order = list(registry.EXPLORER_POLICIES)
+    groups: list[tuple[str, list[float]]] = []
+    for rows in sorted(cells, key=lambda rows: _order(order, str(rows[0]["policy"]))):
+        policy = str(rows[0]["policy"])
+        groups.append((paper.POLICY_LABELS.get(policy, policy), _vals(rows, attack_share)))
+        if policy in authors:
+            groups.append((authors_label(policy), list(authors[policy])))
+    run = {str(rows[0]["policy"]) for rows in cells}
+    return groups + [(authors_label(p), list(v)) for p, v in authors.items() if p not in run]
+
+
+def attack_share_figure(
+    records: Sequence[Record], authors: Mapping[str, list[float]], out_dir: Path
+) -> list[Path]:
+    """Box plots of the per-trial attack share, one box a policy, one panel an interaction
+    ratio; at 25v25 the authors' values of each policy in ``authors`` beside ours, hatched.
+    A policy that gave no order (``rush``) has no share: an empty box marked ``n/a``."""
+    cells = _by_experiment(records, "interaction")
+    ratios = {(int(r[0]["explorers"]), int(r[0]["aliens"])) for r in cells.values()}
+    panels = []
+    for e, a in sorted(ratios | {AUTHORS_RATIO}, key=lambda ea: (ea[0], -ea[1])):
+        rows = [
+            r for r in cells.values() if (int(r[0]["explorers"]), int(r[0]["aliens"])) == (e, a)
+        ]
+        panels.append(
+            (f"{e}e vs {a}a", attack_share_groups(rows, authors if (e, a) == AUTHORS_RATIO else {}))
+        )
+    marked = frozenset(authors_label(p) for p in authors)
+    return box_panels(
+        panels, "Attack share of the orders", "interaction experiment: attack share",
+        out_dir, ATTACK_SHARE, marked=marked, ylim=(-0.05, 1.05),
+    )  # fmt: skip

@@ -1,7 +1,9 @@
 """``report.md`` and a self-contained ``report.html`` (figures embedded as base64).
 
 It opens with where the run agrees with the paper (:mod:`gutree.experiments.agreement`):
-every paper value beside ours with its interval, and the counts of the claims' verdicts.
+every paper value beside ours with its interval, and the counts of the claims' verdicts;
+then the reference cell against the authors' per-trial records
+(:mod:`gutree.experiments.authors`) with the attack-share figure.
 Every table is shown with the paper's numbers beside ours; every figure beside the paper's
 original (the authors' figures shipped in ``paper_figures/``, copied into
 ``figures/paper/``), with a note on what its labels mean; every claim with its difference,
@@ -55,6 +57,9 @@ class Report:
     landscape_figures: list[Path] = field(default_factory=list)
     agreement: Table | None = None
     agreement_notes: list[str] = field(default_factory=list)
+    authors: Table | None = None
+    authors_notes: list[str] = field(default_factory=list)
+    authors_figures: list[Path] = field(default_factory=list)
     footer: list[str] = field(default_factory=list)
 
 
@@ -74,6 +79,41 @@ def _agreement_html(report: Report) -> list[str]:
         return []
     parts = [f"<h2>{html.escape(AGREEMENT_HEADING)}</h2>", _table_html(report.agreement)]
     parts += [f"<p><b>{html.escape(p)}</b></p>" for p in report.agreement_notes]
+    return parts
+
+
+AUTHORS_HEADING = "Against the authors' records"
+SHARE_HEADING = "Attack share per policy and cell"
+SHARE_CAPTION = (
+    "Per-trial attack share = attack_orders / (attack_orders + defend_orders): the orders "
+    "that gave a living explorer a target, by formation, over the trial's decisions. One "
+    "box a policy, one panel an interaction ratio; n under each box = the trials with at "
+    "least one order. A policy that gives no order (`rush`) has no share: its box is empty "
+    "and marked n/a (not 0). Hatched boxes in the 25e vs 25a panel, marked (authors'): the "
+    "authors' recorded trials of the reference cell, beside ours."
+)
+
+
+def _authors_md(report: Report, out_dir: Path) -> list[str]:
+    if report.authors is None:
+        return []
+    lines = [f"## {AUTHORS_HEADING}", "", report.authors.markdown()]
+    lines += [f"**{n}**" for n in report.authors_notes]
+    lines += ["", "(CSV: `tables/authors.csv`)", ""]
+    for png in _pngs(report.authors_figures):
+        rel = png.relative_to(out_dir).as_posix()
+        lines += [f"### {SHARE_HEADING}", "", f"![{png.stem}]({rel})", "", SHARE_CAPTION, ""]
+    return lines
+
+
+def _authors_html(report: Report) -> list[str]:
+    if report.authors is None:
+        return []
+    parts = [f"<h2>{html.escape(AUTHORS_HEADING)}</h2>", _table_html(report.authors)]
+    parts += [f"<p><b>{html.escape(p)}</b></p>" for p in report.authors_notes]
+    for png in _pngs(report.authors_figures):
+        parts += [f"<h3>{html.escape(SHARE_HEADING)}</h3><div>{_img(png, png.stem)}</div>"]
+        parts.append(f"<p><small>{inline(SHARE_CAPTION)}</small></p>")
     return parts
 
 
@@ -141,6 +181,7 @@ def render_markdown(report: Report, out_dir: Path) -> str:
     """The report as markdown with relative image links."""
     lines = [f"# {report.title}", "", *report.intro, ""]
     lines += _agreement_md(report)
+    lines += _authors_md(report, out_dir)
     lines += ["## Tables", ""]
     for table in report.tables:
         lines += [table.markdown(), f"(CSV: `tables/{table.name}.csv`)", ""]
@@ -200,6 +241,7 @@ def render_html(report: Report, out_dir: Path) -> str:
     ]
     parts += [f"<p>{html.escape(p)}</p>" for p in report.intro if p]
     parts += _agreement_html(report)
+    parts += _authors_html(report)
     parts.append("<h2>Tables</h2>")
     parts += [_table_html(t) for t in report.tables]
     parts.append("<h2>Figures</h2>")
