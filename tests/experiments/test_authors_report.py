@@ -14,6 +14,7 @@ from gutree.experiments.analysis import write_authors
 from gutree.experiments.authors import authors_table, compare, reference_cell_records
 from gutree.experiments.calibration.reference import ReferenceTrial
 from gutree.experiments.figures import attack_share_figure, attack_share_groups, authors_label
+from gutree.experiments.summary import group_by_cell
 from gutree.experiments.tables import NOT_RUN
 
 PNG = b"\x89PNG\r\n\x1a\n"
@@ -92,6 +93,14 @@ def test_only_the_interaction_cell_25v25_is_ours() -> None:
     assert all(r["cell"].startswith("interaction/25v25/") for r in chosen)
 
 
+def test_decision_models_are_never_pooled() -> None:
+    other = record(5, won=False, decision_model="authors-code")
+    assert reference_cell_records([*OURS, other], "gut-fc") == reference_cell_records(
+        OURS, "gut-fc"
+    )
+    assert reference_cell_records([*OURS, other], "gut-fc", "authors-code") == [other]
+
+
 def test_the_table_on_hand_made_records() -> None:
     table = authors_table(compare(OURS, REFERENCE))
     fc = {row[1]: row for row in table.rows if row[0] == "GUT (FC)"}
@@ -144,10 +153,12 @@ def test_the_csv_holds_the_z_in_full(tmp_path: Path) -> None:
 def test_the_figure_marks_rush_na_and_puts_the_authors_beside_ours(tmp_path: Path) -> None:
     ours = [*OURS, record(1, "rush", attack_orders=0, defend_orders=0), record(1, "gut-nc")]
     authors = {"gut-fc": [1.0, 0.9], "qmix-greedy": [0.8]}
-    cells = [[r] for r in ours if r["cell"].startswith("interaction/25v25")]
-    by_label = attack_share_groups(cells, authors)
+    cells = [rows for c, rows in group_by_cell(ours).items() if c.startswith("interaction/25v25")]
+    cells = [rows for rows in cells if rows[0]["mountains"] == 0]
+    by_label = attack_share_groups([[record(9, decision_model="authors-code")], *cells], authors)
     labels = [label for label, _ in by_label]
-    assert labels[labels.index("GUT (FC)") + 1] == authors_label("gut-fc")
+    fc = labels.index("GUT (FC)")
+    assert labels[fc + 1 : fc + 3] == [authors_label("gut-fc"), "GUT (FC)\nauthors-code"]
     assert labels[-1] == authors_label("qmix-greedy")  # not run by us: last
     assert dict(by_label)["rush"] == []  # no order: no share (n/a), not 0
     paths = attack_share_figure(ours, authors, tmp_path)

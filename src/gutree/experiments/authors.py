@@ -4,8 +4,10 @@ The reference cell is 25 vs 25, complete information, no mountains, self-interes
 (the interaction cells of that ratio). For GUT (FC), QMIX-greedy and GUT (NC), the
 calibration's fit table (:mod:`gutree.experiments.calibration.objective`: per-trial means,
 floored standard errors, ``z``) sets our records against the authors' shipped ones
-(:mod:`gutree.experiments.calibration.reference`). A policy the run lacks is ``not run``;
-a statistic without a value on a side (no trial with an order: no attack share) is ``n/a``.
+(:mod:`gutree.experiments.calibration.reference`). Our records are those of one decision
+model (``paper`` by default): cells of another model are never pooled with them. A policy
+the run lacks is ``not run``; a statistic without a value on a side (no trial with an
+order: no attack share) is ``n/a``.
 """
 
 from __future__ import annotations
@@ -63,17 +65,21 @@ NOTE = (
 )
 
 
-def _in_cell(record: Record, policy: str) -> bool:
+def _in_cell(record: Record, policy: str, decision_model: str) -> bool:
     return (
         str(record["policy"]) == policy
+        and str(record.get("decision_model", "paper")) == decision_model
         and experiment_of(str(record["cell"])) == "interaction"
         and all(str(record[k]) == str(v) for k, v in REFERENCE_CELL.items())
     )
 
 
-def reference_cell_records(records: Sequence[Record], policy: str) -> list[Record]:
-    """Our records of ``policy`` in the reference cell (any overrides), in trial order."""
-    chosen = [r for r in records if _in_cell(r, policy)]
+def reference_cell_records(
+    records: Sequence[Record], policy: str, decision_model: str = "paper"
+) -> list[Record]:
+    """Our records of ``policy`` in the reference cell (any overrides) under one decision
+    model (a record without the column is ``paper``), in trial order."""
+    chosen = [r for r in records if _in_cell(r, policy, decision_model)]
     return sorted(chosen, key=lambda r: (str(r["cell"]), int(r["trial"])))
 
 
@@ -103,10 +109,13 @@ class AuthorsComparison:
 
 
 def compare(
-    records: Sequence[Record], reference: Sequence[ReferenceTrial] | None = None
+    records: Sequence[Record],
+    reference: Sequence[ReferenceTrial] | None = None,
+    decision_model: str = "paper",
 ) -> AuthorsComparison:
-    """Our reference-cell records against the authors' (the shipped ones by default)."""
-    ours = {p: reference_cell_records(records, p) for p in REFERENCE_POLICIES}
+    """Our reference-cell records under ``decision_model`` against the authors' (the
+    shipped ones by default)."""
+    ours = {p: reference_cell_records(records, p, decision_model) for p in REFERENCE_POLICIES}
     authors = {p: reference_records(p, reference) for p in REFERENCE_POLICIES}
     worlds = sorted({str(r["world"]) for rows in ours.values() for r in rows if "world" in r})
     run = frozenset(p for p, rows in ours.items() if rows)

@@ -236,14 +236,24 @@ def authors_label(policy: str) -> str:
 def attack_share_groups(
     cells: Sequence[list[Record]], authors: Mapping[str, list[float]]
 ) -> list[tuple[str, list[float]]]:
-    """One group a policy run (registry order), each followed by the authors' group of that
-    policy when ``authors`` has one; the authors' groups of policies not run come last."""
+    """One group a cell run (registry order; a decision model other than ``paper`` named
+    in its label), each paper cell followed by the authors' group of its policy when
+    ``authors`` has one; the authors' groups of policies not run come last."""
     order = list(registry.EXPLORER_POLICIES)
     groups: list[tuple[str, list[float]]] = []
-    for rows in sorted(cells, key=lambda rows: _order(order, str(rows[0]["policy"]))):
-        policy = str(rows[0]["policy"])
-        groups.append((paper.POLICY_LABELS.get(policy, policy), _vals(rows, attack_share)))
-        if policy in authors:
+
+    def key(rows: list[Record]) -> tuple[tuple[int, str], bool]:
+        return _order(order, str(rows[0]["policy"])), rows[0].get(
+            "decision_model", "paper"
+        ) != "paper"
+
+    for rows in sorted(cells, key=key):
+        policy, model = str(rows[0]["policy"]), str(rows[0].get("decision_model", "paper"))
+        label = paper.POLICY_LABELS.get(policy, policy)
+        groups.append(
+            (label if model == "paper" else f"{label}\n{model}", _vals(rows, attack_share))
+        )
+        if policy in authors and model == "paper":
             groups.append((authors_label(policy), list(authors[policy])))
     run = {str(rows[0]["policy"]) for rows in cells}
     return groups + [(authors_label(p), list(v)) for p, v in authors.items() if p not in run]
