@@ -74,12 +74,16 @@ def _agreement_md(report: Report) -> list[str]:
     return lines
 
 
+def _section_html(heading: str, table: Table, notes: list[str]) -> list[str]:
+    """A report section as HTML: its heading, its table, its notes in bold."""
+    parts = [f"<h2>{html.escape(heading)}</h2>", _table_html(table)]
+    return parts + [f"<p><b>{html.escape(p)}</b></p>" for p in notes]
+
+
 def _agreement_html(report: Report) -> list[str]:
     if report.agreement is None:
         return []
-    parts = [f"<h2>{html.escape(AGREEMENT_HEADING)}</h2>", _table_html(report.agreement)]
-    parts += [f"<p><b>{html.escape(p)}</b></p>" for p in report.agreement_notes]
-    return parts
+    return _section_html(AGREEMENT_HEADING, report.agreement, report.agreement_notes)
 
 
 AUTHORS_HEADING = "Against the authors' records"
@@ -109,8 +113,7 @@ def _authors_md(report: Report, out_dir: Path) -> list[str]:
 def _authors_html(report: Report) -> list[str]:
     if report.authors is None:
         return []
-    parts = [f"<h2>{html.escape(AUTHORS_HEADING)}</h2>", _table_html(report.authors)]
-    parts += [f"<p><b>{html.escape(p)}</b></p>" for p in report.authors_notes]
+    parts = _section_html(AUTHORS_HEADING, report.authors, report.authors_notes)
     for png in _pngs(report.authors_figures):
         parts += [f"<h3>{html.escape(SHARE_HEADING)}</h3><div>{_img(png, png.stem)}</div>"]
         parts.append(f"<p><small>{inline(SHARE_CAPTION)}</small></p>")
