@@ -20,6 +20,11 @@ TINY = ["calibrate", "--trials", "2", "--workers", "1", "--quiet"]
 MAX_SEED = 2**63 - 1
 
 BAD: dict[str, tuple[list[str], str, dict[str, str]]] = {
+    "unknown decision model": (
+        [*TINY, "--decision-model", "authors"],
+        "--decision-model: must be one of ('paper', 'authors-code'), got 'authors'",
+        {},
+    ),
     "unknown scale": (
         [*TINY, "--evaluate", "speed=2"],
         "--evaluate: unknown scale speed; known: map_scale, step_length, attack_period",

@@ -46,3 +46,15 @@ def test_real_trials_fill_the_fit_table() -> None:
     assert len(result.table.rows) == 18
     assert all(r.ours is not None and r.ours.n == 1 for r in result.table.rows[:5])
     assert result.table.terms in (15, 18)  # 18 once the records carry attack/defend orders
+
+
+def test_the_decision_model_meets_the_same_trials() -> None:
+    from gutree.experiments.calibration.evaluate import candidate_specs
+    from gutree.experiments.calibration.scales import FREE_SCALES
+
+    values = {s.name: s.default for s in FREE_SCALES}
+    paper = candidate_specs(values, 2, 5)
+    authors = candidate_specs(values, 2, 5, decision_model="authors-code")
+    assert [s.seed for s in paper] == [s.seed for s in authors]  # common random numbers
+    assert {s.decision_model for s in paper} == {"paper"}
+    assert {s.decision_model for s in authors} == {"authors-code"}

@@ -9,6 +9,7 @@ from pathlib import Path
 import typer
 
 from gutree.cli.paths import check_out_dir
+from gutree.domain.explore.gut.models import check_decision_model
 from gutree.errors import ConfigError
 from gutree.experiments.backends import available_cores
 from gutree.experiments.calibration.evaluate import DEFAULT_SEED, DEFAULT_TRIALS
@@ -42,7 +43,7 @@ def _seed(seed: int | None) -> int:
 
 
 def _evaluate(
-    text: str, budget: int | None, trials: int, seed: int, workers: int
+    text: str, budget: int | None, trials: int, seed: int, workers: int, model: str
 ) -> CalibrationResult:
     if budget is not None:
         raise ConfigError("--budget: only a fit uses a budget, not --evaluate")
@@ -51,7 +52,14 @@ def _evaluate(
         config_for(values)
     except ConfigError as exc:
         raise ConfigError(f"--evaluate: {exc}") from None
-    return evaluate_scales(values, trials, seed, workers)
+    return evaluate_scales(values, trials, seed, workers, decision_model=model)
+
+
+def _model(value: str) -> str:
+    try:
+        return check_decision_model(value, "--decision-model")
+    except ValueError as exc:
+        raise ConfigError(str(exc)) from None
 
 
 def register(app: typer.Typer) -> None:
@@ -80,18 +88,26 @@ def register(app: typer.Typer) -> None:
         ),
         quiet: bool = typer.Option(False, "--quiet", help="No progress lines on stderr."),
         as_json: bool = typer.Option(False, "--json", help="Print the result as JSON on stdout."),
+        decision_model: str = typer.Option(
+            "paper",
+            "--decision-model",
+            help="How the GUT policies read their tree: "
+            "paper, authors-code (the model that produced the authors' records).",
+        ),
     ) -> None:
         """Fit the free scales on the reference cell (25v25) for gut-fc, qmix-greedy and
         gut-nc at once, with common random numbers; print the fit table."""
         root = _seed(seed)
+        model = _model(decision_model)
         out_dir = check_out_dir("--out", out) if out is not None else None
         n_workers = workers or available_cores()
         if evaluate is not None:
-            result = _evaluate(evaluate, budget, trials, root, n_workers)
+            result = _evaluate(evaluate, budget, trials, root, n_workers, model)
         else:
             k = budget or DEFAULT_BUDGET
             progress = None if quiet else _progress(k)
-            result = fit_scales(trials, root, k, n_workers, on_evaluation=progress)
+            result = fit_scales(trials, root, k, n_workers, on_evaluation=progress,
+                                decision_model=model)  # fmt: skip
         if out_dir is not None:
             write_result(result, out_dir)
         typer.echo(json.dumps(result_dict(result), indent=2) if as_json else format_result(result))

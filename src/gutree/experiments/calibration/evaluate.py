@@ -63,14 +63,17 @@ def candidate_specs(
     seed: int,
     scales: Sequence[FreeScale] = FREE_SCALES,
     policies: Sequence[str] = POLICIES,
+    decision_model: str = "paper",
 ) -> list[TrialSpec]:
-    """The trials of one candidate, with the common seeds, in (policy, trial) order."""
+    """The trials of one candidate, with the common seeds, in (policy, trial) order; the
+    GUT policies read their tree with ``decision_model`` (the seeds do not depend on it,
+    so the two models meet the same trials)."""
     config_for(values, scales=scales)  # a candidate the simulator refuses fails here
     overrides = freeze_overrides(overrides_for(values, scales))
     specs = []
     for policy in policies:
         base = reference_cell(policy)
-        cell = dataclasses.replace(base, overrides=overrides)
+        cell = dataclasses.replace(base, overrides=overrides, decision_model=decision_model)
         specs += [make_spec(cell, t, trial_seed(seed, base.cell_id, t)) for t in range(trials)]
     return specs
 
@@ -132,8 +135,10 @@ class CandidateEvaluator:
     """The fit table of a candidate, with the common seeds, on a :class:`TrialPool`."""
 
     def __init__(self, pool: TrialPool, trials: int, seed: int,
-                 scales: Sequence[FreeScale] = FREE_SCALES) -> None:  # fmt: skip
+                 scales: Sequence[FreeScale] = FREE_SCALES,
+                 decision_model: str = "paper") -> None:  # fmt: skip
         self.pool, self.trials, self.seed, self.scales = pool, trials, seed, scales
+        self.decision_model = decision_model
         self.authors = authors_records()
         self.tables: dict[tuple[tuple[str, Value], ...], FitTable] = {}
 
@@ -141,7 +146,8 @@ class CandidateEvaluator:
         """The candidate's fit table (its trials run once, then remembered)."""
         key = tuple((s.name, values[s.name]) for s in self.scales)
         if key not in self.tables:
-            specs = candidate_specs(values, self.trials, self.seed, self.scales)
+            specs = candidate_specs(values, self.trials, self.seed, self.scales,
+                                    decision_model=self.decision_model)  # fmt: skip
             self.tables[key] = fit_table(by_policy(self.pool.run(specs)), self.authors)
         return self.tables[key]
 

@@ -35,6 +35,7 @@ class CalibrationResult:
     scales: Scales
     table: FitTable
     evaluations: tuple[Evaluation, ...]
+    decision_model: str = "paper"
 
 
 def _check(trials: int, seed: int, workers: int) -> None:
@@ -52,14 +53,18 @@ def evaluate_scales(
     workers: int = 1,
     trial_fn: TrialFn | None = None,
     scales: Sequence[FreeScale] = FREE_SCALES,
+    decision_model: str = "paper",
 ) -> CalibrationResult:
-    """The fit table of the given scales (no fit)."""
+    """The fit table of the given scales (no fit), the GUT policies reading their tree
+    with ``decision_model``."""
     _check(trials, seed, workers)
     with TrialPool(workers, trial_fn) as pool:
-        table = CandidateEvaluator(pool, trials, seed, scales).table(values)
+        table = CandidateEvaluator(pool, trials, seed, scales, decision_model).table(values)
     point = tuple((s.name, values[s.name]) for s in scales)
     only = Evaluation(1, "evaluate", point, table.objective)
-    return CalibrationResult("evaluate", trials, seed, None, dict(values), table, (only,))
+    return CalibrationResult(
+        "evaluate", trials, seed, None, dict(values), table, (only,), decision_model
+    )
 
 
 def fit_scales(
@@ -71,15 +76,25 @@ def fit_scales(
     scales: Sequence[FreeScale] = FREE_SCALES,
     on_evaluation: OnEvaluation | None = None,
     refine: int = DEFAULT_REFINE,
+    decision_model: str = "paper",
 ) -> CalibrationResult:
-    """Fit the free scales jointly for the three policies (``docs/calibration.md``)."""
+    """Fit the free scales jointly for the three policies (``docs/calibration.md``); the
+    GUT policies read their tree with ``decision_model`` (the issue asks to fit the world
+    under ``authors-code``, the model that produced the records)."""
     _check(trials, seed, workers)
     if budget < 1:
         raise ConfigError(f"budget: must be >= 1, got {budget}")
     with TrialPool(workers, trial_fn) as pool:
-        evaluator = CandidateEvaluator(pool, trials, seed, scales)
+        evaluator = CandidateEvaluator(pool, trials, seed, scales, decision_model)
         outcome = optimise(scales, evaluator.objective, budget, refine, on_evaluation)
         table = evaluator.table(outcome.best.values)
     return CalibrationResult(
-        "fit", trials, seed, budget, outcome.best.values, table, outcome.evaluations
+        "fit",
+        trials,
+        seed,
+        budget,
+        outcome.best.values,
+        table,
+        outcome.evaluations,
+        decision_model,
     )

@@ -42,6 +42,7 @@ def result_dict(result: CalibrationResult) -> dict[str, Any]:
         "trials": result.trials,
         "seed": result.seed,
         "budget": result.budget,
+        "decision_model": result.decision_model,
         "scales": result.scales,
         "objective": table.objective,
         "terms": table.terms,
@@ -63,7 +64,8 @@ def format_result(result: CalibrationResult) -> str:
     scales = " ".join(f"{k}={v:g}" for k, v in result.scales.items())
     lines = [
         f"calibrate ({result.mode}): 25v25 complete, no mountains, aliens self; "
-        f"{result.trials} trials a policy, seed {result.seed}"
+        f"{result.trials} trials a policy, seed {result.seed}, decision model "
+        f"{result.decision_model}"
         + (f", {len(result.evaluations)} of {result.budget} evaluations" if result.budget else ""),
         f"scales: {scales}",
         f"{'policy':12s} {'statistic':22s} {'ours (se)':>18s} {'authors (se)':>18s} {'z':>7s}",
