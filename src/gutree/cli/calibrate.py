@@ -55,13 +55,6 @@ def _evaluate(
     return evaluate_scales(values, trials, seed, workers, decision_model=model)
 
 
-def _model(value: str) -> str:
-    try:
-        return check_decision_model(value, "--decision-model")
-    except ValueError as exc:
-        raise ConfigError(str(exc)) from None
-
-
 def register(app: typer.Typer) -> None:
     """Add the ``calibrate`` command to ``app``."""
 
@@ -98,7 +91,7 @@ def register(app: typer.Typer) -> None:
         """Fit the free scales on the reference cell (25v25) for gut-fc, qmix-greedy and
         gut-nc at once, with common random numbers; print the fit table."""
         root = _seed(seed)
-        model = _model(decision_model)
+        model = check_decision_model(decision_model, "--decision-model")
         out_dir = check_out_dir("--out", out) if out is not None else None
         n_workers = workers or available_cores()
         if evaluate is not None:

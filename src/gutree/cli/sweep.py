@@ -92,15 +92,10 @@ def grid_cells(
         infos,
         _ints(cfg, mountains, "mountains", 0, [0]),
         overrides=cfg.get("explore"),
-        decision_model=_decision_model(decision_model or cfg.get("decision_model", "paper")),
+        decision_model=check_decision_model(
+            decision_model or cfg.get("decision_model", "paper"), "--decision-model"
+        ),
     )
-
-
-def _decision_model(value: str) -> str:
-    try:
-        return check_decision_model(value, "--decision-model")
-    except ValueError as exc:
-        raise ConfigError(str(exc)) from None
 
 
 def register(app: typer.Typer) -> None:

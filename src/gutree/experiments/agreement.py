@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import csv
 import io
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from gutree.experiments import paper
@@ -186,31 +186,31 @@ def _cols(iv: Interval | None) -> tuple[str, str, str]:
     return _num(iv.estimate), _num(iv.low), _num(iv.high)
 
 
-def agreement_csv(rows: Sequence[Agreement]) -> str:
-    """``tables/agreement.csv``: one row per paper value, numbers unformatted."""
+def _csv(header: Sequence[str], rows: Iterable[Sequence[object]]) -> str:
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\n")
-    writer.writerow(
-        ("experiment", "explorers", "aliens", "mountains", "policy", "alien_policy", "info",
-         "statistic", "paper", "ours", "ours_low", "ours_high", "trials", "wins", "status")
-    )  # fmt: skip
-    for r in rows:
-        writer.writerow(
-            (r.experiment, r.explorers, r.aliens, r.mountains, r.policy, r.alien_policy, r.info,
-             r.statistic, repr(r.paper), *_cols(r.ours), r.trials, r.wins, r.status)
-        )  # fmt: skip
+    writer.writerow(header)
+    writer.writerows(rows)
     return out.getvalue()
+
+
+def agreement_csv(rows: Sequence[Agreement]) -> str:
+    """``tables/agreement.csv``: one row per paper value, numbers unformatted."""
+    header = ("experiment", "explorers", "aliens", "mountains", "policy", "alien_policy",
+              "info", "statistic", "paper", "ours", "ours_low", "ours_high", "trials", "wins",
+              "status")  # fmt: skip
+    return _csv(header, (
+        (r.experiment, r.explorers, r.aliens, r.mountains, r.policy, r.alien_policy, r.info,
+         r.statistic, repr(r.paper), *_cols(r.ours), r.trials, r.wins, r.status)
+        for r in rows
+    ))  # fmt: skip
 
 
 def claims_csv(claims: Sequence[Claim]) -> str:
     """``tables/claims.csv``: every claim, its difference, interval and verdict."""
-    out = io.StringIO()
-    writer = csv.writer(out, lineterminator="\n")
-    writer.writerow(
-        ("claim_id", "claim", "difference", "direction", "estimate", "low", "high", "verdict")
-    )
-    for c in claims:
-        writer.writerow(
-            (c.claim_id, c.text, c.difference, c.direction, *_cols(c.interval), c.verdict)
-        )
-    return out.getvalue()
+    header = ("claim_id", "claim", "difference", "direction", "estimate", "low", "high",
+              "verdict")  # fmt: skip
+    return _csv(header, (
+        (c.claim_id, c.text, c.difference, c.direction, *_cols(c.interval), c.verdict)
+        for c in claims
+    ))  # fmt: skip

@@ -31,14 +31,14 @@ BACKENDS: tuple[str, ...] = ("local", "ray")
 PARENT_POLL_SECONDS = 0.5
 
 
-def _exit_with_parent(parent_pid: int) -> None:
+def exit_with_parent(parent_pid: int) -> None:
     """Pool-worker initializer: ignore Ctrl-C, and exit when the parent run dies.
 
     A run killed with SIGKILL cannot shut its pool down, and a worker blocked on the task
     queue never sees end-of-file (every worker holds that queue's write end too), so
     without this it would linger for ever. A daemon thread polls the parent's pid.
     Ctrl-C at a terminal reaches every process of the group; only the parent handles it
-    (it stops the workers, see :func:`_stop_workers`), so no worker prints a traceback.
+    (it stops the workers, see :func:`stop_workers`), so no worker prints a traceback.
     """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 
@@ -50,7 +50,7 @@ def _exit_with_parent(parent_pid: int) -> None:
     threading.Thread(target=watch, name="gutree-parent-watch", daemon=True).start()
 
 
-def _stop_workers(pool: ProcessPoolExecutor) -> None:
+def stop_workers(pool: ProcessPoolExecutor) -> None:
     """Cancel the queued chunks and terminate the workers (their trials in flight are
     lost; every stored chunk is already durable)."""
     pool.shutdown(wait=False, cancel_futures=True)
@@ -134,7 +134,7 @@ class LocalBackend:
         with ProcessPoolExecutor(
             max_workers=self.workers,
             mp_context=context,
-            initializer=_exit_with_parent,
+            initializer=exit_with_parent,
             initargs=(os.getpid(),),
         ) as pool:
             pending: set[Future[list[Record]]] = {
@@ -151,7 +151,7 @@ class LocalBackend:
                     " rerun the same command to resume"
                 ) from exc
             except BaseException:  # Ctrl-C, or the consumer closed the generator early
-                _stop_workers(pool)
+                stop_workers(pool)
                 raise
             finally:
                 for future in pending:

@@ -9,6 +9,7 @@ the paper is silent are listed in ``docs/explore-domain.md``; the free time scal
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
 from collections.abc import Mapping
@@ -215,11 +216,8 @@ class ExploreConfig:
         scaling, a changed layout field is scaled too).
         """
         base = {**changes, "n_explorers": n_explorers, "n_aliens": n_aliens}
-        try:
+        with contextlib.suppress(LayoutError):  # the teams outgrow it; other errors stand
             return cls.from_dict(base)
-        except ConfigError as exc:
-            if "would start at" not in str(exc):
-                raise
         scale = max(1.0, math.sqrt(max(n_explorers, n_aliens) / REFERENCE_TEAM))
         defaults = cls.__dataclass_fields__
         lengths = {f: float(base.get(f, defaults[f].default)) * scale for f in LAYOUT_FIELDS}
@@ -244,6 +242,10 @@ class ExploreConfig:
 
 
 _DEFAULT_MAP_WIDTH = ExploreConfig.map_width
+
+
+class LayoutError(ConfigError):
+    """The start layout makes no sense for the teams (``sim.world.layout_problem``)."""
 
 
 def _fail(name: str, rule: str, value: object) -> ConfigError:
@@ -350,4 +352,4 @@ def _validate_layout(cfg: ExploreConfig) -> None:
         )
     problem = layout_problem(cfg)
     if problem is not None:
-        raise ConfigError(problem)
+        raise LayoutError(problem)

@@ -27,7 +27,7 @@ from concurrent.futures import ProcessPoolExecutor
 from types import TracebackType
 from typing import Any
 
-from gutree.experiments.backends import _exit_with_parent, _stop_workers, chunked, run_chunk
+from gutree.experiments.backends import chunked, exit_with_parent, run_chunk, stop_workers
 from gutree.experiments.calibration.objective import FitTable, Record, fit_table
 from gutree.experiments.calibration.reference import load_reference, reference_records
 from gutree.experiments.calibration.scales import (
@@ -91,7 +91,7 @@ class TrialPool:
             self._pool = ProcessPoolExecutor(
                 max_workers=self.workers,
                 mp_context=multiprocessing.get_context("spawn"),
-                initializer=_exit_with_parent,
+                initializer=exit_with_parent,
                 initargs=(os.getpid(),),
             )
         return self
@@ -103,7 +103,7 @@ class TrialPool:
             if exc is None:
                 self._pool.shutdown(wait=True)
             else:  # Ctrl-C or an error: stop the workers, their trials are not needed
-                _stop_workers(self._pool)
+                stop_workers(self._pool)
             self._pool = None
 
     def run(self, specs: Sequence[TrialSpec]) -> list[dict[str, Any]]:

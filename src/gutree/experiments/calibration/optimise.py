@@ -16,6 +16,7 @@ random numbers: the same seeds for every candidate) two runs give the same fit.
 
 from __future__ import annotations
 
+import contextlib
 import itertools
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
@@ -138,9 +139,9 @@ def _refine(ev: _Evaluator, fixed: Mapping[str, int], budget: int) -> None:
     options = {"initial_simplex": _initial_simplex(start), "xatol": XATOL, "fatol": FATOL,
                "maxfev": 100 * budget}  # fmt: skip
     try:
-        minimize(f, start, method="Nelder-Mead", bounds=[(0.0, 1.0)] * len(free), options=options)
-    except _BudgetSpent:
-        pass
+        with contextlib.suppress(_BudgetSpent):  # the budget's end stops the search
+            minimize(f, start, method="Nelder-Mead", bounds=[(0.0, 1.0)] * len(free),
+                     options=options)  # fmt: skip
     finally:
         ev.stop = ev.budget
 
@@ -158,11 +159,9 @@ def optimise(
     ev = _Evaluator(scales, fn, budget, on_evaluation)
     continuous = {s.name: s.default for s in scales if not s.integer}
     screened: list[tuple[float, int, dict[str, int]]] = []
-    try:
+    with contextlib.suppress(_BudgetSpent):  # the budget's end stops the screen
         for order, combo in enumerate(_combinations(scales)):
             screened.append((ev({**continuous, **combo}, "screen"), order, combo))
-    except _BudgetSpent:
-        pass
     best_combos = [combo for _, _, combo in sorted(screened, key=lambda t: (t[0], t[1]))]
     chosen = best_combos[: max(0, refine)]
     for k, combo in enumerate(chosen):

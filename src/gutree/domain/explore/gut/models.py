@@ -35,6 +35,7 @@ from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 
+from gutree.errors import ConfigError
 from gutree.tree.decision import Decision, LevelStep, make_step
 from gutree.tree.rules import first_max
 from gutree.tree.structure import child_index
@@ -52,9 +53,10 @@ PURE_RULE = "pure"
 
 
 def check_decision_model(value: object, field: str = "decision_model") -> str:
-    """``value`` if it is a decision model, else ``ValueError`` naming ``field``."""
+    """``value`` if it is a decision model, else a ``ConfigError`` (a ``ValueError``)
+    naming ``field`` (``--decision-model`` at the command line)."""
     if not isinstance(value, str) or value not in DECISION_MODELS:
-        raise ValueError(f"{field}: must be one of {DECISION_MODELS}, got {value!r}")
+        raise ConfigError(f"{field}: must be one of {DECISION_MODELS}, got {value!r}")
     return value
 
 

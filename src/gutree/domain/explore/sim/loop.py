@@ -22,6 +22,8 @@ commit), so the result does not depend on agent order.
 
 from __future__ import annotations
 
+import numpy as np
+
 from gutree._jit import compiled
 from gutree.domain.explore.codes import FloatArray
 from gutree.domain.explore.sim.params import EV_ALIEN, EV_DONE, EV_EXPLORER
@@ -39,15 +41,19 @@ from gutree.domain.explore.sim.state import C_DONE, C_TICK, ExploreState
 def tick(  # type: ignore[no-untyped-def]
     pos, heading, hp, energy, alive, unit, target, formation, slot, move, cooldown,
     edge_dir, edge_wait, moves, hits, attacks, died_pending, hp_uc, counters, p,
-    polys_e, polys_a, n_e,
+    polys_e, polys_a, n_e, start,
 ):  # fmt: skip
-    """One tick after sensing: the phases in order."""
+    """One tick after sensing: the phases in order (``start``: a scratch buffer for the
+    positions before the moves, used with bodies only)."""
+    bodies = p[I.bodies] > 0
     disengage(alive, target, counters, p, n_e)
-    start = pos.copy()
+    if bodies:
+        start[:] = pos
     move_explorers(pos, heading, energy, alive, unit, target, formation, slot, move,
                    edge_dir, edge_wait, moves, counters, p, polys_e, n_e)  # fmt: skip
     move_aliens(pos, heading, energy, alive, target, moves, counters, p, polys_a, n_e)
-    if separate(pos, alive, p, polys_e, polys_a, n_e) >= 0 and p[I.bodies] > 0:
+    if bodies:
+        separate(pos, alive, p, polys_e, polys_a, n_e)
         pay_moves(start, pos, energy, moves, counters, p, n_e)
     fight(pos, hp, energy, alive, target, formation, move, cooldown, hits, attacks,
           died_pending, hp_uc, counters, p, n_e)  # fmt: skip
@@ -66,18 +72,21 @@ def run_ticks(  # type: ignore[no-untyped-def]
     end of the trial (EV_DONE). Returns ``(event_bits, ticks_run)``."""
     ran = 0
     skip = skip_sense
+    n_a = pos.shape[0] - n_e  # scratch buffers, allocated once a call
+    seen, sees = np.zeros(n_a, dtype=np.bool_), np.zeros(n_a, dtype=np.bool_)
+    now, start = np.zeros(max(n_e, 1), dtype=np.bool_), np.empty_like(pos)
     while ran < max_ticks:
         if counters[C_DONE] > 0:
             return EV_DONE, ran
         if not skip:
             ev = sense(pos, hp, energy, alive, target, move, need, unseen, known, new_pending,
-                       counters, p, n_e)  # fmt: skip
+                       counters, p, n_e, seen, sees, now)  # fmt: skip
             if ev & stop_mask:
                 return ev, ran
         skip = False
         tick(pos, heading, hp, energy, alive, unit, target, formation, slot, move, cooldown,
              edge_dir, edge_wait, moves, hits, attacks, died_pending, hp_uc, counters, p,
-             polys_e, polys_a, n_e)  # fmt: skip
+             polys_e, polys_a, n_e, start)  # fmt: skip
         ran += 1
     if counters[C_DONE] > 0:
         return EV_DONE, ran

@@ -13,7 +13,6 @@ from typing import Any
 import numpy as np
 
 from gutree.domain.explore import contract
-from gutree.domain.explore.codes import ATTACK, DEFEND
 from gutree.domain.explore.config import ExploreConfig
 from gutree.domain.explore.sim.loop import run_state
 from gutree.domain.explore.sim.mountains import mountain_polygons
@@ -26,7 +25,7 @@ from gutree.domain.explore.sim.params import (
 )
 from gutree.domain.explore.sim.perception import alien_view, explorer_view
 from gutree.domain.explore.sim.result import TrialResult
-from gutree.domain.explore.sim.rules.formations import formation_units
+from gutree.domain.explore.sim.rules.formations import engaged_by_formation, formation_units
 from gutree.domain.explore.sim.state import (
     C_A_ATTACKS,
     C_A_DECISIONS,
@@ -229,9 +228,9 @@ class Simulator:
         s.energy[:n_e] = new_e
         s.counters[C_COMM] += float(rounds.sum())
         s.counters[C_DECISIONS] += 1.0
-        engaged = s.alive[:n_e] & (orders.target >= 0)
-        s.counters[C_ATTACK_ORDERS] += float((engaged & (orders.formation == ATTACK)).sum())
-        s.counters[C_DEFEND_ORDERS] += float((engaged & (orders.formation == DEFEND)).sum())
+        attack, defend = engaged_by_formation(s.alive, orders.target, orders.formation, n_e)
+        s.counters[C_ATTACK_ORDERS] += attack
+        s.counters[C_DEFEND_ORDERS] += defend
         s.counters[C_LAST_DEC] = float(s.tick)
         s.counters[C_E_EVENT] = 0.0
         s.new_pending[:] = False

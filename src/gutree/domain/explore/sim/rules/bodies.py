@@ -39,9 +39,8 @@ def _radius(k: int, n_e: int, e_body: float, a_body: float) -> float:
 
 @compiled
 def separate(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
-    """Push overlapping bodies apart (module docstring); returns the passes made."""
-    if p[I.bodies] <= 0:
-        return 0
+    """Push overlapping bodies apart (module docstring; the loop calls it with bodies
+    on only); returns the passes made."""
     for k in range(MAX_PASSES):
         if not _one_pass(pos, alive, p, polys_e, polys_a, n_e):
             return k

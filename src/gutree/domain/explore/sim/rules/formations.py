@@ -214,3 +214,18 @@ def formation_units(  # type: ignore[no-untyped-def]
             n_units += 1
         unit[i] = label[r]
     return n_units
+
+
+@compiled
+def engaged_by_formation(alive, target, formation, n_e):  # type: ignore[no-untyped-def]
+    """``(attack, defend)``: living explorers whose orders give them a target, in Attack
+    and in Defend formation (the decision counts of ``TrialResult``), as floats."""
+    attack = 0.0
+    defend = 0.0
+    for i in range(n_e):
+        if alive[i] and target[i] >= 0:
+            if formation[i] == ATTACK:
+                attack += 1.0
+            elif formation[i] == DEFEND:
+                defend += 1.0
+    return attack, defend

@@ -150,6 +150,7 @@ def move_explorers(  # type: ignore[no-untyped-def]
     """Move every living explorer with energy one tick (Adapting The Edge included)."""
     cnt, cen = _group_stats(pos, alive, energy, unit, slot, n_e)
     step = p[I.step_length]
+    pay = p[I.bodies] <= 0  # with bodies the net displacement is paid after separation
     free = counters[C_DISENGAGED] > 0
     want = np.zeros(n_e, dtype=np.bool_)
     clear = np.zeros(n_e, dtype=np.bool_)
@@ -201,20 +202,20 @@ def move_explorers(  # type: ignore[no-untyped-def]
         new[i, 1] = min(max(ny, 0.0), p[I.map_height])
     for i in range(n_e):
         if want[i]:
-            _commit(i, new[i, 0], new[i, 1], pos, heading, energy, moves, counters,
-                    _pay_step(p), p[I.explorer_move_cost], C_E_ENERGY, C_E_MOVES)  # fmt: skip
+            _commit(i, new[i, 0], new[i, 1], pos, heading, energy, moves, counters, step,
+                    p[I.explorer_move_cost], C_E_ENERGY, C_E_MOVES, pay)  # fmt: skip
 
 
 @compiled
-def _commit(i, nx, ny, pos, heading, energy, moves, counters, step, cost, c_energy, c_moves):  # type: ignore[no-untyped-def]
-    """Move agent i to (nx, ny) and pay for it; with bodies (``step < 0``) only move: the
-    tick's net displacement is paid after the bodies are separated (:func:`pay_moves`)."""
+def _commit(i, nx, ny, pos, heading, energy, moves, counters, step, cost, c_energy, c_moves, pay):  # type: ignore[no-untyped-def]
+    """Move agent i to (nx, ny), and pay for it if ``pay``; with bodies the tick's net
+    displacement is paid after the bodies are separated instead (:func:`pay_moves`)."""
     dx = nx - pos[i, 0]
     dy = ny - pos[i, 1]
     length = math.hypot(dx, dy)
     if length <= 1e-12:
         return
-    if step < 0.0:
+    if not pay:
         heading[i] = math.atan2(dy, dx)
         pos[i, 0] = nx
         pos[i, 1] = ny
@@ -235,6 +236,7 @@ def move_aliens(pos, heading, energy, alive, target, moves, counters, p, polys, 
     """Aliens close in on their target to ``0.9 * alien_attack_range``; else stay."""
     n = pos.shape[0]
     step = p[I.step_length]
+    pay = p[I.bodies] <= 0
     stop = 0.9 * p[I.alien_attack_range]
     for j in range(n_e, n):
         t = target[j]
@@ -247,14 +249,8 @@ def move_aliens(pos, heading, energy, alive, target, moves, counters, p, polys, 
         nx, ny = push_out(pos[j, 0] + ux * length, pos[j, 1] + uy * length, polys)
         nx = min(max(nx, 0.0), p[I.map_width])
         ny = min(max(ny, 0.0), p[I.map_height])
-        _commit(j, nx, ny, pos, heading, energy, moves, counters, _pay_step(p),
-                p[I.alien_move_cost], C_A_ENERGY, C_A_MOVES)  # fmt: skip
-
-
-@compiled
-def _pay_step(p):  # type: ignore[no-untyped-def]
-    """The step length a move is paid against, -1 when the bodies pay later."""
-    return -1.0 if p[I.bodies] > 0 else p[I.step_length]
+        _commit(j, nx, ny, pos, heading, energy, moves, counters, step,
+                p[I.alien_move_cost], C_A_ENERGY, C_A_MOVES, pay)  # fmt: skip
 
 
 @compiled

@@ -21,8 +21,6 @@ a pending explorer death (``C_A_EVENT``).
 
 from __future__ import annotations
 
-import numpy as np
-
 from gutree._jit import compiled
 from gutree.domain.explore.codes import ADVANCE, RETREAT
 from gutree.domain.explore.sim.params import EV_ALIEN, EV_EXPLORER
@@ -34,18 +32,19 @@ from gutree.domain.explore.sim.state import C_A_EVENT, C_E_EVENT, C_LAST_DEC, C_
 @compiled
 def sense(  # type: ignore[no-untyped-def]
     pos, hp, energy, alive, target, move, need, unseen, known, new_pending, counters, p, n_e,
+    seen, sees, now,
 ):  # fmt: skip
-    """Perceive, update the aliens' knowledge and targets; return the event bits."""
-    n = pos.shape[0]
-    seen = np.zeros(n - n_e, dtype=np.bool_)
-    sees = np.zeros(n - n_e, dtype=np.bool_)
-    now = np.zeros(max(n_e, 1), dtype=np.bool_)
+    """Perceive, update the aliens' knowledge and targets; return the event bits.
+
+    ``seen``, ``sees`` (n_a,) and ``now`` (max(n_e, 1),) are the tick loop's scratch
+    buffers (:func:`contacts` overwrites them), allocated once a call of the loop."""
     contacts(pos, alive, n_e, p[I.explorer_sensing_range] ** 2, p[I.alien_sensing_range] ** 2,
              seen, sees, now)  # fmt: skip
     ev = _first_sightings(seen, known, new_pending)
     ev |= _alien_targets(pos, alive, target, sees, p[I.alien_sensing_range] ** 2, n_e)
     ev |= _explorer_edges(alive, target, move, unseen, now, p[I.retreat_clear_ticks], n_e)
-    ev |= _needs_edges(hp, energy, alive, need, p[I.watch_hp], p[I.watch_energy], n_e)
+    if p[I.watch_hp] >= 0 or p[I.watch_energy] >= 0:  # a policy watches the needs
+        ev |= _needs_edges(hp, energy, alive, need, p[I.watch_hp], p[I.watch_energy], n_e)
     if counters[C_E_EVENT] > 0:
         ev |= EV_EXPLORER
     if counters[C_A_EVENT] > 0:
