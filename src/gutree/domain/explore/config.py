@@ -25,6 +25,10 @@ _TEAMS = (("n_explorers", EXPLORERS), ("n_aliens", ALIENS))
 #: ``survivors`` - once the living explorers are no more than the aliens holding a target;
 #: ``fraction`` - once they are no more than ``disengage_fraction`` of the team.
 DISENGAGE = ("never", "survivors", "fraction")
+#: How an attack range is measured (rules/combat.py): ``centre`` - between the two bodies'
+#: centres (explore_v0); ``surface`` - between their surfaces, so the centre distance may
+#: reach range + both body radii (explore_v1: a range beyond a collider's surface).
+REACH = ("centre", "surface")
 #: The world versions: explore_v0 (every explore_v1 rule off) and explore_v1.
 WORLDS = ("explore_v0", "explore_v1")
 #: The Unity prototype's layout at scale 1 (docs/reference.md: start about 200 units from
@@ -49,9 +53,10 @@ V1: dict[str, Any] = {
     "disengage": "fraction",
     "needs_events": True,
     "patrol_arm": 3,
+    "reach": "surface",
 }
 #: The rules whose values make a world explore_v1 (any one differing from explore_v0).
-V1_RULES = ("bodies", "disengage", "needs_events")
+V1_RULES = ("bodies", "disengage", "needs_events", "reach")
 #: The layout's lengths, scaled together by :meth:`ExploreConfig.for_teams`.
 LAYOUT_FIELDS = tuple(UNITY_LAYOUT)
 #: The team size of the paper's reference cell: for_teams keeps its density of aliens.
@@ -165,6 +170,7 @@ class ExploreConfig:
     disengage_fraction: float = 0.2
     needs_events: bool = False
     patrol_arm: int = 0
+    reach: str = "centre"
     # timing
     step_limit: int = 60_000
     redecision_period: int = 0
@@ -328,6 +334,8 @@ def _validate_relations(cfg: ExploreConfig) -> None:
                     "the team)", cfg.patrol_arm)  # fmt: skip
     if not 0 <= cfg.disengage_fraction < 1:
         raise _fail("disengage_fraction", "in [0, 1)", cfg.disengage_fraction)
+    if cfg.reach not in REACH:
+        raise _fail("reach", f"one of {', '.join(REACH)}", cfg.reach)
     if cfg.disengage not in DISENGAGE:
         raise _fail("disengage", f"one of {', '.join(DISENGAGE)}", cfg.disengage)
     if cfg.mountain_sides < 3:

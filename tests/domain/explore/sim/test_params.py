@@ -34,6 +34,7 @@ NOT_IN_KERNELS = {
     "trace_every": "Simulator (the trace recorder)",
     "disengage": "pack_params, as its code disengage_rule",
     "needs_events": "Simulator (sets watch_hp / watch_energy from the policy)",
+    "reach": "pack_params, added to the attack ranges (attack_reaches)",
 }
 RULES = Path(params.__file__).parent
 
@@ -63,3 +64,16 @@ def test_no_literal_parameter_index_in_the_kernels() -> None:
         assert not literal.search(text), path
         for name in named.findall(text):
             assert name in Params._fields, f"{path.name}: p[I.{name}]"
+
+
+def test_surface_reach_adds_both_body_radii_to_every_attack_range() -> None:
+    centre = ExploreConfig.explore_v1(reach="centre")
+    surface = ExploreConfig.explore_v1()
+    pc, ps = pack_params(centre), pack_params(surface)
+    radii = surface.explorer_body_radius + surface.alien_body_radius
+    for name in ("explorer_attack_range", "alien_attack_range"):
+        i = Params._fields.index(name)
+        assert pc[i] == getattr(centre, name)
+        assert ps[i] == getattr(surface, name) + radii
+    assert surface.world == "explore_v1"
+    assert ExploreConfig(reach="surface").world == "explore_v1"

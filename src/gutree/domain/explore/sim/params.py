@@ -104,7 +104,20 @@ def pack_params(c: ExploreConfig) -> FloatArray:
         name: derived[name] if name in derived else float(getattr(c, name))
         for name in Params._fields
     }
+    values.update(attack_reaches(c))
     return np.array([values[name] for name in Params._fields], dtype=np.float64)
+
+
+def attack_reaches(c: ExploreConfig) -> dict[str, float]:
+    """The centre distances within which each side hits (``ExploreConfig.reach``): the
+    attack ranges themselves (``centre``), or plus both body radii (``surface``: the range
+    is measured from the attacker's surface to the target's). Every rule that reads an
+    attack range (combat, the explorers' hold and slots, the aliens' stop) reads these."""
+    radii = c.explorer_body_radius + c.alien_body_radius if c.reach == "surface" else 0.0
+    return {
+        "explorer_attack_range": c.explorer_attack_range + radii,
+        "alien_attack_range": c.alien_attack_range + radii,
+    }
 
 
 def watch_needs(p: FloatArray, levels: tuple[float, float] | None) -> None:
@@ -113,5 +126,5 @@ def watch_needs(p: FloatArray, levels: tuple[float, float] | None) -> None:
     p[int(INDEX.watch_hp)], p[int(INDEX.watch_energy)] = float(hp), float(energy)
 
 
-__all__ = ["DERIVED", "EV_ALIEN", "EV_DONE", "EV_EXPLORER", "Params", "pack_params",
-           "retreat_clear_ticks"]  # fmt: skip
+__all__ = ["DERIVED", "EV_ALIEN", "EV_DONE", "EV_EXPLORER", "Params", "attack_reaches",
+           "pack_params", "retreat_clear_ticks"]  # fmt: skip
