@@ -111,7 +111,8 @@ def test_a_tiny_fit_prints_the_table_and_writes_its_files(
     code, stdout, err = run_cli([*TINY, "--budget", "3", "--seed", "4", "--out", str(out)], capsys)
     assert code == 0, err
     lines = stdout.splitlines()
-    assert lines[0].startswith("calibrate (fit): 25v25") and "3 of 3 evaluations" in lines[0]
+    assert lines[0].startswith("calibrate (fit): explore_v0, 25v25")
+    assert "3 of 3 evaluations" in lines[0]
     assert lines[1].startswith("scales: map_scale=")
     assert sum(1 for line in lines if line.startswith(("gut-fc ", "qmix-greedy ", "gut-nc "))) == 18
     assert lines[-1].startswith("objective ") and "over 18 of 18 statistics" in lines[-1]
@@ -145,4 +146,4 @@ def test_the_module_entry_point_runs_the_command(capsys: pytest.CaptureFixture[s
     from gutree.experiments.calibrate import main
 
     assert main([*TINY[1:], "--evaluate", "map_scale=0.7"]) == 0
-    assert capsys.readouterr().out.startswith("calibrate (evaluate): 25v25")
+    assert capsys.readouterr().out.startswith("calibrate (evaluate): explore_v0, 25v25")

@@ -96,3 +96,24 @@ def test_bad_scales_are_one_error_naming_the_flag(text: str, message: str) -> No
     with pytest.raises(ConfigError) as info:
         parse_scales(text)
     assert str(info.value) == message
+
+
+def test_the_explore_v1_scales_sit_on_explore_v1_and_keep_its_layout() -> None:
+    from gutree.experiments.calibration.evaluate import candidate_specs
+    from gutree.experiments.calibration.scales import FITTED_WORLDS, fitted_world
+    from gutree.experiments.trial import spec_config
+
+    world = fitted_world("explore_v1")
+    assert world.base() == ExploreConfig.explore_v1()
+    assert default_scales(world.scales) == {
+        s.name: getattr(ExploreConfig.explore_v1(), s.name) for s in world.scales
+    }
+    values = {"step_length": 0.2, "attack_period": 4, "disengage_fraction": 0.3}
+    specs = candidate_specs(values, 1, 0, world.scales, world_fields=world.fields)
+    for spec in specs:
+        config = spec_config(spec)
+        assert config == ExploreConfig.explore_v1(**values)
+        assert config.world == "explore_v1"
+    assert set(FITTED_WORLDS) == {"explore_v0", "explore_v1"}
+    with pytest.raises(ConfigError, match=r"--world: must be one of explore_v0, explore_v1"):
+        fitted_world("explore_v2")

@@ -15,13 +15,20 @@ from gutree.experiments.backends import available_cores
 from gutree.experiments.calibration.evaluate import DEFAULT_SEED, DEFAULT_TRIALS
 from gutree.experiments.calibration.fit import (
     DEFAULT_BUDGET,
+    DEFAULT_WORLD,
     CalibrationResult,
     evaluate_scales,
     fit_scales,
 )
 from gutree.experiments.calibration.optimise import Evaluation, OnEvaluation
 from gutree.experiments.calibration.output import format_result, result_dict, write_result
-from gutree.experiments.calibration.scales import config_for, parse_scales
+from gutree.experiments.calibration.scales import (
+    FITTED_WORLDS,
+    FittedWorld,
+    config_for,
+    fitted_world,
+    parse_scales,
+)
 from gutree.experiments.seeds import MAX_ROOT_SEED
 
 
@@ -43,16 +50,17 @@ def _seed(seed: int | None) -> int:
 
 
 def _evaluate(
-    text: str, budget: int | None, trials: int, seed: int, workers: int, model: str
-) -> CalibrationResult:
+    text: str, budget: int | None, trials: int, seed: int, workers: int, model: str,
+    world: FittedWorld,
+) -> CalibrationResult:  # fmt: skip
     if budget is not None:
         raise ConfigError("--budget: only a fit uses a budget, not --evaluate")
-    values = parse_scales(text)
+    values = parse_scales(text, world.scales)
     try:
-        config_for(values)
+        config_for(values, world.base(), world.scales)
     except ConfigError as exc:
         raise ConfigError(f"--evaluate: {exc}") from None
-    return evaluate_scales(values, trials, seed, workers, decision_model=model)
+    return evaluate_scales(values, trials, seed, workers, decision_model=model, world=world)
 
 
 def register(app: typer.Typer) -> None:
@@ -87,20 +95,26 @@ def register(app: typer.Typer) -> None:
             help="How the GUT policies read their tree: "
             "paper, authors-code (the model that produced the authors' records).",
         ),
+        world_name: str = typer.Option(
+            DEFAULT_WORLD.name,
+            "--world",
+            help=f"The world whose free scales are fitted: {', '.join(FITTED_WORLDS)}.",
+        ),
     ) -> None:
         """Fit the free scales on the reference cell (25v25) for gut-fc, qmix-greedy and
         gut-nc at once, with common random numbers; print the fit table."""
         root = _seed(seed)
         model = check_decision_model(decision_model, "--decision-model")
+        world = fitted_world(world_name)
         out_dir = check_out_dir("--out", out) if out is not None else None
         n_workers = workers or available_cores()
         if evaluate is not None:
-            result = _evaluate(evaluate, budget, trials, root, n_workers, model)
+            result = _evaluate(evaluate, budget, trials, root, n_workers, model, world)
         else:
             k = budget or DEFAULT_BUDGET
             progress = None if quiet else _progress(k)
             result = fit_scales(trials, root, k, n_workers, on_evaluation=progress,
-                                decision_model=model)  # fmt: skip
+                                decision_model=model, world=world)  # fmt: skip
         if out_dir is not None:
             write_result(result, out_dir)
         typer.echo(json.dumps(result_dict(result), indent=2) if as_json else format_result(result))

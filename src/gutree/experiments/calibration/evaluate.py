@@ -27,6 +27,7 @@ from concurrent.futures import ProcessPoolExecutor
 from types import TracebackType
 from typing import Any
 
+from gutree.domain.explore.config import ExploreConfig
 from gutree.experiments.backends import chunked, exit_with_parent, run_chunk, stop_workers
 from gutree.experiments.calibration.objective import FitTable, Record, fit_table
 from gutree.experiments.calibration.reference import load_reference, reference_records
@@ -64,12 +65,15 @@ def candidate_specs(
     scales: Sequence[FreeScale] = FREE_SCALES,
     policies: Sequence[str] = POLICIES,
     decision_model: str = "paper",
+    world_fields: Mapping[str, Any] | None = None,
 ) -> list[TrialSpec]:
     """The trials of one candidate, with the common seeds, in (policy, trial) order; the
     GUT policies read their tree with ``decision_model`` (the seeds do not depend on it,
-    so the two models meet the same trials)."""
-    config_for(values, scales=scales)  # a candidate the simulator refuses fails here
-    overrides = freeze_overrides(overrides_for(values, scales))
+    so the two models meet the same trials) in the world of ``world_fields`` (fixed fields
+    over ``ExploreConfig()``; the scales' fields on top)."""
+    fields = dict(world_fields or {})
+    config_for(values, ExploreConfig.from_dict(fields), scales)  # a refused candidate fails here
+    overrides = freeze_overrides({**fields, **overrides_for(values, scales)})
     specs = []
     for policy in policies:
         base = reference_cell(policy)
@@ -136,9 +140,11 @@ class CandidateEvaluator:
 
     def __init__(self, pool: TrialPool, trials: int, seed: int,
                  scales: Sequence[FreeScale] = FREE_SCALES,
-                 decision_model: str = "paper") -> None:  # fmt: skip
+                 decision_model: str = "paper",
+                 world_fields: Mapping[str, Any] | None = None) -> None:  # fmt: skip
         self.pool, self.trials, self.seed, self.scales = pool, trials, seed, scales
         self.decision_model = decision_model
+        self.world_fields = dict(world_fields or {})
         self.authors = authors_records()
         self.tables: dict[tuple[tuple[str, Value], ...], FitTable] = {}
 
@@ -147,7 +153,8 @@ class CandidateEvaluator:
         key = tuple((s.name, values[s.name]) for s in self.scales)
         if key not in self.tables:
             specs = candidate_specs(values, self.trials, self.seed, self.scales,
-                                    decision_model=self.decision_model)  # fmt: skip
+                                    decision_model=self.decision_model,
+                                    world_fields=self.world_fields)  # fmt: skip
             self.tables[key] = fit_table(by_policy(self.pool.run(specs)), self.authors)
         return self.tables[key]
 

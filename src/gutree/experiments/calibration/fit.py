@@ -14,7 +14,13 @@ from gutree.experiments.calibration.evaluate import (
 )
 from gutree.experiments.calibration.objective import FitTable
 from gutree.experiments.calibration.optimise import Evaluation, OnEvaluation, optimise
-from gutree.experiments.calibration.scales import FREE_SCALES, FreeScale, Scales, Value
+from gutree.experiments.calibration.scales import (
+    FITTED_WORLDS,
+    FittedWorld,
+    FreeScale,
+    Scales,
+    Value,
+)
 from gutree.experiments.seeds import check_root_seed
 from gutree.experiments.trial import TrialFn
 
@@ -36,6 +42,11 @@ class CalibrationResult:
     table: FitTable
     evaluations: tuple[Evaluation, ...]
     decision_model: str = "paper"
+    world: str = "explore_v0"
+
+
+#: The world a fit is for when none is named.
+DEFAULT_WORLD = FITTED_WORLDS["explore_v0"]
 
 
 def _check(trials: int, seed: int, workers: int) -> None:
@@ -52,18 +63,21 @@ def evaluate_scales(
     seed: int = DEFAULT_SEED,
     workers: int = 1,
     trial_fn: TrialFn | None = None,
-    scales: Sequence[FreeScale] = FREE_SCALES,
+    scales: Sequence[FreeScale] | None = None,
     decision_model: str = "paper",
+    world: FittedWorld = DEFAULT_WORLD,
 ) -> CalibrationResult:
-    """The fit table of the given scales (no fit), the GUT policies reading their tree
-    with ``decision_model``."""
+    """The fit table of the given scales (no fit) in ``world``, the GUT policies reading
+    their tree with ``decision_model``."""
     _check(trials, seed, workers)
+    scales = world.scales if scales is None else scales
     with TrialPool(workers, trial_fn) as pool:
-        table = CandidateEvaluator(pool, trials, seed, scales, decision_model).table(values)
+        evaluator = CandidateEvaluator(pool, trials, seed, scales, decision_model, world.fields)
+        table = evaluator.table(values)
     point = tuple((s.name, values[s.name]) for s in scales)
     only = Evaluation(1, "evaluate", point, table.objective)
     return CalibrationResult(
-        "evaluate", trials, seed, None, dict(values), table, (only,), decision_model
+        "evaluate", trials, seed, None, dict(values), table, (only,), decision_model, world.name
     )
 
 
@@ -73,19 +87,21 @@ def fit_scales(
     budget: int = DEFAULT_BUDGET,
     workers: int = 1,
     trial_fn: TrialFn | None = None,
-    scales: Sequence[FreeScale] = FREE_SCALES,
+    scales: Sequence[FreeScale] | None = None,
     on_evaluation: OnEvaluation | None = None,
     refine: int = DEFAULT_REFINE,
     decision_model: str = "paper",
+    world: FittedWorld = DEFAULT_WORLD,
 ) -> CalibrationResult:
     """Fit the free scales jointly for the three policies (``docs/calibration.md``); the
     GUT policies read their tree with ``decision_model`` (the issue asks to fit the world
-    under ``authors-code``, the model that produced the records)."""
+    under ``authors-code``, the model that produced the records), in ``world``."""
     _check(trials, seed, workers)
+    scales = world.scales if scales is None else scales
     if budget < 1:
         raise ConfigError(f"budget: must be >= 1, got {budget}")
     with TrialPool(workers, trial_fn) as pool:
-        evaluator = CandidateEvaluator(pool, trials, seed, scales, decision_model)
+        evaluator = CandidateEvaluator(pool, trials, seed, scales, decision_model, world.fields)
         outcome = optimise(scales, evaluator.objective, budget, refine, on_evaluation)
         table = evaluator.table(outcome.best.values)
     return CalibrationResult(
@@ -97,4 +113,5 @@ def fit_scales(
         table,
         outcome.evaluations,
         decision_model,
+        world.name,
     )

@@ -43,6 +43,7 @@ def result_dict(result: CalibrationResult) -> dict[str, Any]:
         "seed": result.seed,
         "budget": result.budget,
         "decision_model": result.decision_model,
+        "world": result.world,
         "scales": result.scales,
         "objective": table.objective,
         "terms": table.terms,
@@ -63,7 +64,7 @@ def format_result(result: CalibrationResult) -> str:
     """The fit table and the scales, as printed by ``gutree calibrate``."""
     scales = " ".join(f"{k}={v:g}" for k, v in result.scales.items())
     lines = [
-        f"calibrate ({result.mode}): 25v25 complete, no mountains, aliens self; "
+        f"calibrate ({result.mode}): {result.world}, 25v25 complete, no mountains, aliens self; "
         f"{result.trials} trials a policy, seed {result.seed}, decision model "
         f"{result.decision_model}"
         + (f", {len(result.evaluations)} of {result.budget} evaluations" if result.budget else ""),

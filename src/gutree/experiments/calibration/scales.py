@@ -16,7 +16,7 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
-from gutree.domain.explore.config import UNITY_LAYOUT, ExploreConfig
+from gutree.domain.explore.config import UNITY_LAYOUT, V1, WORLDS, ExploreConfig
 from gutree.errors import ConfigError
 
 #: The Unity prototype's layout at scale 1 (defined with the config).
@@ -100,7 +100,44 @@ FREE_SCALES: tuple[FreeScale, ...] = (
     FreeScale("attack_period", 2, 24, 8, integer=True, grid=(4, 6, 8, 12, 16)),
 )
 
+#: The free scales of explore_v1: the layout and the ranges at the Unity prototype's one
+#: scale (no map scale), the time scales, and the disengagement threshold
+#: (docs/calibration.md, "Free scales").
+V1_SCALES: tuple[FreeScale, ...] = (
+    FreeScale("step_length", 0.03, 0.4, 0.075),
+    FreeScale("attack_period", 2, 24, 8, integer=True, grid=(2, 4, 8)),
+    FreeScale("disengage_fraction", 0.0, 0.6, 0.2, digits=3),
+)
+
 Scales = dict[str, Value]
+
+
+@dataclass(frozen=True)
+class FittedWorld:
+    """A world the calibration fits: its fixed fields over ``ExploreConfig()`` and the
+    free scales on top of them."""
+
+    name: str
+    fields: Mapping[str, object]
+    scales: tuple[FreeScale, ...]
+
+    def base(self) -> ExploreConfig:
+        """The world with its scales at their defaults' fields left as they are."""
+        return ExploreConfig.from_dict(dict(self.fields))
+
+
+#: The worlds ``gutree calibrate --world`` knows, by version name.
+FITTED_WORLDS: dict[str, FittedWorld] = {
+    WORLDS[0]: FittedWorld(WORLDS[0], {}, FREE_SCALES),
+    WORLDS[1]: FittedWorld(WORLDS[1], dict(V1), V1_SCALES),
+}
+
+
+def fitted_world(name: str, flag: str = "--world") -> FittedWorld:
+    """The world called ``name``, or a ConfigError naming ``flag`` and the choices."""
+    if name not in FITTED_WORLDS:
+        raise ConfigError(f"{flag}: must be one of {', '.join(FITTED_WORLDS)}, got {name!r}")
+    return FITTED_WORLDS[name]
 
 
 def scale_table(scales: Sequence[FreeScale] = FREE_SCALES) -> dict[str, FreeScale]:
