@@ -16,7 +16,7 @@ from cli_harness import fake_trials, run_cli  # noqa: F401
 
 from gutree.experiments.spec import TrialSpec
 
-TINY = ["calibrate", "--trials", "2", "--workers", "1", "--quiet"]
+TINY = ["calibrate", "--trials", "2", "--workers", "1", "--quiet", "--world", "explore_v0"]
 MAX_SEED = 2**63 - 1
 
 BAD: dict[str, tuple[list[str], str, dict[str, str]]] = {

@@ -13,14 +13,15 @@ from gutree.experiments.calibration.fit import evaluate_scales, fit_scales
 from gutree.experiments.calibration.scales import default_scales
 
 TODAY = default_scales()
-OTHER = {"map_scale": 1.0, "step_length": 0.1, "attack_period": 12}
+OTHER = {"step_length": 0.1, "attack_period": 4, "disengage_fraction": 0.3}
 
 
 def test_every_candidate_gets_the_same_seeds() -> None:
     a, b = candidate_specs(TODAY, 3, seed=5), candidate_specs(OTHER, 3, seed=5)
     assert [s.seed for s in a] == [s.seed for s in b]
     assert [s.policy for s in a] == [p for p in POLICIES for _ in range(3)]
-    assert dict(b[0].overrides)["map_width"] == 240.0 and dict(a[0].overrides)["map_width"] == 168.0
+    assert dict(b[0].overrides)["step_length"] == 0.1
+    assert dict(a[0].overrides)["step_length"] == TODAY["step_length"]
     assert len({s.seed for s in a}) == 9  # distinct across trials and policies
     assert [s.seed for s in candidate_specs(TODAY, 3, seed=6)] != [s.seed for s in a]
 

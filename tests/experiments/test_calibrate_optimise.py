@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from gutree.experiments.calibration.optimise import Evaluation, optimise
-from gutree.experiments.calibration.scales import FREE_SCALES, FreeScale, Scales
+from gutree.experiments.calibration.scales import V0_SCALES, FreeScale, Scales
 
 
 def bowl(values: Scales) -> float:
@@ -17,8 +17,8 @@ def bowl(values: Scales) -> float:
 
 def test_a_tiny_budget_is_deterministic_and_respected() -> None:
     seen: list[Evaluation] = []
-    first = optimise(FREE_SCALES, bowl, budget=9, on_evaluation=seen.append)
-    second = optimise(FREE_SCALES, bowl, budget=9)
+    first = optimise(V0_SCALES, bowl, budget=9, on_evaluation=seen.append)
+    second = optimise(V0_SCALES, bowl, budget=9)
     assert first == second
     assert len(first.evaluations) == 9 and list(first.evaluations) == seen
     assert [e.index for e in first.evaluations] == list(range(1, 10))
@@ -33,7 +33,7 @@ def test_a_tiny_budget_is_deterministic_and_respected() -> None:
 
 
 def test_points_stay_in_bounds_and_distinct() -> None:
-    outcome = optimise(FREE_SCALES, bowl, budget=40)
+    outcome = optimise(V0_SCALES, bowl, budget=40)
     points = [e.scales for e in outcome.evaluations]
     assert len(set(points)) == len(points)
     for e in outcome.evaluations:
@@ -43,13 +43,13 @@ def test_points_stay_in_bounds_and_distinct() -> None:
 
 
 def test_a_larger_budget_finds_the_bowls_bottom() -> None:
-    best = optimise(FREE_SCALES, bowl, budget=80).best.values
+    best = optimise(V0_SCALES, bowl, budget=80).best.values
     assert best["attack_period"] == 12
     assert abs(best["map_scale"] - 0.9) < 0.03 and abs(best["step_length"] - 0.1) < 0.003
 
 
 def test_a_budget_of_one_evaluates_todays_world_only() -> None:
-    outcome = optimise(FREE_SCALES, bowl, budget=1)
+    outcome = optimise(V0_SCALES, bowl, budget=1)
     assert [e.values for e in outcome.evaluations] == [
         {"map_scale": 0.7, "step_length": 0.075, "attack_period": 8}
     ]

@@ -10,10 +10,12 @@ from gutree.domain.explore import ExploreConfig
 from gutree.errors import ConfigError
 from gutree.experiments.calibration.scales import (
     FREE_SCALES,
+    V0_SCALES,
     LAYOUT,
     FreeScale,
     config_for,
     default_scales,
+    fitted_world,
     overrides_for,
     parse_scales,
 )
@@ -22,19 +24,22 @@ FIELDS = {f.name for f in dataclasses.fields(ExploreConfig)}
 
 
 def test_the_defaults_are_todays_world_exactly() -> None:
-    assert config_for(default_scales()) == ExploreConfig()
-    assert default_scales() == {"map_scale": 0.7, "step_length": 0.075, "attack_period": 8}
+    assert config_for(default_scales()) == ExploreConfig()  # the default world, explore_v1
+    assert FREE_SCALES == fitted_world("explore_v1").scales
+    v0 = fitted_world("explore_v0")
+    assert config_for(default_scales(V0_SCALES), v0.base(), V0_SCALES) == ExploreConfig.explore_v0()
+    assert default_scales(V0_SCALES) == {"map_scale": 0.7, "step_length": 0.075, "attack_period": 8}
 
 
 def test_every_scale_sets_real_config_fields() -> None:
-    for scale in FREE_SCALES:
+    for scale in (*V0_SCALES, *FREE_SCALES):
         assert scale.fields and set(scale.fields) <= FIELDS, scale.name
-    assert FREE_SCALES[0].fields == tuple(LAYOUT)
+    assert V0_SCALES[0].fields == tuple(LAYOUT)
 
 
 def test_a_candidate_round_trips_through_the_config() -> None:
     values = {"map_scale": 1.0, "step_length": 0.1, "attack_period": 12}
-    cfg = config_for(values)
+    cfg = config_for(values, ExploreConfig.explore_v0(), V0_SCALES)
     assert (cfg.map_width, cfg.map_height, cfg.start_x, cfg.treasure_x) == (
         240.0,
         160.0,
@@ -43,18 +48,19 @@ def test_a_candidate_round_trips_through_the_config() -> None:
     )
     assert (cfg.step_length, cfg.attack_period) == (0.1, 12)
     assert ExploreConfig.from_dict(cfg.to_dict()) == cfg
-    assert {k: getattr(cfg, k) for k in overrides_for(values)} == overrides_for(values)
+    fields = overrides_for(values, V0_SCALES)
+    assert {k: getattr(cfg, k) for k in fields} == fields
     # nothing else moves
-    untouched = FIELDS - set(overrides_for(values))
-    assert all(getattr(cfg, k) == getattr(ExploreConfig(), k) for k in untouched)
+    untouched = FIELDS - set(fields)
+    assert all(getattr(cfg, k) == getattr(ExploreConfig.explore_v0(), k) for k in untouched)
 
 
 def test_a_new_scale_is_one_line() -> None:
     spacing = FreeScale("formation_spacing", 2.0, 8.0, 4.0)
     assert spacing.fields == ("formation_spacing",)
-    scales = (*FREE_SCALES, spacing)
+    scales = (*V0_SCALES, spacing)
     values = {**default_scales(scales), "formation_spacing": 6.0}
-    assert config_for(values, scales=scales).formation_spacing == 6.0
+    assert config_for(values, ExploreConfig.explore_v0(), scales).formation_spacing == 6.0
     ticks = FreeScale("redecision_period", 0, 100, 0, integer=True, grid=(0, 50))
     assert config_for({"redecision_period": 50}, scales=(ticks,)).redecision_period == 50
     assert ticks.grid == (0, 50) and FreeScale("attack_period", 1, 9, 8, integer=True).grid == (8,)
@@ -68,13 +74,13 @@ def test_the_declared_table_is_checked() -> None:
 
 
 def test_parse_fills_the_defaults_and_rounds() -> None:
-    assert parse_scales("step_length=0.08") == {
+    assert parse_scales("step_length=0.08", V0_SCALES) == {
         "map_scale": 0.7,
         "step_length": 0.08,
         "attack_period": 8,
     }
-    assert parse_scales(" attack_period = 12 , map_scale=1.00004")["map_scale"] == 1.0
-    assert parse_scales("attack_period=12.0")["attack_period"] == 12
+    assert parse_scales(" attack_period = 12 , map_scale=1.00004", V0_SCALES)["map_scale"] == 1.0
+    assert parse_scales("attack_period=12.0", V0_SCALES)["attack_period"] == 12
 
 
 @pytest.mark.parametrize(
@@ -94,13 +100,13 @@ def test_parse_fills_the_defaults_and_rounds() -> None:
 )
 def test_bad_scales_are_one_error_naming_the_flag(text: str, message: str) -> None:
     with pytest.raises(ConfigError) as info:
-        parse_scales(text)
+        parse_scales(text, V0_SCALES)
     assert str(info.value) == message
 
 
 def test_the_explore_v1_scales_sit_on_explore_v1_and_keep_its_layout() -> None:
     from gutree.experiments.calibration.evaluate import candidate_specs
-    from gutree.experiments.calibration.scales import FITTED_WORLDS, fitted_world
+    from gutree.experiments.calibration.scales import FITTED_WORLDS
     from gutree.experiments.trial import spec_config
 
     world = fitted_world("explore_v1")

@@ -46,7 +46,7 @@ def _config(mountains: int, world: str = "explore_v0") -> ExploreConfig:
     fields = {"n_explorers": 25, "n_aliens": 25, "n_mountains": mountains}
     if world == "explore_v1":
         return ExploreConfig.explore_v1(**fields)
-    return ExploreConfig.from_dict(fields)
+    return ExploreConfig.explore_v0(**fields)
 
 
 def _explorer(name: str) -> Any:
@@ -95,7 +95,7 @@ def trace_record() -> dict[str, Any]:
 
 
 def env_record() -> dict[str, Any]:
-    env = parallel_env(learnable="both", config={"n_explorers": 25, "n_aliens": 25})
+    env = parallel_env(learnable="both", config=_config(0))
     obs, _ = env.reset(seed=12)
     rng = np.random.default_rng(12)
     steps = [{"obs": _sha(obs), "state": _sha({"s": env.state()})}]

@@ -44,8 +44,9 @@ UNITY_LAYOUT: dict[str, float] = {
     "alien_zone_x_max": 190.0,
     "alien_zone_margin": 15.0,
 }
-#: explore_v1: the Unity layout at scale 1 (one scale for the map and the ranges),
-#: formation neighbours two body radii and a margin apart, and its rules on.
+#: explore_v1, the default world: the Unity layout at scale 1 (one scale for the map and
+#: the ranges), formation neighbours two body radii and a margin apart, its rules on, and
+#: the free scales frozen by ``gutree calibrate`` (docs/calibration.md, "Frozen fit").
 V1: dict[str, Any] = {
     **UNITY_LAYOUT,
     "formation_spacing": 7.0,
@@ -54,6 +55,23 @@ V1: dict[str, Any] = {
     "needs_events": True,
     "patrol_arm": 3,
     "reach": "surface",
+    "step_length": 0.075,
+    "attack_period": 8,
+    "disengage_fraction": 0.2,
+}
+#: explore_v0, the first world (gutree 0.1): the Unity layout scaled by 0.7 and the free
+#: scales calibrated then, every explore_v1 rule off (:meth:`ExploreConfig.explore_v0`).
+V0: dict[str, Any] = {
+    **{name: round(value * 0.7, 6) for name, value in UNITY_LAYOUT.items()},
+    "formation_spacing": 4.0,
+    "bodies": False,
+    "disengage": "never",
+    "needs_events": False,
+    "patrol_arm": 0,
+    "reach": "centre",
+    "step_length": 0.075,
+    "attack_period": 8,
+    "disengage_fraction": 0.2,
 }
 #: The rules whose values make a world explore_v1 (any one differing from explore_v0).
 V1_RULES = ("bodies", "disengage", "needs_events", "reach")
@@ -117,15 +135,15 @@ class ExploreConfig:
     n_explorers: int = 25
     n_aliens: int = 25
     # map and layout
-    map_width: float = 168.0
-    map_height: float = 112.0
-    start_x: float = 14.0
-    start_y: float = 56.0
-    treasure_x: float = 154.0
-    treasure_y: float = 56.0
-    alien_zone_x_min: float = 42.0
-    alien_zone_x_max: float = 133.0
-    alien_zone_margin: float = 10.5
+    map_width: float = 240.0
+    map_height: float = 160.0
+    start_x: float = 20.0
+    start_y: float = 80.0
+    treasure_x: float = 220.0
+    treasure_y: float = 80.0
+    alien_zone_x_min: float = 60.0
+    alien_zone_x_max: float = 190.0
+    alien_zone_margin: float = 15.0
     # agents
     initial_hp: float = 100.0
     initial_energy: float = 100.0
@@ -155,7 +173,7 @@ class ExploreConfig:
     attack_period: int = 8
     strong_modifier: float = 4.0 / 3.0
     weak_modifier: float = 2.0 / 3.0
-    formation_spacing: float = 4.0
+    formation_spacing: float = 7.0
     circling_radius: float = 18.0
     # mountains (convex regular polygons)
     n_mountains: int = 0
@@ -165,12 +183,12 @@ class ExploreConfig:
     mountain_position: float = 0.5
     edge_tie_wait: int = 20
     # the rules of explore_v1, off in explore_v0 (docs/explore-domain.md, "World versions")
-    bodies: bool = False
-    disengage: str = "never"
+    bodies: bool = True
+    disengage: str = "fraction"
     disengage_fraction: float = 0.2
-    needs_events: bool = False
-    patrol_arm: int = 0
-    reach: str = "centre"
+    needs_events: bool = True
+    patrol_arm: int = 3
+    reach: str = "surface"
     # timing
     step_limit: int = 60_000
     redecision_period: int = 0
@@ -207,8 +225,13 @@ class ExploreConfig:
 
     @classmethod
     def explore_v1(cls, **changes: Any) -> ExploreConfig:
-        """The explore_v1 world (:data:`V1` over the defaults), with ``changes`` applied."""
+        """The explore_v1 world (the defaults, :data:`V1`), with ``changes`` applied."""
         return cls.from_dict({**V1, **changes})
+
+    @classmethod
+    def explore_v0(cls, **changes: Any) -> ExploreConfig:
+        """The explore_v0 world (:data:`V0` over the defaults), with ``changes`` applied."""
+        return cls.from_dict({**V0, **changes})
 
     @classmethod
     def for_teams(cls, n_explorers: int, n_aliens: int, **changes: Any) -> ExploreConfig:
@@ -236,9 +259,9 @@ class ExploreConfig:
 
     @property
     def world(self) -> str:
-        """``explore_v1`` if any of its rules is on (:data:`V1_RULES`), else ``explore_v0``."""
-        base = ExploreConfig.__dataclass_fields__
-        v1 = any(getattr(self, f) != base[f].default for f in V1_RULES)
+        """``explore_v0`` if every rule of :data:`V1_RULES` has its explore_v0 value, else
+        ``explore_v1``."""
+        v1 = any(getattr(self, f) != V0[f] for f in V1_RULES)
         return WORLDS[1] if v1 else WORLDS[0]
 
     @property

@@ -42,11 +42,11 @@ class CalibrationResult:
     table: FitTable
     evaluations: tuple[Evaluation, ...]
     decision_model: str = "paper"
-    world: str = "explore_v0"
+    world: str = "explore_v1"
 
 
 #: The world a fit is for when none is named.
-DEFAULT_WORLD = FITTED_WORLDS["explore_v0"]
+DEFAULT_WORLD = FITTED_WORLDS["explore_v1"]
 
 
 def _check(trials: int, seed: int, workers: int) -> None:

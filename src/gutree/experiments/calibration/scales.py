@@ -16,7 +16,7 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
-from gutree.domain.explore.config import UNITY_LAYOUT, V1, WORLDS, ExploreConfig
+from gutree.domain.explore.config import UNITY_LAYOUT, V0, V1, WORLDS, ExploreConfig
 from gutree.errors import ConfigError
 
 #: The Unity prototype's layout at scale 1 (defined with the config).
@@ -93,21 +93,23 @@ class FreeScale:
         return {name: round(value * unit, FIELD_DECIMALS) for name, unit in self.per_unit}
 
 
-#: The free scales of today's world (docs/calibration.md, "Free scales").
-FREE_SCALES: tuple[FreeScale, ...] = (
+#: The free scales of explore_v0 (docs/calibration.md, "explore_v0").
+V0_SCALES: tuple[FreeScale, ...] = (
     FreeScale("map_scale", 0.5, 1.5, 0.7, per_unit=tuple(LAYOUT.items()), digits=3),
-    FreeScale("step_length", 0.03, 0.2, 0.075),
-    FreeScale("attack_period", 2, 24, 8, integer=True, grid=(4, 6, 8, 12, 16)),
+    FreeScale("step_length", 0.03, 0.2, V0["step_length"]),
+    FreeScale("attack_period", 2, 24, V0["attack_period"], integer=True, grid=(4, 6, 8, 12, 16)),
 )
 
 #: The free scales of explore_v1: the layout and the ranges at the Unity prototype's one
 #: scale (no map scale), the time scales, and the disengagement threshold
 #: (docs/calibration.md, "Free scales").
 V1_SCALES: tuple[FreeScale, ...] = (
-    FreeScale("step_length", 0.03, 0.4, 0.075),
-    FreeScale("attack_period", 2, 24, 8, integer=True, grid=(2, 4, 8)),
-    FreeScale("disengage_fraction", 0.0, 0.6, 0.2, digits=3),
+    FreeScale("step_length", 0.03, 0.4, V1["step_length"]),
+    FreeScale("attack_period", 2, 24, V1["attack_period"], integer=True, grid=(2, 4, 8)),
+    FreeScale("disengage_fraction", 0.0, 0.6, V1["disengage_fraction"], digits=3),
 )
+#: The free scales of the default world (explore_v1).
+FREE_SCALES = V1_SCALES
 
 Scales = dict[str, Value]
 
@@ -122,13 +124,13 @@ class FittedWorld:
     scales: tuple[FreeScale, ...]
 
     def base(self) -> ExploreConfig:
-        """The world with its scales at their defaults' fields left as they are."""
+        """The world's config (its scales at their defaults)."""
         return ExploreConfig.from_dict(dict(self.fields))
 
 
 #: The worlds ``gutree calibrate --world`` knows, by version name.
 FITTED_WORLDS: dict[str, FittedWorld] = {
-    WORLDS[0]: FittedWorld(WORLDS[0], {}, FREE_SCALES),
+    WORLDS[0]: FittedWorld(WORLDS[0], dict(V0), V0_SCALES),
     WORLDS[1]: FittedWorld(WORLDS[1], dict(V1), V1_SCALES),
 }
 

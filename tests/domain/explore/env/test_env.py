@@ -386,7 +386,7 @@ def test_pettingzoo_render_test_passes_in_every_mode() -> None:
 
 # ----------------------------------------------------------------- named parameters
 def test_the_env_vector_is_the_config_fields_by_name() -> None:
-    world = ExploreConfig(map_width=250.0, treasure_y=7.0, initial_hp=90.0)
+    world = ExploreConfig.explore_v0(map_width=250.0, treasure_y=7.0, initial_hp=90.0)
     q = pack_env_params(world)
     assert q.tolist() == [float(getattr(world, name)) for name in EnvParams._fields]
     assert set(EnvParams._fields) <= {f.name for f in dataclasses.fields(ExploreConfig)}

@@ -22,8 +22,8 @@ def make_crafted(
     **overrides: object,
 ) -> Simulator:
     """A simulator with external orders and the agents placed by hand."""
-    cfg = ExploreConfig.from_dict(
-        {"n_explorers": len(explorers), "n_aliens": len(aliens), **overrides}
+    cfg = ExploreConfig.explore_v0(  # the rules of explore_v0 unless overridden
+        **{"n_explorers": len(explorers), "n_aliens": len(aliens), **overrides}
     )
     sim = Simulator(cfg, None, None, 0)
     n_e = cfg.n_explorers

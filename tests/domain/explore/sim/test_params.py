@@ -46,7 +46,7 @@ def test_every_other_config_field_reaches_the_kernels() -> None:
 
 
 def test_the_vector_holds_each_field_at_its_index() -> None:
-    cfg = ExploreConfig.from_dict({"step_length": 0.1, "attack_period": 5, "map_width": 180.0})
+    cfg = ExploreConfig.explore_v0(step_length=0.1, attack_period=5, map_width=180.0)
     p = pack_params(cfg)
     assert p.dtype == np.float64 and p.shape == (len(Params._fields),)
     for name in Params._fields:

@@ -153,6 +153,6 @@ def test_the_config_defaults_are_the_calibrated_scales() -> None:
     from gutree.domain.explore import ExploreConfig
     from gutree.experiments.calibrate import AFTER, scaled
 
-    cfg = ExploreConfig()
+    cfg = ExploreConfig.explore_v0()
     for name, value in scaled(*AFTER).items():
         assert getattr(cfg, name) == pytest.approx(value, rel=1e-12), name

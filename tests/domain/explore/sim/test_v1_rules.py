@@ -84,7 +84,7 @@ def test_explore_v0_layouts_won_at_tick_1_are_refused_naming_the_fields(changes,
     # explore_v0 accepted these and reported a win at tick 1 (the arrow's arms reached
     # the treasure's circle); the alien-zone check applies to explore_v1 only
     with pytest.raises(ConfigError) as err:
-        ExploreConfig.from_dict(changes)
+        ExploreConfig.explore_v0(**changes)
     assert str(err.value).startswith(start), str(err.value)
 
 
@@ -96,9 +96,11 @@ def test_a_v1_layout_in_the_alien_zone_is_refused() -> None:
 
 
 def test_world_version_follows_the_rules() -> None:
-    assert ExploreConfig().world == "explore_v0"
+    assert ExploreConfig.explore_v0().world == "explore_v0"
+    assert ExploreConfig() == ExploreConfig.explore_v1()  # explore_v1 is the default world
     assert ExploreConfig.explore_v1().world == "explore_v1"
     assert ExploreConfig.explore_v1(bodies=False, disengage="never").world == "explore_v1"
+    assert ExploreConfig.explore_v0(reach="surface").world == "explore_v1"
 
 
 class _Watching:
