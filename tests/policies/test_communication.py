@@ -5,12 +5,11 @@ from __future__ import annotations
 import numpy as np
 from hypothesis import given
 from hypothesis import strategies as st
+from reference_dense import closed_neighbourhood, complete_graph
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import connected_components, shortest_path
 
 from gutree.policies.communication import (
-    closed_neighbourhood,
-    complete_graph,
     component_diameters,
     components,
     flooding,

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from reference_dense import closed_neighbourhood
 
 from gutree.domain.explore import ATTACK, DEFEND, PATROL, RETREAT, ExplorerOrders
 from gutree.experiments.paper import POLICY_LABELS
@@ -16,7 +17,6 @@ from gutree.policies import (
     make_explorer_policy,
 )
 from gutree.policies.base import PolicyBase
-from gutree.policies.communication import closed_neighbourhood
 from gutree.policies.knowledge import local_aliens
 from gutree.policies.qmix_greedy import local_win_probability
 

@@ -25,11 +25,16 @@ from dataclasses import dataclass
 import numpy as np
 
 from gutree.domain.explore.contract import ExplorerOrders, ExplorerView
-from gutree.domain.explore.gut.levels import decide_explore
+from gutree.domain.explore.gut.levels import decide_batch
 from gutree.policies.base import PolicyBase
-from gutree.policies.communication import complete_graph, flooding
-from gutree.policies.knowledge import build_summaries, local_aliens
-from gutree.policies.orders import FORMATION_CODE, OrderBuilder
+from gutree.policies.communication import (
+    complete_flooding,
+    flooding_lists,
+    graph_lists,
+    member_lists,
+)
+from gutree.policies.knowledge import batched_summary, local_aliens
+from gutree.policies.orders import OrderBuilder, choice_targets, formation_codes
 
 GRAPHS = ("complete", "range")
 
@@ -57,21 +62,21 @@ class GutFC(PolicyBase):
         alive = np.asarray(view.alive, dtype=bool)
         if not alive.any():
             return out.build(self.needs_config)
-        adjacency = complete_graph(alive) if self.graph == "complete" else view.communication
-        labels, rounds = flooding(adjacency, alive)
+        if self.graph == "complete":
+            labels, rounds = complete_flooding(alive)
+        else:
+            labels, rounds = flooding_lists(graph_lists(view.communication, alive), alive)
         out.comm[:] = rounds  # the complete graph: 1 round for every living explorer
         if self.graph == "complete":
             out.comm[alive] = 1
-        teams = labels[None, :] == np.arange(int(labels.max()) + 1)[:, None]
+        teams = member_lists(labels, np.arange(int(labels.max()) + 1))
         known = local_aliens(view, teams)
         engaged = np.flatnonzero(known.any(axis=1))
         if engaged.size == 0:
             return out.build(self.needs_config)
-        summaries = build_summaries(view, teams[engaged], known[engaged], self.info, rng)
-        decisions = decide_explore(
-            summaries, self.needs_config, self.rule, rng, self.decision_model
-        )
-        for t, d in zip(engaged.tolist(), decisions, strict=True):
-            targets = np.asarray(d.target_ids, dtype=np.int64)
-            out.engage(np.flatnonzero(teams[t]), FORMATION_CODE[d.formation], targets)
+        members = teams.take(engaged)
+        batch, ids = batched_summary(view, members, known[engaged], self.info, rng)
+        choices = decide_batch(batch, self.needs_config, self.rule, rng, self.decision_model)
+        codes = np.repeat(formation_codes(choices), members.sizes)
+        out.engage_rows(members, codes, choice_targets(choices, ids))
         return out.build(self.needs_config)

@@ -19,11 +19,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from gutree.domain.explore.contract import ExplorerOrders, ExplorerView
-from gutree.domain.explore.gut.levels import decide_explore
+from gutree.domain.explore.gut.levels import decide_batch
 from gutree.policies.base import PolicyBase
-from gutree.policies.communication import closed_neighbourhood
-from gutree.policies.knowledge import build_summaries
-from gutree.policies.orders import FORMATION_CODE, OrderBuilder, member_groups
+from gutree.policies.communication import closed_lists
+from gutree.policies.knowledge import batched_summary
+from gutree.policies.orders import OrderBuilder, choice_targets, formation_codes, row_groups
 
 
 @dataclass
@@ -44,18 +44,14 @@ class GutNC(PolicyBase):
         deciders = np.flatnonzero(alive & known.any(axis=1))
         if deciders.size == 0:
             return out.build(self.needs_config)
-        members = closed_neighbourhood(view.observation, alive)[deciders]
-        summaries = build_summaries(view, members, known[deciders], self.info, rng, deciders)
-        decisions = decide_explore(
-            summaries, self.needs_config, self.rule, rng, self.decision_model
-        )
-        for i, d in zip(deciders.tolist(), decisions, strict=True):
-            targets = np.asarray(d.target_ids, dtype=np.int64)
-            group = 0
-            if targets.size > 1:
-                mem = np.asarray(d.member_ids, dtype=np.int64)
-                group = int(member_groups(view, mem, targets)[int(np.flatnonzero(mem == i)[0])])
-            out.formation[i] = FORMATION_CODE[d.formation]
-            out.group[i] = group
-            out.target[i] = targets[group]
+        members = closed_lists(view.observation, alive).take(deciders)
+        batch, ids = batched_summary(view, members, known[deciders], self.info, rng)
+        choices = decide_batch(batch, self.needs_config, self.rule, rng, self.decision_model)
+        targets = choice_targets(choices, ids)
+        row = np.repeat(np.arange(deciders.size), members.sizes)
+        own = np.flatnonzero(members.indices == deciders[row])  # each decider's own entry
+        group = row_groups(view, members, targets)[own]
+        out.formation[deciders] = formation_codes(choices)
+        out.group[deciders] = group
+        out.target[deciders] = targets[np.arange(deciders.size), group]
         return out.build(self.needs_config)

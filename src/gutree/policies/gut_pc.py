@@ -22,12 +22,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from gutree._jit import compiled
 from gutree.domain.explore.contract import ExplorerOrders, ExplorerView
-from gutree.domain.explore.gut.levels import decide_explore
+from gutree.domain.explore.gut.levels import decide_batch
 from gutree.policies.base import PolicyBase
-from gutree.policies.communication import closed_neighbourhood, flooding
-from gutree.policies.knowledge import build_summaries, local_aliens
-from gutree.policies.orders import FORMATION_CODE, OrderBuilder, majority
+from gutree.policies.communication import closed_lists, flooding_lists, member_lists
+from gutree.policies.knowledge import batched_summary, local_aliens
+from gutree.policies.orders import OrderBuilder, formation_codes
 
 
 @dataclass
@@ -44,32 +45,59 @@ class GutPC(PolicyBase):
         self.info.observe(view)
         out = OrderBuilder(view)
         alive = np.asarray(view.alive, dtype=bool)
-        labels, rounds = flooding(view.observation, alive)
+        local = closed_lists(view.observation, alive)  # self loops: the same searches
+        labels, rounds = flooding_lists(local, alive)
         out.comm[:] = rounds
-        local = closed_neighbourhood(view.observation, alive)
         known = local_aliens(view, local)
         deciders = np.flatnonzero(alive & known.any(axis=1))
         if deciders.size == 0:
             return out.build(self.needs_config)
-        summaries = build_summaries(
-            view, local[deciders], known[deciders], self.info, rng, deciders
-        )
-        decisions = decide_explore(
-            summaries, self.needs_config, self.rule, rng, self.decision_model
-        )
+        members = local.take(deciders)
+        batch, _ = batched_summary(view, members, known[deciders], self.info, rng)
+        choices = decide_batch(batch, self.needs_config, self.rule, rng, self.decision_model)
         formation = np.zeros(view.n_explorers, dtype=np.int64)
         groups = np.zeros(view.n_explorers, dtype=np.int64)
-        formation[deciders] = [FORMATION_CODE[d.formation] for d in decisions]
-        groups[deciders] = [d.groups for d in decisions]
+        formation[deciders] = formation_codes(choices)
+        groups[deciders] = choices.groups
+        comps = member_lists(labels, np.unique(labels[deciders]))
         hp = np.asarray(view.alien_hp, dtype=np.float64)
-        for c in np.unique(labels[deciders]).tolist():
-            comp = np.flatnonzero(labels == c)
-            ds = deciders[labels[deciders] == c]
-            aliens = np.flatnonzero(known[comp].any(axis=0))
-            ranked = aliens[np.argsort(hp[aliens], kind="stable")]
-            g = majority(groups[ds], 4)
-            targets = ranked[np.arange(g) % ranked.size]
-            form = formation[comp]
-            form[form == 0] = majority(formation[ds], 3)
-            out.engage(comp, form, targets)
+        form, targets = agree(comps.indptr, comps.indices, known, hp, formation, groups)
+        out.engage_rows(comps, form, targets)
         return out.build(self.needs_config)
+
+
+@compiled
+def _majority(values, minlength):  # type: ignore[no-untyped-def]
+    """Most common value (ties to the smallest): ``orders.majority`` compiled."""
+    counts = np.zeros(max(minlength, values.max() + 1 if values.size else 0), dtype=np.int64)
+    for v in values:
+        counts[v] += 1
+    return np.argmax(counts)
+
+
+@compiled
+def agree(indptr, indices, known, hp, formation, groups):  # type: ignore[no-untyped-def]
+    """Per component (row of the lists): its known aliens ranked by HP (stable: ties to
+    the lower index), the majority number of groups g of its deciders (``groups > 0``;
+    ties: fewer), targets ``(C, 3)`` the first g of the ranking, cycling (-1 past g);
+    and each member's formation (``formation``, 0 for a non-decider, replaced by the
+    deciders' majority; ties: Attack)."""
+    n_c, n_a = indptr.shape[0] - 1, known.shape[1]
+    targets = np.full((n_c, 3), -1, dtype=np.int64)
+    form = np.zeros(indices.shape[0], dtype=np.int64)
+    for c in range(n_c):
+        mem = indices[indptr[c] : indptr[c + 1]]
+        seen = np.zeros(n_a, dtype=np.bool_)
+        for i in mem:
+            seen |= known[i]
+        aliens = np.flatnonzero(seen)
+        ranked = aliens[np.argsort(hp[aliens], kind="mergesort")]
+        ds = mem[groups[mem] > 0]
+        g = _majority(groups[ds], 4)
+        for k in range(g):
+            targets[c, k] = ranked[k % ranked.size]
+        major = _majority(formation[ds], 3)
+        for p in range(mem.size):
+            f = formation[mem[p]]
+            form[indptr[c] + p] = major if f == 0 else f
+    return form, targets

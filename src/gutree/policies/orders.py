@@ -12,16 +12,38 @@ from __future__ import annotations
 import numpy as np
 import numpy.typing as npt
 
+from gutree._jit import compiled
 from gutree.domain.explore.codes import ADVANCE, ATTACK, DEFEND, PATROL, RETREAT
 from gutree.domain.explore.contract import ExplorerOrders, ExplorerView
+from gutree.domain.explore.gut.levels import BatchChoices
 from gutree.domain.explore.sim.rules.formations import assign_groups
 from gutree.needs.config import NeedsConfig
 from gutree.needs.hierarchy import BASIC_UNMET, SAFETY_UNMET, needs_levels
+from gutree.policies.communication import Lists
 
 IntArray = npt.NDArray[np.int64]
 BoolArray = npt.NDArray[np.bool_]
 #: ExploreDecision.formation -> formation code.
 FORMATION_CODE = {"attack": ATTACK, "defend": DEFEND, "patrol": PATROL}
+
+
+#: BatchChoices.formation (0 Attack, 1 Defend) -> formation code.
+CHOICE_CODE = np.array([ATTACK, DEFEND], dtype=np.int64)
+
+
+def formation_codes(choices: BatchChoices) -> IntArray:
+    """``(B,)`` formation codes of the choices."""
+    out: IntArray = CHOICE_CODE[choices.formation]
+    return out
+
+
+def choice_targets(choices: BatchChoices, alien_ids: IntArray) -> IntArray:
+    """``(B, 3)`` alien ids of the groups' targets (-1 past a state's groups), from the
+    choices' alien slots and each state's alien ids (:func:`batched_summary`)."""
+    slots = choices.group_targets
+    ids = np.take_along_axis(np.asarray(alien_ids, dtype=np.int64), np.maximum(slots, 0), 1)
+    out: IntArray = np.where(slots >= 0, ids, -1)
+    return out
 
 
 def member_groups(view: ExplorerView, members: IntArray, target_ids: IntArray) -> IntArray:
@@ -36,6 +58,49 @@ def member_groups(view: ExplorerView, members: IntArray, target_ids: IntArray) -
         np.ones(members.size, dtype=bool),
         np.asarray(view.alien_positions, dtype=np.float64)[target_ids],
     )
+
+
+@compiled
+def _assign_rows(indptr, n_groups, dist, group):  # type: ignore[no-untyped-def]
+    """:func:`assign_groups` for every row of member lists at once: row b's members
+    (``indptr[b]:indptr[b + 1]``, ascending) split into ``n_groups[b]`` groups of balanced
+    sizes, group i taking the unassigned members nearest its target (``dist[p, i]``,
+    ties to the lower index: a stable sort)."""
+    for b in range(indptr.shape[0] - 1):
+        lo, hi = indptr[b], indptr[b + 1]
+        n, g = hi - lo, n_groups[b]
+        group[lo:hi] = 0
+        if g <= 1:
+            continue
+        free = np.ones(n, dtype=np.bool_)
+        for i in range(g):
+            size = n // g + (1 if i < n % g else 0)
+            cand = np.flatnonzero(free)
+            if cand.size == 0:
+                break
+            keys = np.empty(cand.size)
+            for c in range(cand.size):
+                keys[c] = dist[lo + cand[c], i]
+            order = np.argsort(keys, kind="mergesort")
+            for c in range(min(size, cand.size)):
+                group[lo + cand[order[c]]] = i
+                free[cand[order[c]]] = False
+
+
+def row_groups(view: ExplorerView, members: Lists, targets: IntArray) -> IntArray:
+    """:func:`member_groups` of every row at once: the group (0..g-1) of each entry of
+    ``members`` for its row's ranked ``targets (B, 3)`` (alien ids, -1 past the row's
+    g), aligned with ``members.indices``."""
+    t = np.asarray(targets, dtype=np.int64)
+    n_groups = (t >= 0).sum(axis=1).astype(np.int64)
+    row = np.repeat(np.arange(members.n_rows), members.sizes)
+    pos = np.asarray(view.positions, dtype=np.float64)[members.indices]
+    apos = np.asarray(view.alien_positions, dtype=np.float64)[np.maximum(t, 0)]  # (B, 3, 2)
+    diff = pos[:, None, :] - apos[row]
+    dist = np.hypot(diff[..., 0], diff[..., 1])
+    group = np.zeros(members.indices.shape[0], dtype=np.int64)
+    _assign_rows(members.indptr, n_groups, dist, group)
+    return group
 
 
 class OrderBuilder:
@@ -55,6 +120,17 @@ class OrderBuilder:
         self.formation[members] = formation
         self.group[members] = groups
         self.target[members] = target_ids[groups]
+
+    def engage_rows(self, members: Lists, formation: IntArray, targets: IntArray) -> None:
+        """:meth:`engage` for every row of ``members`` (rows hold distinct explorers):
+        ``formation`` per entry of ``members.indices``, ``targets (B, 3)`` the row's
+        ranked alien ids (-1 past its number of groups)."""
+        groups = row_groups(self.view, members, targets)
+        row = np.repeat(np.arange(members.n_rows), members.sizes)
+        idx = members.indices
+        self.formation[idx] = formation
+        self.group[idx] = groups
+        self.target[idx] = np.asarray(targets, dtype=np.int64)[row, groups]
 
     def build(self, needs: NeedsConfig) -> ExplorerOrders:
         """Gate engaged explorers by their needs, zero the dead, return valid orders."""

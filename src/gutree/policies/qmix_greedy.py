@@ -30,8 +30,8 @@ from gutree.domain.explore.codes import ATTACK, DEFEND
 from gutree.domain.explore.contract import ExplorerOrders, ExplorerView
 from gutree.needs.winning import winning_probability
 from gutree.policies.base import PolicyBase
-from gutree.policies.communication import closed_neighbourhood
-from gutree.policies.knowledge import ENERGY_FLOOR, estimates_for, local_aliens
+from gutree.policies.communication import Lists, closed_lists
+from gutree.policies.knowledge import ENERGY_FLOOR, estimates_for, local_aliens, member_sums
 from gutree.policies.orders import OrderBuilder
 
 BoolArray = npt.NDArray[np.bool_]
@@ -63,13 +63,13 @@ class QmixGreedy(PolicyBase):
         self.info.observe(view)
         out = OrderBuilder(view)
         alive = np.asarray(view.alive, dtype=bool)
-        local = closed_neighbourhood(view.observation, alive)
-        out.comm[:] = (local.sum(axis=1) > 1).astype(np.int64)
+        local = closed_lists(view.observation, alive)
+        out.comm[:] = (local.sizes > 1).astype(np.int64)
         known = local_aliens(view, local)
         deciders = np.flatnonzero(alive & known.any(axis=1))
         if deciders.size == 0:
             return out.build(self.needs_config)
-        mem, kn = local[deciders], known[deciders]
+        mem, kn = local.take(deciders), known[deciders]
         w = local_win_probability(view, mem, kn, self, rng)
         out.formation[deciders] = np.where(w >= self.attack_threshold, ATTACK, DEFEND)
         hp = np.where(kn, np.asarray(view.alien_hp)[None, :], np.inf)
@@ -79,19 +79,20 @@ class QmixGreedy(PolicyBase):
 
 def local_win_probability(
     view: ExplorerView,
-    members: BoolArray,
+    members: Lists | BoolArray,
     known: BoolArray,
     policy: PolicyBase,
     rng: np.random.Generator,
 ) -> FloatArray:
-    """W per decider from (n, m) at the mean energies of its members and known aliens."""
+    """W per decider from (n, m) at the mean energies of its members (lists, or a
+    boolean ``(B, n_e)`` mask) and known aliens."""
     cfg = policy.needs_config
-    mf = members.astype(np.float64)
+    lists = members if isinstance(members, Lists) else Lists.from_dense(members)
     kf = known.astype(np.float64)
-    n = mf.sum(axis=1)
+    n = lists.sizes.astype(np.float64)
     m = kf.sum(axis=1)
-    e_exp = (mf @ np.asarray(view.energy, dtype=np.float64)) / n
-    est = estimates_for(view, members, policy.info, rng)
+    e_exp = member_sums(np.asarray(view.energy, dtype=np.float64), lists) / n
+    est = estimates_for(view, lists, policy.info, rng)
     e_al = np.maximum((np.asarray(est.energy) * kf).sum(axis=1) / m, ENERGY_FLOOR)
     return winning_probability(
         cfg.explorer_gamma * e_exp,

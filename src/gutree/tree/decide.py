@@ -25,7 +25,7 @@ if TYPE_CHECKING:
     from gutree.tree.gut import GUT
     from gutree.tree.level import Level
 
-__all__ = ["decide_map", "decide_path"]
+__all__ = ["decide_map", "decide_path", "map_paths", "rule_paths"]
 
 
 def decide_map(gut: GUT, states: object, batch_size: int) -> list[Decision]:
@@ -176,3 +176,52 @@ def _choose(
     uniforms: npt.NDArray[np.float64] = np.asarray(rng.random(x.shape[0]), dtype=np.float64)
     flat = sample_flat(probs, uniforms)
     return flat // m_i, flat % m_i
+
+
+def map_paths(gut: GUT, states: object, batch_size: int) -> npt.NDArray[np.int64]:
+    """The chosen ``(row, col)`` per state and level, ``(B, L, 2)``, of
+    :func:`decide_map` (the same choices) without building the decisions."""
+    if batch_size == 1:
+        return np.asarray([decide_map(gut, states, 1)[0].path], dtype=np.int64)
+    levels = gut.levels
+    sols = gut.solve_all(states, batch_size)
+    q, _ = map_backup(levels, [s.probs for s in sols])
+    bidx = np.arange(batch_size)
+    unit = np.zeros(batch_size, dtype=np.intp)
+    out = np.zeros((batch_size, len(levels), 2), dtype=np.int64)
+    for i, level in enumerate(levels):
+        l_i, m_i = level.shape
+        a = first_max(q[i][bidx, unit].reshape(batch_size, l_i * m_i))[0]
+        g, k = np.divmod(a, m_i)
+        out[:, i, 0], out[:, i, 1] = g, k
+        unit = child_index(level, unit, g, k)
+    return out
+
+
+def rule_paths(
+    gut: GUT,
+    states: object,
+    batch_size: int,
+    rule: str,
+    rng: np.random.Generator | None,
+) -> npt.NDArray[np.int64]:
+    """The chosen ``(row, col)`` per state and level, ``(B, L, 2)``, of
+    :func:`decide_path` (the same choices and random draws) without the decisions."""
+    unit = np.zeros(batch_size, dtype=np.int64)
+    bidx = np.arange(batch_size)
+    out = np.zeros((batch_size, len(gut.levels), 2), dtype=np.int64)
+    for i, level in enumerate(gut.levels):
+        l_i, m_i = level.shape
+        if batch_size == 1:
+            mats = compute_payoffs(level, states, 1, gut.paths(i)[unit])[:, 0]
+        else:
+            needed = np.unique(unit)
+            payoffs = compute_payoffs(level, states, batch_size, gut.paths(i)[needed])
+            mats = payoffs[bidx, np.searchsorted(needed, unit)]
+        eq = solve_valid_batch(mats)
+        x = np.asarray(eq.row_strategies, dtype=np.float64).reshape(batch_size, l_i)
+        y = np.asarray(eq.col_strategies, dtype=np.float64).reshape(batch_size, m_i)
+        g, k = _choose(rule, x, y, situation_probabilities(x, y), rng)
+        out[:, i, 0], out[:, i, 1] = g, k
+        unit = child_index(level, unit, g, k)
+    return out

@@ -106,6 +106,28 @@ class GUT:
             raise ValueError(f"rng: rule 'sample' requires a numpy.random.Generator, got {got}")
         return decide_path(self, states, batch_size, rule, rng)
 
+    def decide_paths(
+        self,
+        states: object,
+        batch_size: int = 1,
+        rule: str = "map",
+        rng: np.random.Generator | None = None,
+    ) -> npt.NDArray[np.int64]:
+        """The chosen ``(row, col)`` of each state at each level, ``(B, L, 2)``: the
+        paths of :meth:`decide` (same choices, same random draws), without building
+        one :class:`~gutree.tree.Decision` a state (for large batches)."""
+        from gutree.tree.decide import map_paths, rule_paths
+
+        _check_batch(batch_size)
+        if rule not in RULES:
+            raise ValueError(f"rule: must be one of 'map', 'greedy', 'sample', got {rule!r}")
+        if rule == "map":
+            return map_paths(self, states, batch_size)
+        if rule == "sample" and not isinstance(rng, np.random.Generator):
+            got = "None" if rng is None else type(rng).__name__
+            raise ValueError(f"rng: rule 'sample' requires a numpy.random.Generator, got {got}")
+        return rule_paths(self, states, batch_size, rule, rng)
+
     def decide_one(
         self, state: object, rule: str = "map", rng: np.random.Generator | None = None
     ) -> Decision:

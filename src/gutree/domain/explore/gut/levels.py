@@ -23,14 +23,20 @@ from __future__ import annotations
 
 import functools
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 import numpy as np
 import numpy.typing as npt
 
 from gutree.domain.explore.gut.decision import ExploreDecision, patrol_decision, to_explore_decision
 from gutree.domain.explore.gut.features import ExploreFeatures, explore_features
-from gutree.domain.explore.gut.models import W_SCALE, check_decision_model, decide_pure
-from gutree.domain.explore.gut.summary import KnowledgeSummary, stack
+from gutree.domain.explore.gut.models import (
+    W_SCALE,
+    check_decision_model,
+    decide_pure,
+    pure_paths,
+)
+from gutree.domain.explore.gut.summary import BatchedSummary, KnowledgeSummary, stack
 from gutree.needs.config import NeedsConfig
 from gutree.needs.energy import energy_cost
 from gutree.needs.hierarchy import needs_levels
@@ -44,6 +50,7 @@ LEVEL3_ROWS = ("One group", "Two groups", "Three groups")
 LEVEL3_COLS = ("Independent", "Dependent")
 
 FloatArray = npt.NDArray[np.float64]
+IntArray = npt.NDArray[np.int64]
 
 
 def _features(states: object) -> ExploreFeatures:
@@ -208,3 +215,51 @@ def decide_explore(
         d if d is not None else patrol_decision(items[i], cfg, levels[i], model)
         for i, d in enumerate(out)
     ]
+
+
+@dataclass(frozen=True, eq=False)
+class BatchChoices:
+    """The explorers' choices of :func:`decide_batch` for B states, as arrays.
+
+    ``formation (B,)``: 0 Attack, 1 Defend (:data:`.decision.FORMATIONS`);
+    ``target_rule (B,)``: index into :data:`.features.TARGET_RULES`; ``groups (B,)``:
+    1 to 3; ``group_targets (B, 3)``: the alien (an index into the state's aliens, in
+    the order of the batch) group i engages, -1 for i >= groups; ``path (B, 3, 2)``: the
+    tree's ``(row, col)`` per level."""
+
+    formation: IntArray
+    target_rule: IntArray
+    groups: IntArray
+    group_targets: IntArray
+    path: IntArray
+
+
+def decide_batch(
+    batch: BatchedSummary,
+    config: NeedsConfig | None = None,
+    rule: str = "map",
+    rng: np.random.Generator | None = None,
+    decision_model: str = "paper",
+) -> BatchChoices:
+    """:func:`decide_explore` for B states stacked in ``batch``, each with at least one
+    alien: the same choices (and random draws) as arrays, in one batched tree call,
+    without one :class:`ExploreDecision` a state (for large teams)."""
+    model = check_decision_model(decision_model)
+    cfg = DEFAULT_CONFIG if config is None else config
+    b = batch.batch_size
+    authors = model == "authors-code"
+    feats = explore_features(batch, cfg, merged_lists=authors)
+    gut = build_explore_gut(cfg, model)
+    if authors:
+        if rule not in TREE_RULES:
+            raise ValueError(f"rule: must be one of {TREE_RULES}, got {rule!r}")
+        path = pure_paths(gut, feats, b)
+    else:
+        path = gut.decide_paths(feats, b, rule, rng)
+    r_row = path[:, 1, 0]
+    groups = path[:, 2, 0] + 1
+    m = feats.m.astype(np.int64)
+    slot = np.arange(3)[None, :] % m[:, None]
+    ranked = feats.alien_rank[np.arange(b)[:, None], r_row[:, None], slot]
+    targets = np.where(np.arange(3)[None, :] < groups[:, None], ranked, -1)
+    return BatchChoices(path[:, 0, 0].copy(), r_row.copy(), groups, targets, path)

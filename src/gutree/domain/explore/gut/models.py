@@ -34,6 +34,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Literal
 
 import numpy as np
+import numpy.typing as npt
 
 from gutree.errors import ConfigError
 from gutree.tree.decision import Decision, LevelStep, make_step
@@ -92,6 +93,24 @@ def decide_pure(gut: GUT, states: object, batch_size: int) -> list[Decision]:
             steps[b].append(step)
         unit = child_index(level, unit, g, k)
     return [Decision(PURE_RULE, tuple(steps[b]), float(prefix[b])) for b in range(batch_size)]
+
+
+def pure_paths(gut: GUT, states: object, batch_size: int) -> npt.NDArray[np.int64]:
+    """The chosen ``(row, col)`` per state and level, ``(B, L, 2)``, of
+    :func:`decide_pure` (the same descent) without building the decisions."""
+    sols = gut.solve_all(states, batch_size)
+    bidx = np.arange(batch_size)
+    unit = np.zeros(batch_size, dtype=np.int64)
+    stopped = np.zeros(batch_size, dtype=bool)
+    out = np.zeros((batch_size, len(gut.levels), 2), dtype=np.int64)
+    for i, (level, s) in enumerate(zip(gut.levels, sols, strict=True)):
+        x, y = s.row_strategies[bidx, unit], s.col_strategies[bidx, unit]
+        stopped |= ~s.is_pure[bidx, unit]
+        g = np.where(stopped, 0, first_max(x)[0]).astype(np.int64)
+        k = np.where(stopped, 0, first_max(y)[0]).astype(np.int64)
+        out[:, i, 0], out[:, i, 1] = g, k
+        unit = child_index(level, unit, g, k)
+    return out
 
 
 def stopped_level(decision: Decision) -> int | None:
