@@ -6,14 +6,14 @@ replaced."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
 import pytest
 import reference_dense as ref
-from conftest import CFG, build_view
 
-from gutree.domain.explore import ExplorerView
+from gutree.domain.explore import ExploreConfig, ExplorerView
 from gutree.domain.explore.gut.features import explore_features
 from gutree.domain.explore.gut.levels import build_explore_gut, decide_batch, decide_explore
 from gutree.domain.explore.gut.summary import stack
@@ -38,11 +38,14 @@ from gutree.policies.knowledge import (
 from gutree.policies.orders import OrderBuilder, choice_targets, row_groups
 from gutree.policies.qmix_greedy import local_win_probability
 
+CFG = ExploreConfig()
 DECIDE = {"gut-fc": ref.decide_fc, "gut-nc": ref.decide_nc, "gut-pc": ref.decide_pc,
           "qmix-greedy": ref.decide_qmix}  # fmt: skip
 
 
-def random_view(seed: int, n_e: int | None = None, n_a: int | None = None) -> ExplorerView:
+def random_view(
+    make: Callable[..., ExplorerView], seed: int, n_e: int | None = None, n_a: int | None = None
+) -> ExplorerView:
     """Teams scattered over a square a few sensing ranges wide (clusters, chains and
     isolated explorers), random HP / energy (some below the needs thresholds), deaths,
     past hits (HP_uc) and HP_asc."""
@@ -51,7 +54,7 @@ def random_view(seed: int, n_e: int | None = None, n_a: int | None = None) -> Ex
     n_a = int(rng.integers(1, 30)) if n_a is None else n_a
     side = CFG.explorer_sensing_range * rng.uniform(1.0, 5.0) * np.sqrt(max(n_e, n_a) / 10)
     hp_uc = np.where(rng.random((n_e, n_a)) < 0.3, rng.uniform(0.5, 9.0, (n_e, n_a)), 0.0)
-    return build_view(
+    return make(
         rng.uniform(0, side, (n_e, 2)),
         rng.uniform(0, side, (n_a, 2)),
         alien_hp=rng.uniform(1, 100, n_a).round(rng.integers(0, 3)),
@@ -88,10 +91,12 @@ CASES = [
 
 
 @pytest.mark.parametrize(("name", "rule", "model", "info"), CASES)
-def test_policy_orders_equal_the_dense_version(name: str, rule: str, model: str, info: str) -> None:
+def test_policy_orders_equal_the_dense_version(
+    make_view: Callable[..., ExplorerView], name: str, rule: str, model: str, info: str
+) -> None:
     graphs = ("complete", "range") if name == "gut-fc" else (None,)
     for seed in range(12):
-        view = random_view(1000 * seed + len(name))
+        view = random_view(make_view, 1000 * seed + len(name))
         for graph in graphs:
             opts: dict[str, Any] = {"rule": rule, "decision_model": model}
             if graph is not None:
@@ -103,9 +108,9 @@ def test_policy_orders_equal_the_dense_version(name: str, rule: str, model: str,
 
 
 @pytest.mark.parametrize("name", ["gut-nc", "gut-pc", "qmix-greedy", "gut-fc"])
-def test_more_deciders_than_a_block(name: str) -> None:
+def test_more_deciders_than_a_block(make_view: Callable[..., ExplorerView], name: str) -> None:
     """Over BLOCK deciders: the sums over members are computed block by block."""
-    view = random_view(7, n_e=BLOCK + 45, n_a=60)
+    view = random_view(make_view, 7, n_e=BLOCK + 45, n_a=60)
     assert int(view.alive.sum()) > BLOCK
     for info in ("linear", "complete"):
         new, old = (make_explorer_policy(name, info, rule="sample") for _ in range(2))
@@ -153,9 +158,11 @@ def test_lists_equal_the_dense_neighbourhoods() -> None:
 
 
 @pytest.mark.parametrize("info", ["complete", "linear", "poly"])
-def test_summaries_equal_the_stacked_summaries(info: str) -> None:
+def test_summaries_equal_the_stacked_summaries(
+    make_view: Callable[..., ExplorerView], info: str
+) -> None:
     for seed in range(10):
-        view = random_view(seed)
+        view = random_view(make_view, seed)
         alive = np.asarray(view.alive)
         dense = ref.closed_neighbourhood(view.observation, alive)
         lists = closed_lists(view.observation, alive)
@@ -185,12 +192,16 @@ def test_summaries_equal_the_stacked_summaries(info: str) -> None:
             assert np.all(ids[b_row, s.m :] == -1)
 
 
-@pytest.mark.parametrize(("rule", "model"), [("map", "paper"), ("greedy", "paper"),
-                                             ("sample", "paper"), ("sample", "authors-code")])  # fmt: skip
-def test_decide_batch_equals_decide_explore(rule: str, model: str) -> None:
+PAIRS = [("map", "paper"), ("greedy", "paper"), ("sample", "paper"), ("sample", "authors-code")]
+
+
+@pytest.mark.parametrize(("rule", "model"), PAIRS)
+def test_decide_batch_equals_decide_explore(
+    make_view: Callable[..., ExplorerView], rule: str, model: str
+) -> None:
     cfg = NeedsConfig()
     for seed in range(10):
-        view = random_view(seed)
+        view = random_view(make_view, seed)
         alive = np.asarray(view.alive)
         lists = closed_lists(view.observation, alive)
         known = local_aliens(view, lists)
@@ -216,8 +227,8 @@ def test_decide_batch_equals_decide_explore(rule: str, model: str) -> None:
                 assert choice_targets(got, ids)[b, : d.groups].tolist() == list(d.target_ids)
 
 
-def test_decide_paths_are_the_decisions_paths() -> None:
-    view = random_view(3, n_e=30, n_a=20)
+def test_decide_paths_are_the_decisions_paths(make_view: Callable[..., ExplorerView]) -> None:
+    view = random_view(make_view, 3, n_e=30, n_a=20)
     alive = np.asarray(view.alive)
     lists = closed_lists(view.observation, alive)
     known = local_aliens(view, lists)
@@ -234,10 +245,10 @@ def test_decide_paths_are_the_decisions_paths() -> None:
         assert [tuple(map(tuple, p)) for p in got.tolist()] == [d.path for d in want]
 
 
-def test_row_groups_equal_member_groups() -> None:
+def test_row_groups_equal_member_groups(make_view: Callable[..., ExplorerView]) -> None:
     rng = np.random.default_rng(9)
     for seed in range(20):
-        view = random_view(seed, n_e=int(rng.integers(2, 40)), n_a=5)
+        view = random_view(make_view, seed, n_e=int(rng.integers(2, 40)), n_a=5)
         alive = np.asarray(view.alive)
         lists = closed_lists(view.observation, alive).take(np.flatnonzero(alive))
         targets = np.full((lists.n_rows, 3), -1, dtype=np.int64)
@@ -255,7 +266,9 @@ def test_row_groups_equal_member_groups() -> None:
         assert np.array_equal(out.group, old.group) and np.array_equal(out.target, old.target)
 
 
-def test_member_sums_by_blocks_equal_the_whole_product() -> None:
+def test_member_sums_by_blocks_equal_the_whole_product(
+    make_view: Callable[..., ExplorerView],
+) -> None:
     rng = np.random.default_rng(4)
     for n_rows in (1, 2, BLOCK, BLOCK + 1, BLOCK + 2, 2 * BLOCK + 1, 3 * BLOCK + 7):
         assert all(hi - lo >= 2 for lo, hi in blocks(n_rows)) or n_rows == 1
@@ -264,7 +277,7 @@ def test_member_sums_by_blocks_equal_the_whole_product() -> None:
         lists = Lists.from_dense(dense)
         values = rng.uniform(0, 100, 70)
         assert np.array_equal(member_sums(values, lists), dense.astype(np.float64) @ values)
-        view = random_view(int(n_rows), n_e=70, n_a=12)
+        view = random_view(make_view, int(n_rows), n_e=70, n_a=12)
         pol = make_explorer_policy("qmix-greedy", "linear")
         known = rng.random((n_rows, 12)) < 0.5
         known[:, 0] = True
