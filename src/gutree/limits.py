@@ -12,9 +12,9 @@ from dataclasses import dataclass
 from gutree.errors import ConfigError
 
 MIN_EXPLORERS = 1
-MAX_EXPLORERS = 1000
+MAX_EXPLORERS = 5000
 MIN_ALIENS = 1
-MAX_ALIENS = 1000
+MAX_ALIENS = 5000
 
 
 @dataclass(frozen=True)
@@ -25,7 +25,7 @@ class Limit:
     high: int
 
     def describe(self) -> str:
-        """The range in words, e.g. ``"an integer in [1, 1000]"``."""
+        """The range in words, e.g. ``"an integer in [1, 5000]"``."""
         return f"an integer in [{self.low}, {self.high}]"
 
     def contains(self, value: object) -> bool:

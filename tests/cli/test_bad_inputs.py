@@ -40,7 +40,7 @@ class Case:
 
 PAIR = "must be a pair of numbers > 0 (attack, defence)"
 BANDS = "must be a list of bands, each [upper bound of m/n or 'inf', a2, a3, a4, a5]"
-TEAM = "must be an integer in [1, 1000]"
+TEAM = "must be an integer in [1, 5000]"
 REUSE = "use another --out, or --force to replace it"
 
 CASES: dict[str, Case] = {
@@ -156,31 +156,31 @@ CASES: dict[str, Case] = {
     ),
     # team-size limits (gutree.limits), flags and config files alike
     "simulate explorers above the limit": Case(
-        ["simulate", "--explorers", "1001"], f"--explorers: {TEAM}, got 1001"
+        ["simulate", "--explorers", "5001"], f"--explorers: {TEAM}, got 5001"
     ),
     "simulate aliens above the limit": Case(
-        ["simulate", "--aliens", "1001"], f"--aliens: {TEAM}, got 1001"
+        ["simulate", "--aliens", "5001"], f"--aliens: {TEAM}, got 5001"
     ),
     "simulate explorers zero": Case(
         ["simulate", "--explorers", "0"], f"--explorers: {TEAM}, got 0"
     ),
     "simulate config explorers above the limit": Case(
         ["simulate", "--config", "c.yaml"],
-        f"config key explorers: {TEAM}, got 1001",
-        {"c.yaml": "explorers: 1001\n"},
+        f"config key explorers: {TEAM}, got 5001",
+        {"c.yaml": "explorers: 5001\n"},
     ),
     "sweep explorers above the limit": Case(
-        [*SWEEP, "--explorers", "20,1001", "--out", "o"],
-        "--explorers: must be comma-separated integers in [1, 1000], got '20,1001'",
+        [*SWEEP, "--explorers", "20,5001", "--out", "o"],
+        "--explorers: must be comma-separated integers in [1, 5000], got '20,5001'",
     ),
     "sweep config aliens above the limit": Case(
         ["sweep", "--config", "c.toml", "--out", "o"],
-        "config key aliens: must be a list of integers in [1, 1000], got [5, 1001]",
-        {"c.toml": 'explorers = [5]\naliens = [5, 1001]\npolicies = ["gut-fc"]\n'},
+        "config key aliens: must be a list of integers in [1, 5000], got [5, 5001]",
+        {"c.toml": 'explorers = [5]\naliens = [5, 5001]\npolicies = ["gut-fc"]\n'},
     ),
     "sweep empty item": Case(
         [*SWEEP, "--explorers", "15,,20", "--out", "o"],
-        "--explorers: empty item in '15,,20'; must be comma-separated integers in [1, 1000]",
+        "--explorers: empty item in '15,,20'; must be comma-separated integers in [1, 5000]",
     ),
     "sweep trailing comma": Case(
         [*SWEEP, "--explorers", "15", "--mountains", "0,", "--out", "o"],
@@ -305,3 +305,36 @@ def test_force_replaces_another_run_and_resume_keeps_working(
     assert "sweep/6v5" in cells and "sweep/5v5" not in cells  # nothing stale mixes in
     code, stdout, _ = run_cli(other[:-1], capsys)  # the same run again: resumes
     assert code == 0 and "0 trials run" in stdout and "1 already finished" in stdout
+
+
+@pytest.mark.parametrize(
+    ("argv", "files"),
+    [
+        (["simulate", "--explorers", "5000", "--aliens", "5000"], {}),
+        (["simulate", "--config", "c.yaml"], {"c.yaml": "explorers: 5000\naliens: 5000\n"}),
+    ],
+)
+def test_the_team_size_limit_itself_is_accepted(
+    argv: list[str],
+    files: dict[str, str | bytes],
+    tmp_path: Path,
+    monkeypatch: pytest.MonkeyPatch,
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    """5000 a side passes every check and reaches the trial (a stand-in: a real trial at
+    that size is slow), with the note that the map was scaled (sqrt(5000 / 25))."""
+    seen: list[TrialSpec] = []
+
+    def record(spec: TrialSpec) -> dict[str, object]:
+        seen.append(spec)
+        return {"explorers": spec.explorers, "aliens": spec.aliens}
+
+    monkeypatch.chdir(tmp_path)
+    _write(tmp_path, files)
+    monkeypatch.setattr("gutree.cli.simulate.default_trial_fn", lambda: record)
+    code, out, err = run_cli(argv, capsys)
+    assert code == 0, err
+    assert [(s.explorers, s.aliens) for s in seen] == [(5000, 5000)]
+    note = "note: 5000 explorers vs 5000 aliens outgrow the default map: ExploreConfig"
+    assert err == f"{note}.for_teams scales it by 14.14 with Patrol arrows of ten\n"
+    assert "5000" in out

@@ -35,7 +35,7 @@ def test_every_command_is_registered() -> None:
         (["solve", "[[1,2]]", "--method", "simplex"], "--method: must be one of"),
         (["decide", "/no/such/summary.json"], "SUMMARY: no such file /no/such/summary.json"),
         (["landscape"], "--out"),
-        (["simulate", "--explorers", "0"], "--explorers: must be an integer in [1, 1000], got 0"),
+        (["simulate", "--explorers", "0"], "--explorers: must be an integer in [1, 5000], got 0"),
         (["reproduce", "--trials", "ten"], "--trials"),
         (["nosuch"], "No such command"),
     ],

@@ -76,7 +76,7 @@ def test_simulate_config(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> 
 @pytest.mark.parametrize(
     ("args", "needles"),
     [
-        (["--explorers", "0"], ("--explorers", "[1, 1000]")),
+        (["--explorers", "0"], ("--explorers", "[1, 5000]")),
         (["--policy", "gut-xx"], ("policy", "gut-fc")),
         (["--alien-policy", "friendly"], ("alien_policy", "self")),
         (["--info", "psychic"], ("info", "linear")),

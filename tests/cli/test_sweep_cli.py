@@ -74,7 +74,7 @@ def test_sweep_config_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -
         ),
         (
             ["--explorers", "0", "--aliens", "30", "--policies", "gut-fc"],
-            ("--explorers", "[1, 1000]"),
+            ("--explorers", "[1, 5000]"),
         ),
         (
             ["--explorers", "20", "--aliens", "30", "--policies", "gut-xx"],

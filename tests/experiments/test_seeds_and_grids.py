@@ -73,7 +73,7 @@ def test_sweep_cells_cross_product_and_errors() -> None:
         sweep_cells([20, 20], [30], ["gut-fc"])
     with pytest.raises(ConfigError, match="policies"):
         sweep_cells([20], [30], [])
-    with pytest.raises(ConfigError, match=r"explorers: must be an integer in \[1, 1000\], got 0"):
+    with pytest.raises(ConfigError, match=r"explorers: must be an integer in \[1, 5000\], got 0"):
         Cell("sweep", 0, 30, "gut-fc", "self", "complete")
     with pytest.raises(ConfigError, match="trials"):
         expand_specs(cells, 0, 1)

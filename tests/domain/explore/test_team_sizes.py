@@ -8,9 +8,10 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from scipy.spatial import cKDTree
 
 from gutree.domain.explore import ExploreConfig, NearestExplorers, SelfInterestedAliens, Simulator
-from gutree.domain.explore.sim.world import layout_problem, start_positions
+from gutree.domain.explore.sim.world import initial_state, layout_problem, start_positions
 from gutree.errors import ConfigError
 from gutree.limits import MAX_ALIENS, MAX_EXPLORERS
 
@@ -45,8 +46,8 @@ def test_the_paper_cells_keep_the_default_map() -> None:
 @pytest.mark.parametrize(
     ("n_e", "n_a", "message"),
     [
-        (0, 25, "ExploreConfig.n_explorers: must be an integer in [1, 1000], got 0"),
-        (25, MAX_ALIENS + 1, f"ExploreConfig.n_aliens: must be an integer in [1, 1000], "
+        (0, 25, "ExploreConfig.n_explorers: must be an integer in [1, 5000], got 0"),
+        (25, MAX_ALIENS + 1, f"ExploreConfig.n_aliens: must be an integer in [1, 5000], "
          f"got {MAX_ALIENS + 1}"),
     ],
 )  # fmt: skip
@@ -64,3 +65,24 @@ def test_large_teams_form_rows_of_arrows() -> None:
     d = np.hypot(*(pos[:, None, :] - pos[None, :, :]).transpose(2, 0, 1))
     np.fill_diagonal(d, np.inf)
     assert d.min() >= cfg.formation_spacing - 1e-9  # no two explorers closer than spacing
+
+
+def test_the_largest_teams_get_a_valid_layout_quickly_built() -> None:
+    """5000 a side (the limit): the layout is built and checked without running a tick
+    (a trial at that size is slow today); explorers keep their spacing, aliens their zone."""
+    cfg = ExploreConfig.for_teams(MAX_EXPLORERS, MAX_ALIENS)
+    assert (cfg.n_explorers, cfg.n_aliens) == (5000, 5000)
+    assert layout_problem(cfg) is None
+    assert cfg.map_scale == pytest.approx(np.sqrt(5000 / 25))
+    pos = start_positions(cfg)
+    assert pos.shape == (5000, 2) and pos[:, 0].max() < cfg.alien_zone_x_min
+    assert (pos >= 0).all() and (pos[:, 1] <= cfg.map_height).all()
+    nearest, _ = cKDTree(pos).query(pos, k=2)
+    assert nearest[:, 1].min() >= cfg.formation_spacing - 1e-9
+    s = initial_state(cfg, np.random.default_rng(0))
+    aliens = s.pos[cfg.n_explorers :]
+    assert aliens.shape == (5000, 2)
+    assert (aliens[:, 0] >= cfg.alien_zone_x_min).all()
+    assert (aliens[:, 0] <= cfg.alien_zone_x_max).all()
+    assert (aliens[:, 1] >= cfg.alien_zone_margin).all()
+    assert (aliens[:, 1] <= cfg.map_height - cfg.alien_zone_margin).all()
