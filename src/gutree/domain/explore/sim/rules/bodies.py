@@ -5,15 +5,17 @@ Every agent is a disc (explorers ``explorer_body_radius`` 3, aliens ``alien_body
 have moved, every pair of living bodies that overlaps is pushed apart along the line of
 their centres, each by half the overlap (a position-based collision response: no energy
 is charged, no movement step counted), pairs in index order; a pushed agent is kept on
-the map and out of the mountains. Passes repeat until no pair overlaps by more than
-:data:`TOLERANCE`, at most :data:`MAX_PASSES` times. A tick moves an agent at most one
-``step_length``, so in open ground one or two passes suffice; in a crowd pressed towards
-one point (a team converging on its target) the pushes propagate slowly along chains of
-contacts and a residual overlap may remain: measured over whole trials, at most 0.003 map
-units (0.05% of an explorer's diameter); the test bounds it at :data:`STATED_OVERLAP`.
-400 passes removed it entirely but made a trial 20 to 40 times slower. So a crowd limits
-who can reach a target, as colliders do: around an alien, only the explorers of the ring
-of bodies within attack range can hit it.
+the map and out of the mountains. A pass pushes only pairs that overlap by more than
+:data:`SLOP` (0.005 map units, 0.08% of an explorer's diameter); passes repeat until no
+pair does, at most :data:`MAX_PASSES` times, so a tick that ends before the last pass
+leaves no overlap above :data:`SLOP`, half the overlap the test allows
+(:data:`STATED_OVERLAP`). A tick moves an agent at most one ``step_length``, so in open
+ground one or two passes suffice; in a crowd pressed towards one point (a team converging
+on its target) pushes propagate along chains of contacts. The first version pushed every
+overlap above 1e-9 and so ran all 64 passes in every crowded tick: a GUT (FC) trial took
+686 us a tick against 55 now (25v25, seeds 100-102), with a measured residual of 0.003
+then. So a crowd limits who can reach a target, as colliders do: around an alien, only
+the explorers of the ring of bodies within attack range can hit it.
 """
 
 from __future__ import annotations
@@ -26,6 +28,8 @@ from gutree.domain.explore.sim.rules.edge import push_out
 
 #: Overlap (map units) below which two bodies count as touching, not overlapping.
 TOLERANCE = 1e-9
+#: Overlap (map units) a pass leaves alone: the passes end once no pair overlaps by more.
+SLOP = 0.005
 #: Passes a tick at most.
 MAX_PASSES = 64
 #: The overlap two living bodies may keep after a tick (map units; see above).
@@ -63,7 +67,7 @@ def _one_pass(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-
             dx = pos[j, 0] - pos[i, 0]
             dy = pos[j, 1] - pos[i, 1]
             d2 = dx * dx + dy * dy
-            if d2 >= (reach - TOLERANCE) * (reach - TOLERANCE):
+            if d2 >= (reach - SLOP) * (reach - SLOP):
                 continue
             d = math.sqrt(d2)
             ux, uy = (dx / d, dy / d) if d > 1e-12 else (1.0, 0.0)
