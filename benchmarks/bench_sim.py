@@ -42,8 +42,14 @@ N_SIDE = 25
 MAGENT_MAP = 28
 
 
-def gutree_raw(seed: int) -> Runner:
-    config = ExploreConfig(n_explorers=N_SIDE, n_aliens=N_SIDE)
+def world_config(world: str) -> ExploreConfig:
+    """The 25v25 config of ``world`` (explore_v1 is the default world)."""
+    build = ExploreConfig.explore_v0 if world == "explore_v0" else ExploreConfig.explore_v1
+    return build(n_explorers=N_SIDE, n_aliens=N_SIDE)
+
+
+def gutree_raw(seed: int, world: str = "explore_v1") -> Runner:
+    config = world_config(world)
     trial = [seed]
 
     def run(seconds: float) -> tuple[int, float]:
@@ -84,8 +90,10 @@ def _pz_runner(env, seed: int, ticks: int) -> Runner:  # type: ignore[no-untyped
     return run
 
 
-def gutree_env(seed: int, ticks: int = 1, learnable: str = "explorers") -> Runner:
-    config = ExploreConfig(n_explorers=N_SIDE, n_aliens=N_SIDE)
+def gutree_env(
+    seed: int, ticks: int = 1, learnable: str = "explorers", world: str = "explore_v1"
+) -> Runner:
+    config = world_config(world)
     return _pz_runner(parallel_env(config=config, ticks_per_step=ticks, learnable=learnable),
                       seed, ticks)  # fmt: skip
 
@@ -144,7 +152,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--rounds", type=int, default=3, help="interleaved rounds (median kept)")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--check", action="store_true", help="exit 1 if an acceptance ratio < 1")
+    ap.add_argument(
+        "--world",
+        choices=("explore_v1", "explore_v0"),
+        default="explore_v1",
+        help="the gutree world (explore_v0: the figures of earlier releases)",
+    )
     args = ap.parse_args(argv)
+    w = args.world
 
     from magent2.environments import battle_v4
 
@@ -152,16 +167,18 @@ def main(argv: list[str] | None = None) -> int:
     probe.reset(seed=args.seed)
     sizes = [probe.unwrapped.env.get_num(h) for h in probe.unwrapped.env.get_handles()]
     print(f"MAgent2 battle_v4 map_size={MAGENT_MAP}: {sizes[0]} vs {sizes[1]} agents")
-    print(f"gutree explore: {N_SIDE} vs {N_SIDE}; {args.rounds} rounds x {args.seconds}s\n")
+    print(f"gutree {w}: {N_SIDE} vs {N_SIDE}; {args.rounds} rounds x {args.seconds}s\n")
 
     engines: dict[str, Runner] = {
-        "gutree raw (default policies)": gutree_raw(args.seed),
+        "gutree raw (default policies)": gutree_raw(args.seed, w),
         "magent2 raw (GridWorld)": magent_raw(args.seed),
-        "gutree env (explore_v0, 1 tick/step)": gutree_env(args.seed),
+        f"gutree env ({w}, 1 tick/step)": gutree_env(args.seed, world=w),
         "magent2 env (battle_v4 ParallelEnv)": magent_env(args.seed),
         "magent2 raw + get_observation [info]": magent_raw(args.seed, observe=True),
-        "gutree env, 8 ticks/step [info]": gutree_env(args.seed, ticks=8),
-        "gutree env, both sides, 1 tick/step [info]": gutree_env(args.seed, learnable="both"),
+        "gutree env, 8 ticks/step [info]": gutree_env(args.seed, ticks=8, world=w),
+        "gutree env, both sides, 1 tick/step [info]": gutree_env(
+            args.seed, learnable="both", world=w
+        ),
     }
     rates: dict[str, list[float]] = {name: [] for name in engines}
     for _ in range(args.rounds):
@@ -175,9 +192,7 @@ def main(argv: list[str] | None = None) -> int:
         rounds = ", ".join(f"{r:,.0f}" for r in rates[name])
         print(f"{name:<{width}}  {value:>12,.0f}   ({rounds})")
     raw_ratio = med["gutree raw (default policies)"] / med["magent2 raw (GridWorld)"]
-    env_ratio = (
-        med["gutree env (explore_v0, 1 tick/step)"] / med["magent2 env (battle_v4 ParallelEnv)"]
-    )
+    env_ratio = med[f"gutree env ({w}, 1 tick/step)"] / med["magent2 env (battle_v4 ParallelEnv)"]
     print(f"\nratio raw: gutree / magent2 = {raw_ratio:.2f}x  (target >= 1.0)")
     print(f"ratio env: gutree / magent2 = {env_ratio:.2f}x  (target >= 1.0)")
     ok = raw_ratio >= 1.0 and env_ratio >= 1.0
