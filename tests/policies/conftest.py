@@ -97,8 +97,8 @@ def build_view(
         died=np.zeros(n_a, bool),
         hp_uc=np.zeros((n_e, n_a)) if hp_uc is None else np.asarray(hp_uc, float),
         hp_asc=float(hp_asc),
-        observation=graph(pos, live, CFG.explorer_sensing_range),
-        communication=graph(pos, live, CFG.communication_range),
+        observation_graph=graph(pos, live, CFG.explorer_sensing_range),
+        communication_graph=graph(pos, live, CFG.communication_range),
         treasure=np.array([CFG.treasure_x, CFG.treasure_y]),
     )
 

@@ -36,7 +36,7 @@ def _alien_view(alien_pos, explorer_pos, explorer_hp, target=None) -> AlienView:
         explorer_energy=np.full(n_e, 100.0),
         explorer_attack_ability=np.full(n_e, CFG.explorer_gamma * 100),
         explorer_alive=alive_e,
-        neighbours=graph(apos, alive_a, CFG.alien_sensing_range),
+        neighbour_graph=graph(apos, alive_a, CFG.alien_sensing_range),
         needs_target=alive_a & ~valid,
     )
 

@@ -54,6 +54,7 @@ Example, a team that engages the first perceived alien (a complete policy)::
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from typing import TYPE_CHECKING, Protocol, TypeVar, runtime_checkable
 
 import numpy as np
@@ -67,6 +68,84 @@ from gutree.domain.explore.codes import (
 
 if TYPE_CHECKING:
     from gutree.domain.explore.config import ExploreConfig
+
+
+@compiled
+def _components(indptr, indices, alive):  # type: ignore[no-untyped-def]
+    """Component labels of a CSR graph over the living agents (see
+    :meth:`Adjacency.components`)."""
+    n = alive.shape[0]
+    label = np.full(n, -1, dtype=np.int64)
+    stack = np.empty(max(n, 1), dtype=np.int64)
+    n_comp = 0
+    for s in range(n):
+        if not alive[s] or label[s] >= 0:
+            continue
+        label[s] = n_comp
+        top = 0
+        stack[0] = s
+        while top >= 0:
+            v = stack[top]
+            top -= 1
+            for q in range(indptr[v], indptr[v + 1]):
+                k = indices[q]
+                if alive[k] and label[k] < 0:
+                    label[k] = n_comp
+                    top += 1
+                    stack[top] = k
+        n_comp += 1
+    return label
+
+
+@dataclass(frozen=True)
+class Adjacency:
+    """A graph over ``n`` agents as CSR arrays (an adjacency list, no ``n x n`` matrix):
+    the neighbours of agent ``i`` are ``indices[indptr[i]:indptr[i + 1]]``, ascending.
+
+    The views' proximity graphs come in this form (built from a uniform grid,
+    ``gutree.domain.explore.sim.grid``); :meth:`dense` gives the ``(n, n)`` bool matrix
+    for consumers that want one (it costs ``n**2`` bytes: fine for small teams).
+    """
+
+    indptr: IntArray
+    indices: IntArray
+
+    @property
+    def n(self) -> int:
+        """Number of agents (nodes)."""
+        return int(self.indptr.shape[0]) - 1
+
+    def neighbours(self, i: int) -> IntArray:
+        """The neighbours of agent ``i``, ascending."""
+        out: IntArray = self.indices[self.indptr[i] : self.indptr[i + 1]]
+        return out
+
+    def degrees(self) -> IntArray:
+        """``(n,)``: the number of neighbours of each agent."""
+        out: IntArray = np.diff(self.indptr)
+        return out
+
+    def components(self, alive: BoolArray) -> IntArray:
+        """Connected component of each living agent (through living agents): labels 0,
+        1, ... in order of the lowest member index; -1 for the dead."""
+        out: IntArray = _components(self.indptr, self.indices, np.asarray(alive, np.bool_))
+        return out
+
+    def dense(self) -> BoolArray:
+        """The ``(n, n)`` bool adjacency matrix (read-only)."""
+        out = np.zeros((self.n, self.n), dtype=np.bool_)
+        out[np.repeat(np.arange(self.n), self.degrees()), self.indices] = True
+        out.setflags(write=False)
+        return out
+
+    @classmethod
+    def from_dense(cls, matrix: BoolArray) -> Adjacency:
+        """The CSR form of an ``(n, n)`` bool matrix (e.g. a view built by hand)."""
+        m = np.asarray(matrix, dtype=np.bool_)
+        rows, cols = np.nonzero(m)
+        indptr = np.zeros(m.shape[0] + 1, dtype=np.int64)
+        np.cumsum(np.bincount(rows, minlength=m.shape[0]), out=indptr[1:])
+        return cls(indptr, cols.astype(np.int64))
 
 
 @dataclass(frozen=True)
@@ -117,10 +196,13 @@ class ExplorerView(SideView):
         the indirect observable HP_uc of the paper's Information Prediction section.
     hp_asc : float
         Mean HP lost per explorer so far (HP_asc).
-    observation : (n_e, n_e) bool
-        Living explorers within sensing range of each other (no self loops).
-    communication : (n_e, n_e) bool
-        Living explorers within communication range of each other (no self loops).
+    observation_graph : Adjacency
+        Living explorers within sensing range of each other (no self loops), as CSR
+        arrays; ``observation`` is the same graph as an ``(n_e, n_e)`` bool matrix
+        (built on first use).
+    communication_graph : Adjacency
+        Living explorers within communication range of each other (no self loops);
+        ``communication`` the same as an ``(n_e, n_e)`` bool matrix (built on first use).
     treasure : (2,)
         Treasure position.
     alien_target, alien_mode : (n_a,) int or None
@@ -147,8 +229,8 @@ class ExplorerView(SideView):
     died: BoolArray
     hp_uc: FloatArray
     hp_asc: float
-    observation: BoolArray
-    communication: BoolArray
+    observation_graph: Adjacency
+    communication_graph: Adjacency
     treasure: FloatArray
     alien_target: IntArray | None = None
     alien_mode: IntArray | None = None
@@ -162,6 +244,16 @@ class ExplorerView(SideView):
     def n_aliens(self) -> int:
         """Number of aliens (living or dead): one entry each in ``alien_hp``."""
         return len(self.alien_hp)
+
+    @cached_property
+    def observation(self) -> BoolArray:
+        """``observation_graph`` as an ``(n_e, n_e)`` bool matrix (built once)."""
+        return self.observation_graph.dense()
+
+    @cached_property
+    def communication(self) -> BoolArray:
+        """``communication_graph`` as an ``(n_e, n_e)`` bool matrix (built once)."""
+        return self.communication_graph.dense()
 
 
 _ORDER_FIELDS = ("formation", "target", "group", "comm_rounds", "move")
@@ -254,8 +346,10 @@ class AlienView(SideView):
     explorer_positions : (n_e, 2); explorer_hp, explorer_energy,
     explorer_attack_ability : (n_e,); explorer_alive : (n_e,) bool
         Truth (an alien may only use the rows it perceives).
-    neighbours : (n_a, n_a) bool
-        Living aliens within each other's sensing range (for Dependent aliens).
+    neighbour_graph : Adjacency
+        Living aliens within each other's sensing range (for Dependent aliens), as CSR
+        arrays; ``neighbours`` the same as an ``(n_a, n_a)`` bool matrix (built on
+        first use).
     needs_target : (n_a,) bool
         Living aliens whose target is missing, dead or out of their sensing range.
     """
@@ -268,8 +362,13 @@ class AlienView(SideView):
     explorer_energy: FloatArray
     explorer_attack_ability: FloatArray
     explorer_alive: BoolArray
-    neighbours: BoolArray
+    neighbour_graph: Adjacency
     needs_target: BoolArray
+
+    @cached_property
+    def neighbours(self) -> BoolArray:
+        """``neighbour_graph`` as an ``(n_a, n_a)`` bool matrix (built once)."""
+        return self.neighbour_graph.dense()
 
 
 @dataclass(frozen=True)
@@ -328,6 +427,7 @@ def _check_int_array(name: str, arr: object, n: int, low: int, high: int) -> Non
 
 
 __all__ = [
+    "Adjacency",
     "AlienOrders",
     "AlienPolicy",
     "AlienView",

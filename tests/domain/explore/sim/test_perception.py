@@ -37,7 +37,7 @@ def test_compiled_perception_equals_the_numpy_reference(seed: int) -> None:
     assert np.array_equal(seen, ref.any(axis=0))
     assert np.array_equal(sees, _reference(pos[e], alive[e], pos[a], alive[a], 30.0).any(axis=0))
     assert np.array_equal(now[:n_e], ref.any(axis=1))
-    g = graph(pos[e], alive[e], 40.0)
+    g = graph(pos[e], alive[e], 40.0).dense()
     expected = _reference(pos[e], alive[e], pos[e], alive[e], 40.0)
     np.fill_diagonal(expected, False)
     assert np.array_equal(g, expected) and np.array_equal(g, g.T)

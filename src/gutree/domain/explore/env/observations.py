@@ -12,7 +12,9 @@ Defined elsewhere, once, and called here: perception (who perceives whom:
 :func:`~gutree.domain.explore.targeting.pick`). Keys the env passes to the ranking: the
 squared distance from the one seeker (the distance the range test computed), and the
 energy for the attack ability (``t = gamma * e`` with one ``gamma`` a side: the same
-order, the ties exact).
+order, the ties exact). The candidates of every range query come from a uniform grid
+(:mod:`~gutree.domain.explore.sim.grid`) in index order, so rankings, ties and top-k
+lists are those of the loop over every agent.
 
 The config values the kernels read reach them as one float vector whose places are
 named once: :class:`EnvParams` lists them (config field names), :data:`Q` their places
@@ -22,6 +24,7 @@ The reward weights likewise (:class:`RewardWeights`, :data:`RW`).
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -58,6 +61,7 @@ from gutree.domain.explore.env.spaces import (
     STATE,
     EnvConfig,
 )
+from gutree.domain.explore.sim.grid import build, gather, scratch
 from gutree.domain.explore.sim.perception import dist2, in_range, perceived_by_team
 from gutree.domain.explore.targeting import NEAREST, pick, rule_key
 
@@ -109,12 +113,14 @@ def pack_reward_weights(cfg: EnvConfig, world: ExploreConfig) -> FloatArray:
 
 # ---------------------------------------------------------------------------- orders
 @compiled
-def explorer_target(i, rule, pos, energy, hp, alive, n_e, sense2, team, seen):  # type: ignore[no-untyped-def]
+def explorer_target(i, rule, pos, energy, hp, alive, n_e, sense2, team, seen, cand, m):  # type: ignore[no-untyped-def]
     """The alien (local index) that explorer ``i``'s rule ranks first among the aliens
     it perceives (own sensing range, or the team's shared perception ``seen``), ties to
-    the lower index; -1 if none."""
+    the lower index; -1 if none. ``cand[:m]``: the candidate aliens (global indices,
+    ascending; :func:`_candidates`)."""
     best_key, t = np.inf, -1
-    for j in range(n_e, pos.shape[0]):
+    for q in range(m):
+        j = cand[q]
         if not alive[j]:
             continue
         d2 = dist2(pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1])
@@ -137,6 +143,10 @@ def explorer_orders(  # type: ignore[no-untyped-def]
     for i in range(n_e):
         if actions[i] < 0 or actions[i] >= N_EXPLORER_ACTIONS:
             return -1
+    reach = math.sqrt(sense2)
+    aliens = build(pos, alive, n_e, pos.shape[0], reach)
+    cand = scratch(aliens)
+    n_seen = _seen_list(seen, n_e, cand) if team else 0
     changed = 0
     for i in range(n_e):
         a = actions[i]
@@ -146,7 +156,8 @@ def explorer_orders(  # type: ignore[no-untyped-def]
         elif alive[i] and a != A_ADVANCE:
             f, g = (ATTACK, 1) if a < A_DEFEND else (DEFEND, 2)
             rule = (a - A_ATTACK) % N_RULES
-            t = explorer_target(i, rule, pos, energy, hp, alive, n_e, sense2, team, seen)
+            c = n_seen if team else gather(aliens, pos[i, 0], pos[i, 1], reach, cand)
+            t = explorer_target(i, rule, pos, energy, hp, alive, n_e, sense2, team, seen, cand, c)
         if formation[i] != f or target[i] != t or group[i] != g or move[i] != m:
             changed = 1
         formation[i], target[i], group[i], move[i] = f, t, g, m
@@ -154,12 +165,47 @@ def explorer_orders(  # type: ignore[no-untyped-def]
 
 
 @compiled
-def neighbours_target(j, pos, alive, n_e, sense2, cur_target, counts):  # type: ignore[no-untyped-def]
+def _seen_list(seen, n_e, out):  # type: ignore[no-untyped-def]
+    """The aliens of the team's shared perception (global indices, ascending) in
+    ``out``; returns how many (an explorer's candidates with team perception: every
+    alien within its own range is among them)."""
+    m = 0
+    for k in range(seen.shape[0]):
+        if seen[k]:
+            out[m] = n_e + k
+            m += 1
+    return m
+
+
+@compiled
+def _union(a, na, b, nb, out):  # type: ignore[no-untyped-def]
+    """The ascending union of the ascending ``a[:na]`` and ``b[:nb]`` in ``out``; returns
+    its length."""
+    i, k, m = 0, 0, 0
+    while i < na or k < nb:
+        if k >= nb or (i < na and a[i] < b[k]):
+            out[m] = a[i]
+            i += 1
+        elif i >= na or b[k] < a[i]:
+            out[m] = b[k]
+            k += 1
+        else:
+            out[m] = a[i]
+            i += 1
+            k += 1
+        m += 1
+    return m
+
+
+@compiled
+def neighbours_target(j, pos, alive, n_e, sense2, cur_target, counts, cand, m):  # type: ignore[no-untyped-def]
     """Dependent alien ``j``'s target: the most common current target among the living
     aliens it perceives, if it perceives that explorer too (ties: lower index); -1 if
-    none. ``counts`` is scratch of length ``n_e``."""
+    none. ``counts`` is scratch of length ``n_e``; ``cand[:m]`` the candidate aliens
+    (global indices, ascending, from a grid of the aliens)."""
     counts[:] = 0
-    for o in range(n_e, pos.shape[0]):
+    for q in range(m):
+        o = cand[q]
         c = cur_target[o]
         if o == j or not alive[o] or c < 0 or not alive[c]:
             continue
@@ -172,11 +218,13 @@ def neighbours_target(j, pos, alive, n_e, sense2, cur_target, counts):  # type: 
 
 
 @compiled
-def alien_target(j, rule, pos, energy, hp, alive, n_e, sense2):  # type: ignore[no-untyped-def]
+def alien_target(j, rule, pos, energy, hp, alive, n_e, sense2, cand, m):  # type: ignore[no-untyped-def]
     """The explorer within alien ``j``'s sensing range that ``rule`` ranks first (ties:
-    lower index); -1 if none."""
+    lower index); -1 if none. ``cand[:m]``: the candidate explorers (ascending, from a
+    grid of the explorers)."""
     best_key, t = np.inf, -1
-    for i in range(n_e):
+    for q in range(m):
+        i = cand[q]
         if not alive[i]:
             continue
         d2 = dist2(pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1])
@@ -199,6 +247,9 @@ def alien_orders(actions, pos, energy, hp, alive, n_e, sense2, cur_target, targe
             return -1
     changed = 0
     counts = np.zeros(n_e, dtype=np.int64)
+    reach = math.sqrt(sense2)
+    explorers, aliens = build(pos, alive, 0, n_e, reach), build(pos, alive, n_e, n, reach)
+    near_e, near_a = scratch(explorers), scratch(aliens)
     for j in range(n_e, n):
         k = j - n_e
         a = actions[j]
@@ -206,10 +257,12 @@ def alien_orders(actions, pos, energy, hp, alive, n_e, sense2, cur_target, targe
         t, md = -1, INDEPENDENT
         if alive[j] and a != A_HOLD:
             rule = NEAREST if a == A_DEPENDENT else a - A_TARGET
-            t = alien_target(j, rule, pos, energy, hp, alive, n_e, sense2)
+            m = gather(explorers, pos[j, 0], pos[j, 1], reach, near_e)
+            t = alien_target(j, rule, pos, energy, hp, alive, n_e, sense2, near_e, m)
         if alive[j] and a == A_DEPENDENT:
             md = DEPENDENT
-            top = neighbours_target(j, pos, alive, n_e, sense2, cur_target, counts)
+            m = gather(aliens, pos[j, 0], pos[j, 1], reach, near_a)
+            top = neighbours_target(j, pos, alive, n_e, sense2, cur_target, counts, near_a, m)
             t = top if top >= 0 else t
         target[k], mode[k] = t, md
         changed |= t0 != t or m0 != md
@@ -218,15 +271,17 @@ def alien_orders(actions, pos, energy, hp, alive, n_e, sense2, cur_target, targe
 
 # ---------------------------------------------------------------------- observations
 @compiled
-def nearest_k(g, enemies, k, pos, alive, n_e, rng, team, seen, d2s, idx):  # type: ignore[no-untyped-def]
+def nearest_k(g, enemies, k, pos, alive, n_e, rng, team, seen, d2s, idx, cand, n_cand):  # type: ignore[no-untyped-def]
     """The ``k`` nearest living allies (``enemies`` False) or enemies of agent ``g``
     within its sensing range ``rng`` (or, for an explorer with team perception, any
     enemy the team perceives), nearest first (ties: lower index): written to ``idx``
-    (their squared distances to ``d2s``); returns how many."""
+    (their squared distances to ``d2s``); returns how many. ``cand[:n_cand]``: the
+    candidates of the wanted side (global indices, ascending: a grid query, or the
+    team's perceived aliens)."""
     explorer = g < n_e
-    lo, hi = (0, n_e) if explorer != enemies else (n_e, pos.shape[0])  # the wanted side
     m = 0  # top-k by insertion (k is small): d2s / idx sorted ascending
-    for o in range(lo, hi):
+    for q in range(n_cand):
+        o = cand[q]
         if o == g or not alive[o]:
             continue
         d2 = dist2(pos[o, 0], pos[o, 1], pos[g, 0], pos[g, 1])
@@ -277,6 +332,11 @@ def build_obs(  # type: ignore[no-untyped-def]
     seen = perceived_by_team(pos, alive, n_e, e_range**2) if team else np.zeros(0, np.bool_)
     d2s = np.empty(n)
     idx = np.empty(n, dtype=np.int64)
+    reach = max(e_range, q[Q.alien_sensing_range])
+    sides = (build(pos, alive, 0, n_e, reach), build(pos, alive, n_e, n, reach))
+    cand, seen_list = np.empty(n, dtype=np.int64), np.empty(n, dtype=np.int64)
+    both = np.empty(2 * n, dtype=np.int64)
+    n_seen = _seen_list(seen, n_e, seen_list) if team else 0
     for r in range(agents.shape[0]):
         g = agents[r]
         if not alive[g]:
@@ -297,9 +357,15 @@ def build_obs(  # type: ignore[no-untyped-def]
         row[OWN.has_target] = tg >= 0 and alive[tg]
         row[OWN.time] = time_frac
         row[OWN.side] = side
-        m = nearest_k(g, False, k_a, pos, alive, n_e, rng, team, seen, d2s, idx)
+        c = gather(sides[side], pos[g, 0], pos[g, 1], rng, cand)
+        m = nearest_k(g, False, k_a, pos, alive, n_e, rng, team, seen, d2s, idx, cand, c)
         others_block(row, N_OWN, g, False, m, idx, tg, pos, hp, energy, q, rng)
-        m = nearest_k(g, True, k_e, pos, alive, n_e, rng, team, seen, d2s, idx)
+        c = gather(sides[1 - side], pos[g, 0], pos[g, 1], rng, cand)
+        if side == 0 and team:  # in range or perceived by the team
+            c = _union(cand, c, seen_list, n_seen, both)
+            m = nearest_k(g, True, k_e, pos, alive, n_e, rng, team, seen, d2s, idx, both, c)
+        else:
+            m = nearest_k(g, True, k_e, pos, alive, n_e, rng, team, seen, d2s, idx, cand, c)
         others_block(row, N_OWN + k_a * N_ALLY, g, True, m, idx, tg, pos, hp, energy, q, rng)
 
 

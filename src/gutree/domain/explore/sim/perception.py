@@ -8,12 +8,15 @@ their sensing range). The same predicate gives the two graphs of the explorers'
 view: the observation graph (living explorers within sensing range of each other) and
 the communication graph (within ``communication_range``, larger than the sensing range,
 paper appendix A); no self loops. Which graph a policy uses is its communication mode
-(``gutree.policies``).
+(``gutree.policies``). The graphs are adjacency lists (CSR arrays,
+:class:`~gutree.domain.explore.contract.Adjacency`), never ``n x n`` matrices.
 
 Every place that needs perception calls the compiled functions of this module:
 :func:`contacts` (the tick loop's Algorithm 1 triggers, :mod:`.rules.sense`),
-:func:`perceived_by_team` (the env's shared perception) and :func:`within` (the views'
-perception matrices and graphs).
+:func:`perceived_by_team` (the env's shared perception), :func:`within` (the views'
+perception matrices) and :func:`graph` (the views' graphs). Each takes its candidates
+from a uniform grid (:mod:`.grid`) and applies the predicate to them in index order,
+so the results are those of a loop over every pair, bit for bit.
 
 The explorers' view carries the truth about every alien perceived by at least one
 explorer (shared perception); information models decide what a policy may use.
@@ -21,6 +24,7 @@ explorer (shared perception); information models decide what a policy may use.
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
@@ -28,7 +32,8 @@ import numpy as np
 from gutree._jit import compiled
 from gutree.domain.explore.codes import BoolArray, FloatArray
 from gutree.domain.explore.config import ExploreConfig
-from gutree.domain.explore.contract import AlienView, ExplorerView
+from gutree.domain.explore.contract import Adjacency, AlienView, ExplorerView
+from gutree.domain.explore.sim.grid import build, gather, scratch
 from gutree.domain.explore.sim.state import ExploreState
 
 
@@ -47,21 +52,24 @@ def in_range(ax: float, ay: float, bx: float, by: float, range2: float) -> bool:
 
 @compiled
 def contacts(pos, alive, n_e, e_range2, a_range2, seen, sees, now):  # type: ignore[no-untyped-def]
-    """One pass over the living explorer-alien pairs (the tick loop's perception).
+    """One pass over the living explorer-alien pairs in range (the tick loop's
+    perception; candidates from a grid of the explorers, :mod:`.grid`).
 
     Fills ``seen[j]`` (alien j perceived by some explorer), ``sees[j]`` (alien j
     perceives some explorer) and ``now[i]`` (explorer i perceives some alien).
     """
     n = pos.shape[0]
     now[:] = False
+    reach = math.sqrt(max(e_range2, a_range2))
+    grid = build(pos, alive, 0, n_e, reach)
+    near = scratch(grid)
     for j in range(n_e, n):
         seen[j - n_e] = False
         sees[j - n_e] = False
         if not alive[j]:
             continue
-        for i in range(n_e):
-            if not alive[i]:
-                continue
+        for q in range(gather(grid, pos[j, 0], pos[j, 1], reach, near)):
+            i = near[q]
             d2 = dist2(pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1])
             if d2 <= e_range2:
                 seen[j - n_e] = True
@@ -75,11 +83,15 @@ def perceived_by_team(pos, alive, n_e, range2):  # type: ignore[no-untyped-def]
     """``(n_a,)``: living aliens within ``range2`` of some living explorer."""
     n = pos.shape[0]
     out = np.zeros(n - n_e, dtype=np.bool_)
+    reach = math.sqrt(range2)
+    grid = build(pos, alive, 0, n_e, reach)
+    near = scratch(grid)
     for j in range(n_e, n):
         if not alive[j]:
             continue
-        for i in range(n_e):
-            if alive[i] and in_range(pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1], range2):
+        for q in range(gather(grid, pos[j, 0], pos[j, 1], reach, near)):
+            i = near[q]
+            if in_range(pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1], range2):
                 out[j - n_e] = True
                 break
     return out
@@ -88,27 +100,59 @@ def perceived_by_team(pos, alive, n_e, range2):  # type: ignore[no-untyped-def]
 @compiled
 def _within(a, alive_a, b, alive_b, range2):  # type: ignore[no-untyped-def]
     out = np.zeros((a.shape[0], b.shape[0]), dtype=np.bool_)
+    reach = math.sqrt(range2)
+    grid = build(b, alive_b, 0, b.shape[0], reach)
+    near = scratch(grid)
     for i in range(a.shape[0]):
         if not alive_a[i]:
             continue
-        for j in range(b.shape[0]):
-            if alive_b[j] and in_range(a[i, 0], a[i, 1], b[j, 0], b[j, 1], range2):
+        for q in range(gather(grid, a[i, 0], a[i, 1], reach, near)):
+            j = near[q]
+            if in_range(a[i, 0], a[i, 1], b[j, 0], b[j, 1], range2):
                 out[i, j] = True
     return out
 
 
 def within(a: FloatArray, alive_a: BoolArray, b: FloatArray, alive_b: BoolArray,
            radius: float) -> BoolArray:  # fmt: skip
-    """``(len(a), len(b))`` bool: living pairs at distance ``<= radius``."""
+    """``(len(a), len(b))`` bool: living pairs at distance ``<= radius`` (deciders x
+    the other side's agents, e.g. the views' ``perceived``)."""
     out: BoolArray = _within(a, alive_a, b, alive_b, float(radius) * float(radius))
     return out
 
 
-def graph(pos: FloatArray, alive: BoolArray, radius: float) -> BoolArray:
-    """Symmetric proximity graph of living agents, no self loops."""
-    g = within(pos, alive, pos, alive, radius)
-    np.fill_diagonal(g, False)
-    return g
+@compiled
+def neighbour_lists(pos, alive, range2):  # type: ignore[no-untyped-def]
+    """The proximity graph of the living agents of ``pos`` (pairs within ``range2``, no
+    self loops) as CSR arrays ``(indptr, indices)``: the neighbours of ``i`` are
+    ``indices[indptr[i]:indptr[i + 1]]``, ascending; none for the dead."""
+    n = pos.shape[0]
+    reach = math.sqrt(range2)
+    grid = build(pos, alive, 0, n, reach)
+    near = scratch(grid)
+    indptr = np.zeros(n + 1, dtype=np.int64)
+    indices = np.empty(max(8 * n, 16), dtype=np.int64)
+    for i in range(n):
+        indptr[i + 1] = indptr[i]
+        if not alive[i]:
+            continue
+        for q in range(gather(grid, pos[i, 0], pos[i, 1], reach, near)):
+            k = near[q]
+            if k == i or not in_range(pos[i, 0], pos[i, 1], pos[k, 0], pos[k, 1], range2):
+                continue
+            if indptr[i + 1] == indices.shape[0]:
+                grown = np.empty(2 * indices.shape[0], dtype=np.int64)
+                grown[: indices.shape[0]] = indices
+                indices = grown
+            indices[indptr[i + 1]] = k
+            indptr[i + 1] += 1
+    return indptr, indices[: indptr[n]].copy()
+
+
+def graph(pos: FloatArray, alive: BoolArray, radius: float) -> Adjacency:
+    """Symmetric proximity graph of living agents, no self loops, as CSR arrays."""
+    indptr, indices = neighbour_lists(pos, alive, float(radius) * float(radius))
+    return Adjacency(_ro(indptr), _ro(indices))
 
 
 def _ro(a: np.ndarray) -> np.ndarray:
@@ -159,8 +203,8 @@ def explorer_view(s: ExploreState, c: ExploreConfig) -> ExplorerView:
         died=_ro(s.died_pending),
         hp_uc=_ro(s.hp_uc),
         hp_asc=float(hp_lost.mean()) if n_e else 0.0,
-        observation=_ro(graph(s.pos[e], s.alive[e], c.explorer_sensing_range)),
-        communication=_ro(graph(s.pos[e], s.alive[e], c.communication_range)),
+        observation_graph=graph(s.pos[e], s.alive[e], c.explorer_sensing_range),
+        communication_graph=graph(s.pos[e], s.alive[e], c.communication_range),
         treasure=_ro(np.array([c.treasure_x, c.treasure_y])),
         alien_target=_ro(np.where(seen, s.target[a], -1)),
         alien_mode=_ro(np.where(seen, s.mode[a], 0)),
@@ -186,6 +230,6 @@ def alien_view(s: ExploreState, c: ExploreConfig) -> AlienView:
         explorer_energy=_ro(s.energy[e]),
         explorer_attack_ability=_ro(c.explorer_gamma * s.energy[e]),
         explorer_alive=_ro(s.alive[e]),
-        neighbours=_ro(graph(s.pos[a], s.alive[a], c.alien_sensing_range)),
+        neighbour_graph=graph(s.pos[a], s.alive[a], c.alien_sensing_range),
         needs_target=_ro(s.alive[a] & ~valid),
     )

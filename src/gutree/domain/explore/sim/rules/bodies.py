@@ -14,6 +14,14 @@ units (0.05% of an explorer's diameter); the test bounds it at :data:`STATED_OVE
 400 passes removed it entirely but made a trial 20 to 40 times slower. So a crowd limits
 who can reach a target, as colliders do: around an alien, only the explorers of the ring
 of bodies within attack range can hit it.
+
+The pairs of a pass come from a uniform grid (:mod:`..grid`) built at the start of the
+pass, in index order. Pushes move agents during the pass, so a query's radius is widened
+by how far any agent has moved since the grid was built (``drift``), and the row of
+agent ``i`` is gathered again once ``i`` itself has moved more than :data:`SLACK` from
+where its row was gathered (the grid is rebuilt once ``drift`` exceeds two body radii):
+every pair that overlaps when the loop over all pairs would test it is a candidate then,
+so the passes push the same pairs in the same order as that loop, bit for bit.
 """
 
 from __future__ import annotations
@@ -21,6 +29,7 @@ from __future__ import annotations
 import math
 
 from gutree._jit import compiled
+from gutree.domain.explore.sim.grid import build, gather, scratch
 from gutree.domain.explore.sim.params import INDEX as I
 from gutree.domain.explore.sim.rules.edge import push_out
 
@@ -30,6 +39,8 @@ TOLERANCE = 1e-9
 MAX_PASSES = 64
 #: The overlap two living bodies may keep after a tick (map units; see above).
 STATED_OVERLAP = 0.01
+#: How far (map units) an agent may be pushed before its candidates are gathered again.
+SLACK = 2.0
 
 
 @compiled
@@ -49,15 +60,26 @@ def separate(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-d
 
 @compiled
 def _one_pass(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
+    """One pass over the overlapping pairs, in index order (module docstring)."""
     e_body, a_body = p[I.explorer_body_radius], p[I.alien_body_radius]
     n = pos.shape[0]
+    reach_max = 2.0 * max(e_body, a_body)
+    grid = build(pos, alive, 0, n, reach_max + SLACK)
+    near = scratch(grid)
+    home = pos.copy()  # the positions the grid holds
+    drift = 0.0  # the farthest any agent has been pushed from its home since
     pushed = False
     for i in range(n):
         if not alive[i]:
             continue
         r_i = _radius(i, n_e, e_body, a_body)
-        for j in range(i + 1, n):
-            if not alive[j]:
+        ax, ay = pos[i, 0], pos[i, 1]
+        m = gather(grid, ax, ay, reach_max + drift + SLACK, near)
+        q = 0
+        while q < m:
+            j = near[q]
+            q += 1
+            if j <= i:
                 continue
             reach = r_i + _radius(j, n_e, e_body, a_body)
             dx = pos[j, 0] - pos[i, 0]
@@ -72,6 +94,19 @@ def _one_pass(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-
             _place(j, pos[j, 0] + ux * half, pos[j, 1] + uy * half, pos, p, polys_e, polys_a, n_e)
             _finish(i, j, reach, ux, uy, pos, p, polys_e, polys_a, n_e)
             pushed = True
+            for k in (i, j):
+                drift = max(drift, math.hypot(pos[k, 0] - home[k, 0], pos[k, 1] - home[k, 1]))
+            if drift > reach_max:  # the grid is stale: rebuild it where the agents are
+                grid = build(pos, alive, 0, n, reach_max + SLACK)
+                home[:] = pos
+                drift = 0.0
+            elif math.hypot(pos[i, 0] - ax, pos[i, 1] - ay) <= SLACK:
+                continue
+            ax, ay = pos[i, 0], pos[i, 1]  # i moved: the rest of its row from here
+            m = gather(grid, ax, ay, reach_max + drift + SLACK, near)
+            q = 0
+            while q < m and near[q] <= j:
+                q += 1
     return pushed
 
 

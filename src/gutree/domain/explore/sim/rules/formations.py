@@ -38,6 +38,7 @@ import numpy as np
 
 from gutree._jit import compiled
 from gutree.domain.explore.codes import ADVANCE, ATTACK, DEFEND, BoolArray, FloatArray, IntArray
+from gutree.domain.explore.sim.grid import build, gather, scratch
 from gutree.domain.explore.sim.perception import in_range
 
 _SQRT3_2 = math.sqrt(3.0) / 2.0
@@ -185,17 +186,22 @@ def formation_units(  # type: ignore[no-untyped-def]
     Living ADVANCE explorers with equal ``group`` and ``target`` that are connected in
     the observation graph (pairs within ``sense_range``, transitively, among those
     explorers) form one unit; units are numbered 0, 1, ... in order of their lowest
-    member index. Other explorers (dead, RETREAT, HOLD) get -1.
+    member index. Other explorers (dead, RETREAT, HOLD) get -1. The pairs come from a
+    grid of those explorers (:mod:`..grid`), in the order of the loop over all pairs.
     """
     parent = np.arange(n_e)
     r2 = sense_range * sense_range
+    free = np.zeros(n_e, dtype=np.bool_)
     for i in range(n_e):
-        if not alive[i] or move[i] != ADVANCE:
+        free[i] = alive[i] and move[i] == ADVANCE
+    grid = build(pos, free, 0, n_e, sense_range)  # candidates in index order
+    near = scratch(grid)
+    for i in range(n_e):
+        if not free[i]:
             continue
-        for k in range(i + 1, n_e):
-            if not alive[k] or move[k] != ADVANCE:
-                continue
-            if group[k] != group[i] or target[k] != target[i]:
+        for q in range(gather(grid, pos[i, 0], pos[i, 1], sense_range, near)):
+            k = near[q]
+            if k <= i or group[k] != group[i] or target[k] != target[i]:
                 continue
             if in_range(pos[i, 0], pos[i, 1], pos[k, 0], pos[k, 1], r2):
                 a = _root(parent, i)

@@ -1,0 +1,156 @@
+"""A uniform grid (cell lists) for the simulator's range queries (compiled).
+
+Every range query of the Explore domain ("which agents lie within ``r`` of this one")
+goes through :func:`build` and :func:`gather`: :func:`build` sorts the included agents
+of an index range into square cells of side ``cell`` (at least the largest radius to be
+queried), and :func:`gather` writes the candidates of one query, the included agents of
+the cells that a disc of radius ``r`` can touch, **in increasing index order**. The
+caller then applies its own exact test (``dist2 <= range2``, the same expression as
+before) to every candidate. So a query visits the same agents that pass the test, in
+the same order, as the loop over every agent did; only agents that cannot pass it are
+skipped. Order-dependent results (first in range, ties to the lower index, float sums,
+sequential pushes) therefore come out bit for bit as with the all-pairs loops.
+
+Why no agent that passes the test is ever skipped: the grid's origin is the lower-left
+corner of the included agents' bounding box and an agent's cell is
+``floor((x - x0) / cell)`` (clamped into the grid), per axis. A query takes the cells
+from ``floor((qx - m - x0) / cell)`` to ``floor((qx + m - x0) / cell)`` with ``m`` the
+radius widened by ``1e-9`` relative (plus ``1e-9`` of the coordinates' magnitude), more
+than the rounding error of the squared-distance test. Every step of those expressions
+(subtraction, division by a positive number, floor, clamping) is monotone in floating
+point, so an agent whose coordinate lies in ``[qx - m, qx + m]`` falls in a visited cell,
+exactly, agents on cell borders, on the map's border or on the same point included.
+
+Sizes: the grid covers the bounding box of the included agents, so maps of any size and
+agents anywhere are fine; when that box would need more than ``4 n + 16`` cells (a huge
+map, a tiny radius) the cells are doubled until it does not, which only adds candidates.
+Few agents (at most :data:`ONE_CELL`) get one cell: a query then returns every included
+agent in index order, exactly the all-pairs loop, without the cost of the cells.
+Excluded agents (``include[k]`` False: dead, or outside the query's set) are never
+candidates.
+
+A grid is the tuple ``(starts, items, geom, heads, ends)``: ``items`` the included
+agents grouped by cell, in index order within a cell; cell ``c`` holds
+``items[starts[c]:starts[c + 1]]``; ``geom = (x0, y0, cell, nx, ny)``; ``heads`` and
+``ends`` scratch of the merge. The views' proximity graphs are built from it as CSR
+arrays (:func:`.perception.neighbour_lists`), never as ``n x n`` matrices.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gutree._jit import compiled
+
+#: At most this many included agents get a single cell (a query returns them all).
+ONE_CELL = 48
+#: Relative widening of a query's radius (more than the test's rounding error).
+MARGIN = 1e-9
+
+
+@compiled
+def build(pos, include, lo, hi, cell):  # type: ignore[no-untyped-def]
+    """The grid of the agents ``lo <= k < hi`` with ``include[k]``, cells of side
+    ``cell`` (module docstring)."""
+    count = 0
+    x0, y0, x1, y1 = np.inf, np.inf, -np.inf, -np.inf
+    for k in range(lo, hi):
+        if include[k]:
+            count += 1
+            x0, x1 = min(x0, pos[k, 0]), max(x1, pos[k, 0])
+            y0, y1 = min(y0, pos[k, 1]), max(y1, pos[k, 1])
+    if count == 0:
+        x0, y0, x1, y1 = 0.0, 0.0, 0.0, 0.0
+    w, h = x1 - x0, y1 - y0
+    c = max(cell, 1e-300)
+    if count <= ONE_CELL:
+        c = max(c, 2.0 * (w + h) + 1.0)
+    cap = 4.0 * count + 16.0
+    while (w / c + 1.0) * (h / c + 1.0) > cap:
+        c *= 2.0
+    nx, ny = int(w / c) + 1, int(h / c) + 1
+    starts = np.zeros(nx * ny + 1, dtype=np.int64)
+    where = np.empty(hi - lo, dtype=np.int64)
+    for k in range(lo, hi):
+        if include[k]:
+            cx = min(int((pos[k, 0] - x0) / c), nx - 1)
+            cy = min(int((pos[k, 1] - y0) / c), ny - 1)
+            where[k - lo] = cy * nx + cx
+            starts[cy * nx + cx + 1] += 1
+    for q in range(nx * ny):
+        starts[q + 1] += starts[q]
+    fill = starts[:-1].copy()
+    items = np.empty(count, dtype=np.int64)
+    for k in range(lo, hi):  # in index order: each cell's items ascending
+        if include[k]:
+            items[fill[where[k - lo]]] = k
+            fill[where[k - lo]] += 1
+    geom = np.array([x0, y0, c, float(nx), float(ny)])
+    heads = np.empty(nx * ny, dtype=np.int64)
+    return starts, items, geom, heads, heads.copy()
+
+
+@compiled
+def scratch(grid):  # type: ignore[no-untyped-def]
+    """A buffer for :func:`gather`'s output (one slot per included agent)."""
+    return np.empty(grid[1].shape[0], dtype=np.int64)
+
+
+@compiled
+def _span(q, m, o, c, n):  # type: ignore[no-untyped-def]
+    """First and last cell (clamped) along one axis of the interval ``[q - m, q + m]``."""
+    a = (q - m - o) / c
+    b = (q + m - o) / c
+    if b < 0.0 or a >= n:
+        return 0, -1
+    first = 0 if a <= 0.0 else int(a)
+    last = n - 1 if b >= n - 1 else int(b)
+    return first, last
+
+
+@compiled
+def gather(grid, qx, qy, r, out):  # type: ignore[no-untyped-def]
+    """Write the candidates within ``r`` of ``(qx, qy)`` to ``out``, in increasing index
+    order (a superset of the included agents that pass a ``<= r`` distance test);
+    return their number."""
+    starts, items, geom, heads, ends = grid
+    x0, y0, c = geom[0], geom[1], geom[2]
+    nx, ny = int(geom[3]), int(geom[4])
+    m = r * (1.0 + MARGIN) + MARGIN * (abs(qx) + abs(qy) + abs(x0) + abs(y0))
+    xa, xb = _span(qx, m, x0, c, nx)
+    ya, yb = _span(qy, m, y0, c, ny)
+    runs = 0
+    for cy in range(ya, yb + 1):
+        for cx in range(xa, xb + 1):
+            s, e = starts[cy * nx + cx], starts[cy * nx + cx + 1]
+            if s < e:
+                heads[runs], ends[runs] = s, e
+                runs += 1
+    return _merge(items, heads, ends, runs, out)
+
+
+@compiled
+def _merge(items, heads, ends, runs, out):  # type: ignore[no-untyped-def]
+    """Merge the ascending runs ``items[heads[t]:ends[t]]`` into ``out``."""
+    m = 0
+    if runs == 1:
+        for q in range(heads[0], ends[0]):
+            out[m] = items[q]
+            m += 1
+        return m
+    while runs > 0:
+        best, value = 0, items[heads[0]]
+        for t in range(1, runs):
+            v = items[heads[t]]
+            if v < value:
+                best, value = t, v
+        out[m] = value
+        m += 1
+        heads[best] += 1
+        if heads[best] == ends[best]:
+            runs -= 1
+            heads[best], ends[best] = heads[runs], ends[runs]
+    return m
+
+
+__all__ = ["MARGIN", "ONE_CELL", "build", "gather", "scratch"]
