@@ -90,9 +90,21 @@ def _mean_offset(formation: int, n: int, spacing: float, arm: int) -> tuple[floa
 
 
 @compiled
-def _desired(i, pos, alive, unit, target, formation, slot, move, cnt, cen, p, n_e, free):  # type: ignore[no-untyped-def]
+def _unit_mean(mean, g, formation, n, spacing, arm):  # type: ignore[no-untyped-def]
+    """:func:`_mean_offset` of unit ``g``, computed once a tick per unit and formation
+    (``mean[g] = (formation, mx, my)``, formation -1 when not yet computed): the same
+    floats as computing it for every member, without the cost of the unit's size."""
+    if mean[g, 0] != formation:
+        mean[g, 1], mean[g, 2] = _mean_offset(formation, n, spacing, arm)
+        mean[g, 0] = formation
+    return mean[g, 1], mean[g, 2]
+
+
+@compiled
+def _desired(i, pos, alive, unit, target, formation, slot, move, cnt, cen, p, n_e, free, mean):  # type: ignore[no-untyped-def]
     """Point explorer i heads for and the route length checked for mountains; ``free``:
-    the team has disengaged (every moving explorer heads for the treasure)."""
+    the team has disengaged (every moving explorer heads for the treasure); ``mean``:
+    the units' mean slot offsets (:func:`_unit_mean`)."""
     if move[i] == HOLD:
         return pos[i, 0], pos[i, 1], 0.0
     if move[i] == RETREAT and not free:
@@ -134,7 +146,7 @@ def _desired(i, pos, alive, unit, target, formation, slot, move, cnt, cen, p, n_
     fx, fy, d = _unit(p[I.treasure_x] - cen[g, 0], p[I.treasure_y] - cen[g, 1])
     if d == 0.0:
         fx, fy = 1.0, 0.0
-    mx, my = _mean_offset(formation[i], cnt[g], sp, arm)
+    mx, my = _unit_mean(mean, g, formation[i], cnt[g], sp, arm)
     ox -= mx
     oy -= my
     dx = cen[g, 0] + ox * fx - oy * fy + fx * sp
@@ -157,6 +169,7 @@ def move_explorers(  # type: ignore[no-untyped-def]
     u = np.zeros((n_e, 2))
     dist = np.zeros(n_e)
     hit = np.full((n_e, 3), np.inf)
+    mean = np.full((max(n_e, 1), 3), -1.0)
     for i in range(n_e):
         if not alive[i]:
             continue
@@ -164,7 +177,7 @@ def move_explorers(  # type: ignore[no-untyped-def]
         if energy[i] <= 0.0:
             continue
         dx, dy, route = _desired(i, pos, alive, unit, target, formation, slot, move, cnt,
-                                 cen, p, n_e, free)  # fmt: skip
+                                 cen, p, n_e, free, mean)  # fmt: skip
         ux, uy, d = _unit(dx - pos[i, 0], dy - pos[i, 1])
         if d < 1e-9:
             continue
