@@ -50,6 +50,31 @@ def in_range(ax: float, ay: float, bx: float, by: float, range2: float) -> bool:
     return near
 
 
+#: At most this many pairs: :func:`contacts`, :func:`within` and :func:`graph` loop over
+#: all of them (the same pairs in the same order as the grid gives, tested against the
+#: same reference; building a grid costs more there).
+SMALL_PAIRS = 1024
+
+
+@compiled
+def _contacts_pairs(pos, alive, n_e, e_range2, a_range2, seen, sees, now):  # type: ignore[no-untyped-def]
+    """:func:`contacts` over every living pair (small teams)."""
+    for j in range(n_e, pos.shape[0]):
+        seen[j - n_e] = False
+        sees[j - n_e] = False
+        if not alive[j]:
+            continue
+        for i in range(n_e):
+            if not alive[i]:
+                continue
+            d2 = dist2(pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1])
+            if d2 <= e_range2:
+                seen[j - n_e] = True
+                now[i] = True
+            if d2 <= a_range2:
+                sees[j - n_e] = True
+
+
 @compiled
 def contacts(pos, alive, n_e, e_range2, a_range2, seen, sees, now):  # type: ignore[no-untyped-def]
     """One pass over the living explorer-alien pairs in range (the tick loop's
@@ -60,6 +85,9 @@ def contacts(pos, alive, n_e, e_range2, a_range2, seen, sees, now):  # type: ign
     """
     n = pos.shape[0]
     now[:] = False
+    if n_e * (n - n_e) <= SMALL_PAIRS:
+        _contacts_pairs(pos, alive, n_e, e_range2, a_range2, seen, sees, now)
+        return
     reach = math.sqrt(max(e_range2, a_range2))
     grid = build(pos, alive, 0, n_e, reach)
     near = scratch(grid)
@@ -98,8 +126,22 @@ def perceived_by_team(pos, alive, n_e, range2):  # type: ignore[no-untyped-def]
 
 
 @compiled
+def _within_pairs(a, alive_a, b, alive_b, range2, out):  # type: ignore[no-untyped-def]
+    """:func:`_within` over every living pair (small teams)."""
+    for i in range(a.shape[0]):
+        if not alive_a[i]:
+            continue
+        for j in range(b.shape[0]):
+            if alive_b[j] and in_range(a[i, 0], a[i, 1], b[j, 0], b[j, 1], range2):
+                out[i, j] = True
+    return out
+
+
+@compiled
 def _within(a, alive_a, b, alive_b, range2):  # type: ignore[no-untyped-def]
     out = np.zeros((a.shape[0], b.shape[0]), dtype=np.bool_)
+    if a.shape[0] * b.shape[0] <= SMALL_PAIRS:
+        return _within_pairs(a, alive_a, b, alive_b, range2, out)
     reach = math.sqrt(range2)
     grid = build(b, alive_b, 0, b.shape[0], reach)
     near = scratch(grid)
@@ -122,11 +164,30 @@ def within(a: FloatArray, alive_a: BoolArray, b: FloatArray, alive_b: BoolArray,
 
 
 @compiled
+def _neighbour_pairs(pos, alive, range2):  # type: ignore[no-untyped-def]
+    """:func:`neighbour_lists` over every living pair (small teams)."""
+    n = pos.shape[0]
+    indptr = np.zeros(n + 1, dtype=np.int64)
+    indices = np.empty(max(n * n, 1), dtype=np.int64)
+    for i in range(n):
+        indptr[i + 1] = indptr[i]
+        if not alive[i]:
+            continue
+        for k in range(n):
+            if k != i and alive[k] and in_range(pos[i, 0], pos[i, 1], pos[k, 0], pos[k, 1], range2):
+                indices[indptr[i + 1]] = k
+                indptr[i + 1] += 1
+    return indptr, indices[: indptr[n]].copy()
+
+
+@compiled
 def neighbour_lists(pos, alive, range2):  # type: ignore[no-untyped-def]
     """The proximity graph of the living agents of ``pos`` (pairs within ``range2``, no
     self loops) as CSR arrays ``(indptr, indices)``: the neighbours of ``i`` are
     ``indices[indptr[i]:indptr[i + 1]]``, ascending; none for the dead."""
     n = pos.shape[0]
+    if n * n <= SMALL_PAIRS:
+        return _neighbour_pairs(pos, alive, range2)
     reach = math.sqrt(range2)
     grid = build(pos, alive, 0, n, reach)
     near = scratch(grid)
