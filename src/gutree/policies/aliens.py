@@ -28,7 +28,8 @@ from gutree.domain.explore.codes import INDEPENDENT
 from gutree.domain.explore.contract import AlienOrders, AlienView
 from gutree.needs.config import NeedsConfig
 from gutree.needs.winning import winning_probability
-from gutree.policies.knowledge import ENERGY_FLOOR
+from gutree.policies.communication import closed_lists
+from gutree.policies.knowledge import ENERGY_FLOOR, member_sums
 from gutree.policies.qmix_greedy import ATTACK_THRESHOLD
 
 if TYPE_CHECKING:
@@ -72,10 +73,10 @@ class QmixGreedyAliens:
             return AlienOrders(target, mode)
         cfg = self.needs_config
         alive = np.asarray(view.alive, dtype=bool)
-        own = (np.asarray(view.neighbours, dtype=bool) | np.eye(alive.size, dtype=bool))[need]
-        own &= alive[None, :]
-        n = own.sum(axis=1).astype(np.float64)
-        e_own = np.maximum((own @ np.asarray(view.energy, dtype=np.float64)) / n, ENERGY_FLOOR)
+        own = closed_lists(view.neighbour_graph, alive).take(need)  # itself + living neighbours
+        n = own.sizes.astype(np.float64)
+        e_own = np.maximum(member_sums(np.asarray(view.energy, dtype=np.float64), own) / n,
+                           ENERGY_FLOOR)  # fmt: skip
         sj = seen[need].astype(np.float64)
         m = sj.sum(axis=1)
         e_exp = np.maximum(

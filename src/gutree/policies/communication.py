@@ -23,6 +23,7 @@ import numpy as np
 import numpy.typing as npt
 
 from gutree._jit import compiled
+from gutree.domain.explore.contract import Adjacency
 
 BoolArray = npt.NDArray[np.bool_]
 IntArray = npt.NDArray[np.int64]
@@ -118,17 +119,50 @@ def _living_lists(adjacency, alive, closed):  # type: ignore[no-untyped-def]
     return ptr, out
 
 
-def graph_lists(adjacency: npt.ArrayLike, alive: npt.ArrayLike, closed: bool = False) -> Lists:
+@compiled
+def _living_rows(indptr, indices, alive, closed):  # type: ignore[no-untyped-def]
+    """:func:`_living_lists` from sparse rows (ascending): the same lists, without a
+    matrix."""
+    n = alive.shape[0]
+    ptr = np.zeros(n + 1, dtype=np.int64)
+    out = np.empty(indices.shape[0] + n, dtype=np.int64)
+    p = 0
+    for i in range(n):
+        if alive[i]:
+            placed = not closed
+            for q in range(indptr[i], indptr[i + 1]):
+                j = indices[q]
+                if not placed and j > i:
+                    out[p] = i
+                    p += 1
+                    placed = True
+                if j != i and alive[j]:
+                    out[p] = j
+                    p += 1
+            if not placed:
+                out[p] = i
+                p += 1
+        ptr[i + 1] = p
+    return ptr, out[:p].copy()
+
+
+def graph_lists(
+    adjacency: npt.ArrayLike | Adjacency, alive: npt.ArrayLike, closed: bool = False
+) -> Lists:
     """Adjacency lists of a view's graph over the living agents (row i lists i's living
     neighbours, no self loop; empty when i is dead). With ``closed``, row i also holds i
-    (its closed neighbourhood). The view's graphs reach the policies only here."""
-    adj = np.asarray(adjacency, dtype=np.bool_)
+    (its closed neighbourhood). ``adjacency`` is the view's sparse graph
+    (:class:`~gutree.domain.explore.contract.Adjacency`, e.g. ``view.observation_graph``:
+    no n x n array) or a boolean matrix. The view's graphs reach the policies only here."""
     live = np.asarray(alive, dtype=np.bool_)
-    ptr, idx = _living_lists(adj, live, closed)
+    if isinstance(adjacency, Adjacency):
+        ptr, idx = _living_rows(adjacency.indptr, adjacency.indices, live, closed)
+    else:
+        ptr, idx = _living_lists(np.asarray(adjacency, dtype=np.bool_), live, closed)
     return Lists(ptr, idx, int(live.shape[0]))
 
 
-def closed_lists(adjacency: npt.ArrayLike, alive: npt.ArrayLike) -> Lists:
+def closed_lists(adjacency: npt.ArrayLike | Adjacency, alive: npt.ArrayLike) -> Lists:
     """Row i: i itself and its living neighbours (i alive); rows of the dead are empty."""
     return graph_lists(adjacency, alive, closed=True)
 

@@ -65,7 +65,7 @@ class GutFC(PolicyBase):
         if self.graph == "complete":
             labels, rounds = complete_flooding(alive)
         else:
-            labels, rounds = flooding_lists(graph_lists(view.communication, alive), alive)
+            labels, rounds = flooding_lists(graph_lists(view.communication_graph, alive), alive)
         out.comm[:] = rounds  # the complete graph: 1 round for every living explorer
         if self.graph == "complete":
             out.comm[alive] = 1

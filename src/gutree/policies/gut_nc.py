@@ -44,7 +44,7 @@ class GutNC(PolicyBase):
         deciders = np.flatnonzero(alive & known.any(axis=1))
         if deciders.size == 0:
             return out.build(self.needs_config)
-        members = closed_lists(view.observation, alive).take(deciders)
+        members = closed_lists(view.observation_graph, alive).take(deciders)
         batch, ids = batched_summary(view, members, known[deciders], self.info, rng)
         choices = decide_batch(batch, self.needs_config, self.rule, rng, self.decision_model)
         targets = choice_targets(choices, ids)

@@ -45,7 +45,7 @@ class GutPC(PolicyBase):
         self.info.observe(view)
         out = OrderBuilder(view)
         alive = np.asarray(view.alive, dtype=bool)
-        local = closed_lists(view.observation, alive)  # self loops: the same searches
+        local = closed_lists(view.observation_graph, alive)  # self loops: the same searches
         labels, rounds = flooding_lists(local, alive)
         out.comm[:] = rounds
         known = local_aliens(view, local)

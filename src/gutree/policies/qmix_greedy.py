@@ -63,7 +63,7 @@ class QmixGreedy(PolicyBase):
         self.info.observe(view)
         out = OrderBuilder(view)
         alive = np.asarray(view.alive, dtype=bool)
-        local = closed_lists(view.observation, alive)
+        local = closed_lists(view.observation_graph, alive)
         out.comm[:] = (local.sizes > 1).astype(np.int64)
         known = local_aliens(view, local)
         deciders = np.flatnonzero(alive & known.any(axis=1))

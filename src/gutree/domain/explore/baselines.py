@@ -152,7 +152,8 @@ class SelfInterestedAliens(_Stateless):
             mode[j] = INDEPENDENT
             if draws[k] < self.dependent_prob:
                 mode[j] = DEPENDENT
-                theirs = view.target[view.neighbours[j] & (view.target >= 0)]
+                mates = view.neighbour_graph.neighbours(int(j))
+                theirs = view.target[mates[view.target[mates] >= 0]]
                 theirs = theirs[view.perceived[j][theirs]] if theirs.size else theirs
                 if theirs.size:
                     choice = int(np.argmax(np.bincount(theirs, minlength=n_e)))
