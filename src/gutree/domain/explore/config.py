@@ -55,9 +55,9 @@ V1: dict[str, Any] = {
     "needs_events": True,
     "patrol_arm": 3,
     "reach": "surface",
-    "step_length": 0.2554,
+    "step_length": 0.2693,
     "attack_period": 4,
-    "disengage_fraction": 0.121,
+    "disengage_fraction": 0.087,
 }
 #: explore_v0, the first world (gutree 0.1): the Unity layout scaled by 0.7 and the free
 #: scales calibrated then, every explore_v1 rule off (:meth:`ExploreConfig.explore_v0`).
@@ -147,7 +147,7 @@ class ExploreConfig:
     # agents
     initial_hp: float = 100.0
     initial_energy: float = 100.0
-    step_length: float = 0.2554
+    step_length: float = 0.2693
     explorer_sensing_range: float = 15.0
     alien_sensing_range: float = 30.0
     communication_range: float = 40.0
@@ -185,7 +185,7 @@ class ExploreConfig:
     # the rules of explore_v1, off in explore_v0 (docs/explore-domain.md, "World versions")
     bodies: bool = True
     disengage: str = "fraction"
-    disengage_fraction: float = 0.121
+    disengage_fraction: float = 0.087
     needs_events: bool = True
     patrol_arm: int = 3
     reach: str = "surface"
