@@ -10,8 +10,8 @@ from gutree.domain.explore import ExploreConfig
 from gutree.errors import ConfigError
 from gutree.experiments.calibration.scales import (
     FREE_SCALES,
-    V0_SCALES,
     LAYOUT,
+    V0_SCALES,
     FreeScale,
     config_for,
     default_scales,
@@ -25,7 +25,7 @@ FIELDS = {f.name for f in dataclasses.fields(ExploreConfig)}
 
 def test_the_defaults_are_todays_world_exactly() -> None:
     assert config_for(default_scales()) == ExploreConfig()  # the default world, explore_v1
-    assert FREE_SCALES == fitted_world("explore_v1").scales
+    assert fitted_world("explore_v1").scales == FREE_SCALES
     v0 = fitted_world("explore_v0")
     assert config_for(default_scales(V0_SCALES), v0.base(), V0_SCALES) == ExploreConfig.explore_v0()
     assert default_scales(V0_SCALES) == {"map_scale": 0.7, "step_length": 0.075, "attack_period": 8}

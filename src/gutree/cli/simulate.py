@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 from pathlib import Path
 from typing import Any
 
@@ -10,12 +11,22 @@ import typer
 
 from gutree.cli.config_file import SIMULATE, load_config, pick
 from gutree.cli.paths import check_out_file
+from gutree.domain.explore import Simulator
 from gutree.experiments.names import allowed, check_names
 from gutree.experiments.replay import check_replay_path, render_replay
 from gutree.experiments.seeds import check_root_seed
 from gutree.experiments.spec import Cell, TrialSpec, freeze_overrides, make_spec
-from gutree.experiments.trial import default_trial_fn, outgrown_note, spec_config
+from gutree.experiments.trial import (
+    TRIAL_FN_ENV,
+    default_trial_fn,
+    outgrown_note,
+    run_trial_watched,
+    spec_config,
+)
 from gutree.limits import ALIENS, EXPLORERS
+
+#: Seconds between two progress lines of a long trial (on stderr; none for a short one).
+PROGRESS_EVERY = 10.0
 
 #: The value of each flag left out (and absent from the config file).
 DEFAULTS: dict[str, int | str] = {
@@ -59,6 +70,24 @@ def simulate_spec(
         freeze_overrides(overrides),
     )
     return make_spec(cell, 0, seed)
+
+
+def _progress(sim: Simulator, elapsed: float) -> None:
+    s, c = sim.state, sim.config
+    n_e = c.n_explorers
+    typer.echo(
+        f"simulate: tick {sim.tick:,} of at most {c.step_limit:,}, explorers alive "
+        f"{int(s.alive[:n_e].sum())}/{n_e}, aliens alive {int(s.alive[n_e:].sum())}/"
+        f"{c.n_aliens}, {elapsed:.0f} s",
+        err=True,
+    )
+
+
+def _run(spec: TrialSpec) -> dict[str, Any]:
+    """The trial's record; a long trial prints a progress line every PROGRESS_EVERY s."""
+    if os.environ.get(TRIAL_FN_ENV):  # a test's replacement trial function
+        return default_trial_fn()(spec)
+    return run_trial_watched(spec, PROGRESS_EVERY, _progress)
 
 
 def _option(name: str, help_text: str) -> Any:
@@ -110,7 +139,7 @@ def register(app: typer.Typer) -> None:
         if render is not None:
             check_replay_path(render)
             check_out_file("--render", render)
-        record = default_trial_fn()(spec)
+        record = _run(spec)
         if as_json:
             typer.echo(json.dumps(record))
         else:

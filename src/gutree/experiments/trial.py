@@ -16,12 +16,19 @@ from __future__ import annotations
 import importlib
 import math
 import os
+import time
 from collections.abc import Callable, Mapping
 from typing import Any
 
 import numpy as np
 
-from gutree.domain.explore import AlienPolicy, ExploreConfig, ExplorerPolicy, run_trial
+from gutree.domain.explore import (
+    AlienPolicy,
+    ExploreConfig,
+    ExplorerPolicy,
+    Simulator,
+    run_trial,
+)
 from gutree.domain.explore.config import LAYOUT_FIELDS
 from gutree.errors import ConfigError, GutreeError
 from gutree.experiments.seeds import trial_rng
@@ -103,6 +110,28 @@ def run_trial_record(spec: TrialSpec) -> Record:
     config, explorer_policy, alien_policy = trial_parts(spec)
     result = run_trial(config, explorer_policy, alien_policy, trial_rng(spec.seed))
     return make_record(spec, result.to_record())
+
+
+#: Ticks a watched trial runs between two looks at the clock.
+WATCH_TICKS = 500
+Progress = Callable[[Simulator, float], None]
+
+
+def run_trial_watched(spec: TrialSpec, every: float, on_progress: Progress) -> Record:
+    """:func:`run_trial_record` (the same record, bit for bit), calling ``on_progress(sim,
+    elapsed)`` every ``every`` seconds of wall time while the trial runs (a long trial,
+    e.g. 1,000 vs 1,000, says how far it is)."""
+    config, explorer_policy, alien_policy = trial_parts(spec)
+    sim = Simulator(config, explorer_policy, alien_policy, trial_rng(spec.seed), trace_every=0)
+    start = time.perf_counter()
+    last = start
+    while not sim.done:
+        sim.step(WATCH_TICKS)
+        now = time.perf_counter()
+        if now - last >= every and not sim.done:
+            on_progress(sim, now - start)
+            last = now
+    return make_record(spec, sim.result().to_record())
 
 
 def load_trial_fn(path: str) -> TrialFn:
