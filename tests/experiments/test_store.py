@@ -62,12 +62,16 @@ def test_resume_with_another_seed_is_refused(tmp_path: Path) -> None:
             {"kind": "test", "root_seed": 3, "cells": ["a", "c", "d"]},
             "a run of other cells (2 there, 3 here, 1 in common)",
         ),
+        (
+            {"kind": "test", "root_seed": 3, "cells": ["a", "b"], "worlds": "other"},
+            "a run of another world (the cells' simulator configs differ)",
+        ),
     ],
 )
 def test_another_command_or_grid_is_refused(
     tmp_path: Path, other: dict[str, object], message: str
 ) -> None:
-    TrialStore(tmp_path).open({**MANIFEST, "cells": ["a", "b"]})
+    TrialStore(tmp_path).open({**MANIFEST, "cells": ["a", "b"], "worlds": "one"})
     with pytest.raises(ConfigError) as info:
         TrialStore(tmp_path).open(other)
     assert str(info.value) == (
@@ -131,3 +135,13 @@ def test_final_tables_sorted_and_consistent(tmp_path: Path) -> None:
         "steps",
     ]
     assert [float(r["explorer_hp_spent"]) for r in table] == [r["explorer_hp_spent"] for r in rows]
+
+
+def test_the_world_fingerprint_follows_the_simulated_configs() -> None:
+    from gutree.domain.explore import ExploreConfig
+    from gutree.experiments.sweep import world_fingerprint
+
+    v1 = world_fingerprint([ExploreConfig().to_dict()])
+    assert v1 == world_fingerprint([ExploreConfig.explore_v1().to_dict()])
+    assert v1 != world_fingerprint([ExploreConfig.explore_v0().to_dict()])
+    assert v1 != world_fingerprint([ExploreConfig(step_length=0.1).to_dict()])

@@ -170,8 +170,10 @@ class TrialStore:
 def run_difference(old: dict[str, Any], new: dict[str, Any]) -> str | None:
     """Why the manifests ``old`` and ``new`` describe different runs (None: the same run).
 
-    A run is its kind (the command), its root seed and its set of cells (a cell id holds
-    the team sizes, policies, information model, mountains and config overrides).
+    A run is its kind (the command), its root seed, its set of cells (a cell id holds
+    the team sizes, policies, information model, mountains and config overrides) and the
+    worlds its cells simulate (``worlds``: a fingerprint of their configs, defaults
+    included; a manifest written before it existed matches any).
     """
     if old.get("kind") != new.get("kind"):
         return f"a {old.get('kind')} run, not a {new.get('kind')} run"
@@ -183,6 +185,8 @@ def run_difference(old: dict[str, Any], new: dict[str, Any]) -> str | None:
             f"a run of other cells ({len(before)} there, {len(after)} here, "
             f"{len(before & after)} in common)"
         )
+    if "worlds" in old and old.get("worlds") != new.get("worlds"):
+        return "a run of another world (the cells' simulator configs differ)"
     return None
 
 

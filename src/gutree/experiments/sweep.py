@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+import hashlib
+import json
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from gutree.experiments.analysis import analyse
 from gutree.experiments.backends import Backend, LocalBackend
@@ -35,6 +38,13 @@ class RunResult:
     seconds: float = 0.0
 
 
+def world_fingerprint(configs: Sequence[Mapping[str, Any]]) -> str:
+    """sha256 of the cells' simulator configs: a run resumed on another world (e.g. after
+    the defaults changed) is another run (``store.run_difference``)."""
+    text = json.dumps(list(configs), sort_keys=True, default=str)
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+
 def sweep(
     cells: Sequence[Cell],
     out_dir: Path,
@@ -57,8 +67,11 @@ def sweep(
     check_root_seed(seed)
     specs = expand_specs(cells, trials, seed)
     notes = []
+    worlds = []
     for cell in cells:  # a bad cell fails here, not after the cells before it have run
-        note = outgrown_note(spec_config(make_spec(cell, 0, seed)))
+        config = spec_config(make_spec(cell, 0, seed))
+        worlds.append(config.to_dict())
+        note = outgrown_note(config)
         if note is not None and note not in notes:
             notes.append(note)
     for note in notes:
@@ -68,6 +81,7 @@ def sweep(
         "root_seed": seed,
         "trials": trials,
         "cells": [c.cell_id for c in cells],
+        "worlds": world_fingerprint(worlds),
     }
     records, stats = run_specs(
         specs, out_dir, backend or LocalBackend(), manifest, trial_fn, progress, force

@@ -43,6 +43,9 @@ SLOP = 0.005
 MAX_PASSES = 64
 #: The overlap two living bodies may keep after a tick (map units; see above).
 STATED_OVERLAP = 0.01
+#: Agents in all up to which a pass loops over every pair (building a grid every pass
+#: costs more than the pairs of a small world; both give the same pushes, tested).
+SMALL_BODIES = 512
 #: How far (map units) an agent may be pushed before its candidates are gathered again.
 SLACK = 2.0
 
@@ -56,10 +59,42 @@ def _radius(k: int, n_e: int, e_body: float, a_body: float) -> float:
 def separate(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
     """Push overlapping bodies apart (module docstring; the loop calls it with bodies
     on only); returns the passes made."""
+    small = pos.shape[0] <= SMALL_BODIES
     for k in range(MAX_PASSES):
-        if not _one_pass(pos, alive, p, polys_e, polys_a, n_e):
+        if small and not _one_pass_all(pos, alive, p, polys_e, polys_a, n_e):
+            return k
+        if not small and not _one_pass(pos, alive, p, polys_e, polys_a, n_e):
             return k
     return MAX_PASSES
+
+
+@compiled
+def _one_pass_all(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
+    """:func:`_one_pass` over every pair (small teams: no grid to build each pass)."""
+    e_body, a_body = p[I.explorer_body_radius], p[I.alien_body_radius]
+    n = pos.shape[0]
+    pushed = False
+    for i in range(n):
+        if not alive[i]:
+            continue
+        r_i = _radius(i, n_e, e_body, a_body)
+        for j in range(i + 1, n):
+            if not alive[j]:
+                continue
+            reach = r_i + _radius(j, n_e, e_body, a_body)
+            dx = pos[j, 0] - pos[i, 0]
+            dy = pos[j, 1] - pos[i, 1]
+            d2 = dx * dx + dy * dy
+            if d2 >= (reach - SLOP) * (reach - SLOP):
+                continue
+            d = math.sqrt(d2)
+            ux, uy = (dx / d, dy / d) if d > 1e-12 else (1.0, 0.0)
+            half = 0.5 * (reach - d) + TOLERANCE
+            _place(i, pos[i, 0] - ux * half, pos[i, 1] - uy * half, pos, p, polys_e, polys_a, n_e)
+            _place(j, pos[j, 0] + ux * half, pos[j, 1] + uy * half, pos, p, polys_e, polys_a, n_e)
+            _finish(i, j, reach, ux, uy, pos, p, polys_e, polys_a, n_e)
+            pushed = True
+    return pushed
 
 
 @compiled
