@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import os
 from pathlib import Path
 from typing import Any
 
@@ -17,9 +16,9 @@ from gutree.experiments.replay import check_replay_path, render_replay
 from gutree.experiments.seeds import check_root_seed
 from gutree.experiments.spec import Cell, TrialSpec, freeze_overrides, make_spec
 from gutree.experiments.trial import (
-    TRIAL_FN_ENV,
     default_trial_fn,
     outgrown_note,
+    run_trial_record,
     run_trial_watched,
     spec_config,
 )
@@ -85,8 +84,9 @@ def _progress(sim: Simulator, elapsed: float) -> None:
 
 def _run(spec: TrialSpec) -> dict[str, Any]:
     """The trial's record; a long trial prints a progress line every PROGRESS_EVERY s."""
-    if os.environ.get(TRIAL_FN_ENV):  # a test's replacement trial function
-        return default_trial_fn()(spec)
+    trial_fn = default_trial_fn()
+    if trial_fn is not run_trial_record:  # a test's replacement trial function
+        return trial_fn(spec)
     return run_trial_watched(spec, PROGRESS_EVERY, _progress)
 
 

@@ -16,6 +16,9 @@ from gutree.errors import ConfigError
 from gutree.limits import MAX_ALIENS, MAX_EXPLORERS
 
 SIZES = st.one_of(st.integers(1, 40), st.integers(1, MAX_EXPLORERS))
+#: Worlds up to this many agents in all also play two ticks (bigger ones: the start only;
+#: a 1000 vs 1000 trial is measured by benchmarks/bench_scale.py).
+PLAYED_AGENTS = 2000
 
 
 @pytest.mark.slow
@@ -32,6 +35,8 @@ def test_every_team_size_gets_a_valid_start_and_plays_past_tick_1(n_e: int, n_a:
     assert (d2 > cfg.circling_radius**2).all()
     if cfg.map_scale > 1.0:  # the scaled world keeps the explorers out of the alien zone
         assert pos[:, 0].max() < cfg.alien_zone_x_min
+    if n_e + n_a > PLAYED_AGENTS:  # the start is checked at every size; ticks cost more
+        return
     sim = Simulator(cfg, NearestExplorers(), SelfInterestedAliens(), 0)
     sim.step(2)
     assert not sim.done and sim.tick == 2

@@ -185,7 +185,7 @@ def test_reward_is_the_documented_formula() -> None:
 
 def test_dead_agents_leave_and_truncation_at_max_cycles() -> None:
     e = parallel_env(config=SMALL, ticks_per_step=32)
-    e.reset(seed=0)
+    e.reset(seed=3)  # a seed whose explore_v1 episode has deaths before its end
     rng = np.random.default_rng(0)
     gone: set[str] = set()
     saw_death = False
