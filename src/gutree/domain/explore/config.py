@@ -77,6 +77,9 @@ V0: dict[str, Any] = {
 V1_RULES = ("bodies", "disengage", "needs_events", "reach")
 #: The layout's lengths, scaled together by :meth:`ExploreConfig.for_teams`.
 LAYOUT_FIELDS = tuple(UNITY_LAYOUT)
+#: Times :meth:`ExploreConfig.for_teams` may grow its scale by 5% when the arrows of
+#: explorers still reach the alien zone (a team much larger than the aliens).
+_MAX_GROWTH = 40
 #: The team size of the paper's reference cell: for_teams keeps its density of aliens.
 REFERENCE_TEAM = 25
 
@@ -241,16 +244,23 @@ class ExploreConfig:
         otherwise the layout's lengths (:data:`LAYOUT_FIELDS`) scaled by ``s = sqrt(max(n_e,
         n_a) / 25)``, so that the alien zone holds the aliens at the density of the 25v25
         cell, and the explorers in Patrol arrows of ten (``patrol_arm = 3``: bounded
-        arms, more arrows and rows for larger teams). ``changes`` apply on top (before
-        scaling, a changed layout field is scaled too).
+        arms, more arrows and rows for larger teams); if the arrows still reach the alien
+        zone (many explorers against few aliens), the scale grows by 5% until they do not.
+        ``changes`` apply on top (before scaling, a changed layout field is scaled too).
         """
         base = {**changes, "n_explorers": n_explorers, "n_aliens": n_aliens}
         with contextlib.suppress(LayoutError):  # the teams outgrow it; other errors stand
             return cls.from_dict(base)
         scale = max(1.0, math.sqrt(max(n_explorers, n_aliens) / REFERENCE_TEAM))
         defaults = cls.__dataclass_fields__
-        lengths = {f: float(base.get(f, defaults[f].default)) * scale for f in LAYOUT_FIELDS}
-        return cls.from_dict({**base, **lengths, "patrol_arm": base.get("patrol_arm") or 3})
+        arm = base.get("patrol_arm") or 3
+        for _ in range(_MAX_GROWTH):  # deep arrows (wide spacing, few aliens): grow by 5%
+            lengths = {f: float(base.get(f, defaults[f].default)) * scale for f in LAYOUT_FIELDS}
+            try:
+                return cls.from_dict({**base, **lengths, "patrol_arm": arm})
+            except LayoutError:
+                scale *= 1.05
+        return cls.from_dict({**base, **lengths, "patrol_arm": arm})  # raises the last error
 
     @property
     def map_scale(self) -> float:
