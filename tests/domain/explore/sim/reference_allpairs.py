@@ -8,8 +8,6 @@ rule is imported from ``src`` unchanged.
 
 from __future__ import annotations
 
-import math
-
 import numba
 import numpy as np
 
@@ -39,14 +37,7 @@ from gutree.domain.explore.env.spaces import (
 from gutree.domain.explore.sim.params import EV_ALIEN, EV_DONE, EV_EXPLORER
 from gutree.domain.explore.sim.params import INDEX as I
 from gutree.domain.explore.sim.perception import dist2, in_range
-from gutree.domain.explore.sim.rules.bodies import (
-    MAX_PASSES,
-    SLOP,
-    TOLERANCE,
-    _finish,
-    _place,
-    _radius,
-)
+from gutree.domain.explore.sim.rules.bodies import MAX_PASSES, _one_pass_all
 from gutree.domain.explore.sim.rules.combat import fight
 from gutree.domain.explore.sim.rules.disengage import disengage
 from gutree.domain.explore.sim.rules.formations import _root
@@ -172,40 +163,12 @@ def formation_units(  # type: ignore[no-untyped-def]
 
 @compiled
 def separate(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
-    """Push overlapping bodies apart (module docstring; the loop calls it with bodies
-    on only); returns the passes made."""
+    """Push overlapping bodies apart, every pass over every pair (the loop the grid's pass
+    must equal; the simulator's own all-pairs pass, used for small worlds)."""
     for k in range(MAX_PASSES):
-        if not _one_pass(pos, alive, p, polys_e, polys_a, n_e):
+        if not _one_pass_all(pos, alive, p, polys_e, polys_a, n_e):
             return k
     return MAX_PASSES
-
-
-@compiled
-def _one_pass(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
-    e_body, a_body = p[I.explorer_body_radius], p[I.alien_body_radius]
-    n = pos.shape[0]
-    pushed = False
-    for i in range(n):
-        if not alive[i]:
-            continue
-        r_i = _radius(i, n_e, e_body, a_body)
-        for j in range(i + 1, n):
-            if not alive[j]:
-                continue
-            reach = r_i + _radius(j, n_e, e_body, a_body)
-            dx = pos[j, 0] - pos[i, 0]
-            dy = pos[j, 1] - pos[i, 1]
-            d2 = dx * dx + dy * dy
-            if d2 >= (reach - SLOP) * (reach - SLOP):
-                continue
-            d = math.sqrt(d2)
-            ux, uy = (dx / d, dy / d) if d > 1e-12 else (1.0, 0.0)
-            half = 0.5 * (reach - d) + TOLERANCE
-            _place(i, pos[i, 0] - ux * half, pos[i, 1] - uy * half, pos, p, polys_e, polys_a, n_e)
-            _place(j, pos[j, 0] + ux * half, pos[j, 1] + uy * half, pos, p, polys_e, polys_a, n_e)
-            _finish(i, j, reach, ux, uy, pos, p, polys_e, polys_a, n_e)
-            pushed = True
-    return pushed
 
 
 @compiled

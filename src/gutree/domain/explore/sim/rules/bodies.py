@@ -61,9 +61,11 @@ def separate(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-d
     on only); returns the passes made."""
     small = pos.shape[0] <= SMALL_BODIES
     for k in range(MAX_PASSES):
-        if small and not _one_pass_all(pos, alive, p, polys_e, polys_a, n_e):
-            return k
-        if not small and not _one_pass(pos, alive, p, polys_e, polys_a, n_e):
+        if small:
+            pushed = _one_pass_all(pos, alive, p, polys_e, polys_a, n_e)
+        else:
+            pushed = _one_pass(pos, alive, p, polys_e, polys_a, n_e)
+        if not pushed:
             return k
     return MAX_PASSES
 
@@ -81,18 +83,9 @@ def _one_pass_all(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-unty
         for j in range(i + 1, n):
             if not alive[j]:
                 continue
-            reach = r_i + _radius(j, n_e, e_body, a_body)
-            dx = pos[j, 0] - pos[i, 0]
-            dy = pos[j, 1] - pos[i, 1]
-            d2 = dx * dx + dy * dy
-            if d2 >= (reach - SLOP) * (reach - SLOP):
+            if not _push(i, j, r_i + _radius(j, n_e, e_body, a_body), pos, p, polys_e,
+                         polys_a, n_e):  # fmt: skip
                 continue
-            d = math.sqrt(d2)
-            ux, uy = (dx / d, dy / d) if d > 1e-12 else (1.0, 0.0)
-            half = 0.5 * (reach - d) + TOLERANCE
-            _place(i, pos[i, 0] - ux * half, pos[i, 1] - uy * half, pos, p, polys_e, polys_a, n_e)
-            _place(j, pos[j, 0] + ux * half, pos[j, 1] + uy * half, pos, p, polys_e, polys_a, n_e)
-            _finish(i, j, reach, ux, uy, pos, p, polys_e, polys_a, n_e)
             pushed = True
     return pushed
 
@@ -120,18 +113,9 @@ def _one_pass(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-
             q += 1
             if j <= i:
                 continue
-            reach = r_i + _radius(j, n_e, e_body, a_body)
-            dx = pos[j, 0] - pos[i, 0]
-            dy = pos[j, 1] - pos[i, 1]
-            d2 = dx * dx + dy * dy
-            if d2 >= (reach - SLOP) * (reach - SLOP):
+            if not _push(i, j, r_i + _radius(j, n_e, e_body, a_body), pos, p, polys_e,
+                         polys_a, n_e):  # fmt: skip
                 continue
-            d = math.sqrt(d2)
-            ux, uy = (dx / d, dy / d) if d > 1e-12 else (1.0, 0.0)
-            half = 0.5 * (reach - d) + TOLERANCE
-            _place(i, pos[i, 0] - ux * half, pos[i, 1] - uy * half, pos, p, polys_e, polys_a, n_e)
-            _place(j, pos[j, 0] + ux * half, pos[j, 1] + uy * half, pos, p, polys_e, polys_a, n_e)
-            _finish(i, j, reach, ux, uy, pos, p, polys_e, polys_a, n_e)
             pushed = True
             for k in (i, j):
                 drift = max(drift, math.hypot(pos[k, 0] - home[k, 0], pos[k, 1] - home[k, 1]))
@@ -147,6 +131,23 @@ def _one_pass(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-
             while q < m and near[q] <= j:
                 q += 1
     return pushed
+
+
+@compiled
+def _push(i, j, reach, pos, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
+    """Push the pair (i, j) apart if they overlap by more than SLOP; True if pushed."""
+    dx = pos[j, 0] - pos[i, 0]
+    dy = pos[j, 1] - pos[i, 1]
+    d2 = dx * dx + dy * dy
+    if d2 >= (reach - SLOP) * (reach - SLOP):
+        return False
+    d = math.sqrt(d2)
+    ux, uy = (dx / d, dy / d) if d > 1e-12 else (1.0, 0.0)
+    half = 0.5 * (reach - d) + TOLERANCE
+    _place(i, pos[i, 0] - ux * half, pos[i, 1] - uy * half, pos, p, polys_e, polys_a, n_e)
+    _place(j, pos[j, 0] + ux * half, pos[j, 1] + uy * half, pos, p, polys_e, polys_a, n_e)
+    _finish(i, j, reach, ux, uy, pos, p, polys_e, polys_a, n_e)
+    return True
 
 
 @compiled
