@@ -25,6 +25,7 @@ from gutree.domain.explore.env.spaces import N_OWN as OWN_WIDTH
 from gutree.domain.explore.sim import perception, simulator
 from gutree.domain.explore.sim.mountains import regular_polygon
 from gutree.domain.explore.sim.params import INDEX, pack_params
+from gutree.domain.explore.sim.rules import bodies
 from gutree.domain.explore.sim.rules.bodies import separate
 from gutree.domain.explore.sim.rules.formations import formation_units
 from gutree.policies import make_alien_policy, make_explorer_policy
@@ -145,8 +146,6 @@ def _polygons(wd: dict[str, Any], body: float) -> np.ndarray:
 
 
 def _bodies(wd: dict[str, Any]) -> None:
-    if wd["pos"].shape[0] > 1200:  # the reference is quadratic in every pass
-        return
     p = pack_params(ExploreConfig())
     p[INDEX.map_width], p[INDEX.map_height] = wd["w"], wd["h"]
     polys_e, polys_a = _polygons(wd, p[INDEX.explorer_body_radius]), _polygons(wd, 5.0)
@@ -155,6 +154,37 @@ def _bodies(wd: dict[str, Any]) -> None:
     k1 = separate(got, wd["alive"], p, polys_e, polys_a, n_e)
     k2 = ref.separate(want, wd["alive"], p, polys_e, polys_a, n_e)
     assert k1 == k2 and np.array_equal(got, want)
+
+
+@pytest.mark.parametrize("k", range(6))
+def test_crowded_bodies_equal_the_all_pairs_passes(k: int) -> None:
+    """Crowds pressed together (a team converging on its target), above SMALL_BODIES so
+    the grid's pass runs: pushes chain, the grid goes stale and is rebuilt, agents that
+    have not moved skip each other, and still every pass pushes what the all-pairs loop
+    pushes, bit for bit, with or without mountains."""
+    rng = np.random.default_rng(np.random.SeedSequence([11, k]))
+    n = int(rng.integers(bodies.SMALL_BODIES + 1, 2001))
+    n_e = int(rng.integers(n // 4, 3 * n // 4))
+    cols = int(np.ceil(np.sqrt(n)))
+    spacing = 10.0 + rng.uniform(1e-6, 2.0)  # no pair overlaps on the lattice (reach <= 10)
+    pos = spacing * np.stack([np.arange(n) % cols, np.arange(n) // cols], 1).astype(float)
+    pos = pos[rng.permutation(n)]  # indices not in lattice order
+    jolted = rng.random(n) < rng.uniform(0.02, 0.2)  # a few pushed into their neighbours
+    pos[jolted] += rng.uniform(-6.0, 6.0, (int(jolted.sum()), 2))
+    core = np.flatnonzero(np.hypot(*(pos - pos.mean(0)).T) < spacing * cols * 0.15)
+    pos[core] = pos[core].mean(0) + 0.5 * (pos[core] - pos[core].mean(0))  # a crushed core
+    pos[rng.random(n) < 0.01] = pos[0]  # some on one point
+    pos -= pos.min(0)
+    w, h = (float(pos[:, a].max() * rng.choice([1.0, 1.5])) for a in (0, 1))  # on the edge too
+    wd = {"pos": pos, "w": w, "h": h, "n_e": n_e, "alive": rng.random(n) < 0.95,
+          "mountains": int(k % 3)}  # fmt: skip
+    p = pack_params(ExploreConfig())
+    p[INDEX.map_width], p[INDEX.map_height] = w, h
+    polys_e, polys_a = _polygons(wd, p[INDEX.explorer_body_radius]), _polygons(wd, 5.0)
+    got, want = pos.copy(), pos.copy()
+    k1 = separate(got, wd["alive"], p, polys_e, polys_a, n_e)
+    k2 = ref.separate(want, wd["alive"], p, polys_e, polys_a, n_e)
+    assert k1 == k2 and k1 > 8 and np.array_equal(got, want)
 
 
 def _env_orders(wd: dict[str, Any]) -> None:

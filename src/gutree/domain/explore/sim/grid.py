@@ -73,10 +73,9 @@ def build(pos, include, lo, hi, cell):  # type: ignore[no-untyped-def]
     where = np.empty(hi - lo, dtype=np.int64)
     for k in range(lo, hi):
         if include[k]:
-            cx = min(int((pos[k, 0] - x0) / c), nx - 1)
-            cy = min(int((pos[k, 1] - y0) / c), ny - 1)
-            where[k - lo] = cy * nx + cx
-            starts[cy * nx + cx + 1] += 1
+            q = _cell(pos[k, 0], pos[k, 1], x0, y0, c, nx, ny)
+            where[k - lo] = q
+            starts[q + 1] += 1
     for q in range(nx * ny):
         starts[q + 1] += starts[q]
     fill = starts[:-1].copy()
@@ -88,6 +87,20 @@ def build(pos, include, lo, hi, cell):  # type: ignore[no-untyped-def]
     geom = np.array([x0, y0, c, float(nx), float(ny)])
     heads = np.empty(nx * ny, dtype=np.int64)
     return starts, items, geom, heads, heads.copy()
+
+
+@compiled(inline="always")
+def _cell(x, y, x0, y0, c, nx, ny):  # type: ignore[no-untyped-def]
+    cx = min(int((x - x0) / c), nx - 1)
+    cy = min(int((y - y0) / c), ny - 1)
+    return cy * nx + cx
+
+
+@compiled
+def cell_of(grid, x, y):  # type: ignore[no-untyped-def]
+    """The cell :func:`build` put an agent at ``(x, y)`` in (an agent the grid holds)."""
+    geom = grid[2]
+    return _cell(x, y, geom[0], geom[1], geom[2], int(geom[3]), int(geom[4]))
 
 
 @compiled
@@ -109,16 +122,27 @@ def _span(q, m, o, c, n):  # type: ignore[no-untyped-def]
 
 
 @compiled
+def cells(grid, qx, qy, r):  # type: ignore[no-untyped-def]
+    """The cells a query of radius ``r`` at ``(qx, qy)`` visits, ``(xa, xb, ya, yb)``
+    inclusive (``xb < xa`` or ``yb < ya``: none); cell ``(cx, cy)`` holds
+    ``items[starts[cy * nx + cx]:starts[cy * nx + cx + 1]]``. For callers that test the
+    candidates before ordering them (the bodies); :func:`gather` orders them itself."""
+    geom = grid[2]
+    x0, y0, c = geom[0], geom[1], geom[2]
+    m = r * (1.0 + MARGIN) + MARGIN * (abs(qx) + abs(qy) + abs(x0) + abs(y0))
+    xa, xb = _span(qx, m, x0, c, int(geom[3]))
+    ya, yb = _span(qy, m, y0, c, int(geom[4]))
+    return xa, xb, ya, yb
+
+
+@compiled
 def gather(grid, qx, qy, r, out):  # type: ignore[no-untyped-def]
     """Write the candidates within ``r`` of ``(qx, qy)`` to ``out``, in increasing index
     order (a superset of the included agents that pass a ``<= r`` distance test);
     return their number."""
     starts, items, geom, heads, ends = grid
-    x0, y0, c = geom[0], geom[1], geom[2]
-    nx, ny = int(geom[3]), int(geom[4])
-    m = r * (1.0 + MARGIN) + MARGIN * (abs(qx) + abs(qy) + abs(x0) + abs(y0))
-    xa, xb = _span(qx, m, x0, c, nx)
-    ya, yb = _span(qy, m, y0, c, ny)
+    nx = int(geom[3])
+    xa, xb, ya, yb = cells(grid, qx, qy, r)
     runs = 0
     for cy in range(ya, yb + 1):
         for cx in range(xa, xb + 1):
@@ -153,4 +177,4 @@ def _merge(items, heads, ends, runs, out):  # type: ignore[no-untyped-def]
     return m
 
 
-__all__ = ["MARGIN", "ONE_CELL", "build", "gather", "scratch"]
+__all__ = ["MARGIN", "ONE_CELL", "build", "cell_of", "cells", "gather", "scratch"]

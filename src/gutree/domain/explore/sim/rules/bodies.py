@@ -23,15 +23,30 @@ by how far any agent has moved since the grid was built (``drift``), and the row
 agent ``i`` is gathered again once ``i`` itself has moved more than :data:`SLACK` from
 where its row was gathered (the grid is rebuilt once ``drift`` exceeds two body radii):
 every pair that overlaps when the loop over all pairs would test it is a candidate then,
-so the passes push the same pairs in the same order as that loop, bit for bit.
+so the passes push the same pairs in the same order as that loop, bit for bit. From the
+second pass on, a pair of which neither agent has moved since the pass before is skipped
+(that pass tested the same two positions and moved neither), so agents that have settled
+cost a look at the per-cell counts of agents that moved. A pass counts as made when it
+moves a body; a push that the map's edge or the mountains cancel for both agents moves
+nothing (the positions are the same as when such pushes counted: a pass that moves nothing
+is followed by identical passes).
+
+Cost (measured 2026-12-15, one pass over a crowded GUT (FC) world, explore_v1): all pairs
+2.2 us at 25 a side, 245 us at 250 and 3.5 ms at 1,000; the grid 225 us at 250 and about
+1 ms at 1,000 (hence :data:`SMALL_BODIES`). At 1,000 a side a team pressed on its target
+is a crowd some 30 bodies across; pushes travel about one body a pass, so such ticks run
+all :data:`MAX_PASSES` passes and leave overlaps of up to 0.07 (measured at tick 600 of
+seed 1): the stated 0.01 holds at the paper's sizes, not in crowds of that size.
 """
 
 from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from gutree._jit import compiled
-from gutree.domain.explore.sim.grid import build, gather, scratch
+from gutree.domain.explore.sim.grid import build, cell_of, cells, scratch
 from gutree.domain.explore.sim.params import INDEX as I
 from gutree.domain.explore.sim.rules.edge import push_out
 
@@ -44,13 +59,14 @@ MAX_PASSES = 64
 #: The overlap two living bodies may keep after a tick (map units; see above).
 STATED_OVERLAP = 0.01
 #: Agents in all up to which a pass loops over every pair (building a grid every pass
-#: costs more than the pairs of a small world; both give the same pushes, tested).
+#: costs more than the pairs of a small world; both give the same pushes, tested; the two
+#: cost the same at about 500, see above).
 SMALL_BODIES = 512
 #: How far (map units) an agent may be pushed before its candidates are gathered again.
 SLACK = 2.0
 
 
-@compiled
+@compiled(inline="always")
 def _radius(k: int, n_e: int, e_body: float, a_body: float) -> float:
     return e_body if k < n_e else a_body
 
@@ -58,24 +74,29 @@ def _radius(k: int, n_e: int, e_body: float, a_body: float) -> float:
 @compiled
 def separate(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
     """Push overlapping bodies apart (module docstring; the loop calls it with bodies
-    on only); returns the passes made."""
+    on only); returns the passes that moved a body."""
     small = pos.shape[0] <= SMALL_BODIES
+    before = np.ones(pos.shape[0], dtype=np.bool_)  # moved in the pass before: all, at first
+    now = np.zeros(pos.shape[0], dtype=np.bool_)
     for k in range(MAX_PASSES):
         if small:
-            pushed = _one_pass_all(pos, alive, p, polys_e, polys_a, n_e)
+            moved = _one_pass_all(pos, alive, p, polys_e, polys_a, n_e)
         else:
-            pushed = _one_pass(pos, alive, p, polys_e, polys_a, n_e)
-        if not pushed:
+            now[:] = False
+            moved = _one_pass(pos, alive, p, polys_e, polys_a, n_e, before, now)
+            before, now = now, before
+        if not moved:
             return k
     return MAX_PASSES
 
 
 @compiled
 def _one_pass_all(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
-    """:func:`_one_pass` over every pair (small teams: no grid to build each pass)."""
+    """One pass over every pair, in index order (small teams: no grid to build each
+    pass); whether it moved a body."""
     e_body, a_body = p[I.explorer_body_radius], p[I.alien_body_radius]
     n = pos.shape[0]
-    pushed = False
+    moved = False
     for i in range(n):
         if not alive[i]:
             continue
@@ -83,71 +104,146 @@ def _one_pass_all(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-unty
         for j in range(i + 1, n):
             if not alive[j]:
                 continue
-            if not _push(i, j, r_i + _radius(j, n_e, e_body, a_body), pos, p, polys_e,
-                         polys_a, n_e):  # fmt: skip
-                continue
-            pushed = True
-    return pushed
+            reach = r_i + _radius(j, n_e, e_body, a_body)
+            if _overlapping(i, j, reach, pos) and _push(i, j, reach, pos, p, polys_e,
+                                                        polys_a, n_e):  # fmt: skip
+                moved = True
+    return moved
 
 
 @compiled
-def _one_pass(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
-    """One pass over the overlapping pairs, in index order (module docstring)."""
+def _one_pass(pos, alive, p, polys_e, polys_a, n_e, before, now):  # type: ignore[no-untyped-def]
+    """:func:`_one_pass_all`'s pushes, bit for bit, from the grid (module docstring).
+
+    ``before[k]``: agent k moved in the pass before this one; ``now[k]`` (all False on
+    entry) is set once it moves in this one. A pair of which neither agent has moved
+    since the pass before is skipped: its test in that pass saw the same two positions
+    and moved neither, so it would move neither again. An agent that has not moved
+    (clean) therefore looks only at agents that have (``hot`` counts them per cell)."""
     e_body, a_body = p[I.explorer_body_radius], p[I.alien_body_radius]
     n = pos.shape[0]
     reach_max = 2.0 * max(e_body, a_body)
     grid = build(pos, alive, 0, n, reach_max + SLACK)
     near = scratch(grid)
     home = pos.copy()  # the positions the grid holds
+    hot = _hot(grid, home, alive, before, now)
     drift = 0.0  # the farthest any agent has been pushed from its home since
-    pushed = False
+    moved = False
     for i in range(n):
         if not alive[i]:
             continue
         r_i = _radius(i, n_e, e_body, a_body)
         ax, ay = pos[i, 0], pos[i, 1]
-        m = gather(grid, ax, ay, reach_max + drift + SLACK, near)
+        clean = not (before[i] or now[i])
+        m = _row(grid, pos, i, ax, ay, reach_max + drift + SLACK, r_i, n_e, e_body, a_body,
+                 clean, hot, before, now, near)  # fmt: skip
         q = 0
         while q < m:
             j = near[q]
             q += 1
-            if j <= i:
+            reach = r_i + _radius(j, n_e, e_body, a_body)
+            if not _overlapping(i, j, reach, pos):
                 continue
-            if not _push(i, j, r_i + _radius(j, n_e, e_body, a_body), pos, p, polys_e,
-                         polys_a, n_e):  # fmt: skip
+            change = _push(i, j, reach, pos, p, polys_e, polys_a, n_e)
+            if not change:
                 continue
-            pushed = True
-            for k in (i, j):
+            moved = True
+            for k, bit in ((i, 1), (j, 2)):
+                if change & bit and not now[k]:
+                    now[k] = True
+                    if not before[k]:
+                        hot[cell_of(grid, home[k, 0], home[k, 1])] += 1
                 drift = max(drift, math.hypot(pos[k, 0] - home[k, 0], pos[k, 1] - home[k, 1]))
             if drift > reach_max:  # the grid is stale: rebuild it where the agents are
                 grid = build(pos, alive, 0, n, reach_max + SLACK)
                 home[:] = pos
+                hot = _hot(grid, home, alive, before, now)
                 drift = 0.0
-            elif math.hypot(pos[i, 0] - ax, pos[i, 1] - ay) <= SLACK:
+            elif not (clean and now[i]) and math.hypot(pos[i, 0] - ax, pos[i, 1] - ay) <= SLACK:
                 continue
-            ax, ay = pos[i, 0], pos[i, 1]  # i moved: the rest of its row from here
-            m = gather(grid, ax, ay, reach_max + drift + SLACK, near)
+            clean = False  # i moved (or the grid changed): the rest of its row from here
+            ax, ay = pos[i, 0], pos[i, 1]
+            m = _row(grid, pos, j, ax, ay, reach_max + drift + SLACK, r_i, n_e, e_body,
+                     a_body, False, hot, before, now, near)  # fmt: skip
             q = 0
-            while q < m and near[q] <= j:
-                q += 1
-    return pushed
+    return moved
+
+
+@compiled
+def _hot(grid, home, alive, before, now):  # type: ignore[no-untyped-def]
+    """Per cell of ``grid``, the agents it holds that have moved (``before`` or ``now``)."""
+    hot = np.zeros(grid[0].shape[0] - 1, dtype=np.int64)
+    for k in range(home.shape[0]):
+        if alive[k] and (before[k] or now[k]):
+            hot[cell_of(grid, home[k, 0], home[k, 1])] += 1
+    return hot
+
+
+@compiled(inline="always")
+def _row(  # type: ignore[no-untyped-def]
+    grid, pos, after, ax, ay, r, r_i, n_e, e_body, a_body, clean, hot, before, now, out,
+):  # fmt: skip
+    """Write to ``out``, in increasing index order, the agents ``j > after`` of the cells
+    within ``r`` of ``(ax, ay)`` that lie within ``r_i + r_j + SLACK`` of it (every ``j``
+    that can overlap agent ``i`` while ``i`` stays within SLACK of ``(ax, ay)``: the
+    triangle inequality), only those that have moved if ``clean``; return their number.
+    Testing before ordering keeps the sort to the few bodies in contact instead of
+    merging every cell's agents."""
+    starts, items = grid[0], grid[1]
+    nx = int(grid[2][3])
+    xa, xb, ya, yb = cells(grid, ax, ay, r)
+    if clean:
+        warm = 0
+        for cy in range(ya, yb + 1):
+            for cx in range(xa, xb + 1):
+                warm += hot[cy * nx + cx]
+        if warm == 0:
+            return 0
+    m = 0
+    for cy in range(ya, yb + 1):
+        for cx in range(xa, xb + 1):
+            for t in range(starts[cy * nx + cx], starts[cy * nx + cx + 1]):
+                j = items[t]
+                if j <= after or (clean and not (before[j] or now[j])):
+                    continue
+                lim = r_i + _radius(j, n_e, e_body, a_body) + SLACK
+                dx, dy = pos[j, 0] - ax, pos[j, 1] - ay
+                if dx * dx + dy * dy >= lim * lim:
+                    continue
+                w = m  # insertion into the ascending prefix
+                while w > 0 and out[w - 1] > j:
+                    out[w] = out[w - 1]
+                    w -= 1
+                out[w] = j
+                m += 1
+    return m
+
+
+@compiled(inline="always")
+def _overlapping(i, j, reach, pos):  # type: ignore[no-untyped-def]
+    """Whether bodies i and j (radii summing to ``reach``) overlap by more than SLOP.
+
+    Inlined into the passes' loops: tested by a call to :func:`_push` instead, a pair cost
+    about 50 ns (the call), 30x the test itself (2,000 agents, one all-pairs pass: 103 ms
+    against 3.5 ms)."""
+    dx = pos[j, 0] - pos[i, 0]
+    dy = pos[j, 1] - pos[i, 1]
+    return dx * dx + dy * dy < (reach - SLOP) * (reach - SLOP)
 
 
 @compiled
 def _push(i, j, reach, pos, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
-    """Push the pair (i, j) apart if they overlap by more than SLOP; True if pushed."""
-    dx = pos[j, 0] - pos[i, 0]
-    dy = pos[j, 1] - pos[i, 1]
-    d2 = dx * dx + dy * dy
-    if d2 >= (reach - SLOP) * (reach - SLOP):
-        return False
-    d = math.sqrt(d2)
+    """Push the overlapping pair (i, j) apart (:func:`_overlapping` said they overlap);
+    return which moved: bit 1 for i, bit 2 for j (0 if the edge or mountains held both)."""
+    xi, yi, xj, yj = pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1]
+    dx, dy = xj - xi, yj - yi
+    d = math.sqrt(dx * dx + dy * dy)
     ux, uy = (dx / d, dy / d) if d > 1e-12 else (1.0, 0.0)
     half = 0.5 * (reach - d) + TOLERANCE
     _place(i, pos[i, 0] - ux * half, pos[i, 1] - uy * half, pos, p, polys_e, polys_a, n_e)
     _place(j, pos[j, 0] + ux * half, pos[j, 1] + uy * half, pos, p, polys_e, polys_a, n_e)
     _finish(i, j, reach, ux, uy, pos, p, polys_e, polys_a, n_e)
-    return True
+    return int(pos[i, 0] != xi or pos[i, 1] != yi) + 2 * int(pos[j, 0] != xj or pos[j, 1] != yj)
 
 
 @compiled
