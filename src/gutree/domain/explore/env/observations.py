@@ -145,8 +145,8 @@ def explorer_orders(  # type: ignore[no-untyped-def]
             return -1
     reach = math.sqrt(sense2)
     aliens = build(pos, alive, n_e, pos.shape[0], reach)
-    cand = scratch(aliens)
-    n_seen = _seen_list(seen, n_e, cand) if team else 0
+    cand, seen_list = scratch(aliens), scratch(aliens)
+    n_seen = _seen_list(seen, n_e, seen_list) if team else 0
     changed = 0
     for i in range(n_e):
         a = actions[i]
@@ -156,8 +156,9 @@ def explorer_orders(  # type: ignore[no-untyped-def]
         elif alive[i] and a != A_ADVANCE:
             f, g = (ATTACK, 1) if a < A_DEFEND else (DEFEND, 2)
             rule = (a - A_ATTACK) % N_RULES
-            c = n_seen if team else gather(aliens, pos[i, 0], pos[i, 1], reach, cand)
-            t = explorer_target(i, rule, pos, energy, hp, alive, n_e, sense2, team, seen, cand, c)
+            near = seen_list[:n_seen] if team else gather(aliens, pos[i, 0], pos[i, 1], reach, cand)
+            t = explorer_target(i, rule, pos, energy, hp, alive, n_e, sense2, team, seen, near,
+                                near.shape[0])  # fmt: skip
         if formation[i] != f or target[i] != t or group[i] != g or move[i] != m:
             changed = 1
         formation[i], target[i], group[i], move[i] = f, t, g, m
@@ -257,12 +258,13 @@ def alien_orders(actions, pos, energy, hp, alive, n_e, sense2, cur_target, targe
         t, md = -1, INDEPENDENT
         if alive[j] and a != A_HOLD:
             rule = NEAREST if a == A_DEPENDENT else a - A_TARGET
-            m = gather(explorers, pos[j, 0], pos[j, 1], reach, near_e)
-            t = alien_target(j, rule, pos, energy, hp, alive, n_e, sense2, near_e, m)
+            near = gather(explorers, pos[j, 0], pos[j, 1], reach, near_e)
+            t = alien_target(j, rule, pos, energy, hp, alive, n_e, sense2, near, near.shape[0])
         if alive[j] and a == A_DEPENDENT:
             md = DEPENDENT
-            m = gather(aliens, pos[j, 0], pos[j, 1], reach, near_a)
-            top = neighbours_target(j, pos, alive, n_e, sense2, cur_target, counts, near_a, m)
+            near = gather(aliens, pos[j, 0], pos[j, 1], reach, near_a)
+            top = neighbours_target(j, pos, alive, n_e, sense2, cur_target, counts, near,
+                                    near.shape[0])  # fmt: skip
             t = top if top >= 0 else t
         target[k], mode[k] = t, md
         changed |= t0 != t or m0 != md
@@ -357,15 +359,17 @@ def build_obs(  # type: ignore[no-untyped-def]
         row[OWN.has_target] = tg >= 0 and alive[tg]
         row[OWN.time] = time_frac
         row[OWN.side] = side
-        c = gather(sides[side], pos[g, 0], pos[g, 1], rng, cand)
-        m = nearest_k(g, False, k_a, pos, alive, n_e, rng, team, seen, d2s, idx, cand, c)
+        near = gather(sides[side], pos[g, 0], pos[g, 1], rng, cand)
+        m = nearest_k(g, False, k_a, pos, alive, n_e, rng, team, seen, d2s, idx, near,
+                      near.shape[0])  # fmt: skip
         others_block(row, N_OWN, g, False, m, idx, tg, pos, hp, energy, q, rng)
-        c = gather(sides[1 - side], pos[g, 0], pos[g, 1], rng, cand)
+        near = gather(sides[1 - side], pos[g, 0], pos[g, 1], rng, cand)
         if side == 0 and team:  # in range or perceived by the team
-            c = _union(cand, c, seen_list, n_seen, both)
+            c = _union(near, near.shape[0], seen_list, n_seen, both)
             m = nearest_k(g, True, k_e, pos, alive, n_e, rng, team, seen, d2s, idx, both, c)
         else:
-            m = nearest_k(g, True, k_e, pos, alive, n_e, rng, team, seen, d2s, idx, cand, c)
+            m = nearest_k(g, True, k_e, pos, alive, n_e, rng, team, seen, d2s, idx, near,
+                          near.shape[0])  # fmt: skip
         others_block(row, N_OWN + k_a * N_ALLY, g, True, m, idx, tg, pos, hp, energy, q, rng)
 
 

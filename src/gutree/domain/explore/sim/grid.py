@@ -3,7 +3,7 @@
 Every range query of the Explore domain ("which agents lie within ``r`` of this one")
 goes through :func:`build` and :func:`gather`: :func:`build` sorts the included agents
 of an index range into square cells of side ``cell`` (at least the largest radius to be
-queried), and :func:`gather` writes the candidates of one query, the included agents of
+queried), and :func:`gather` returns the candidates of one query, the included agents of
 the cells that a disc of radius ``r`` can touch, **in increasing index order**. The
 caller then applies its own exact test (``dist2 <= range2``, the same expression as
 before) to every candidate. So a query visits the same agents that pass the test, in
@@ -96,7 +96,7 @@ def _cell(x, y, x0, y0, c, nx, ny):  # type: ignore[no-untyped-def]
     return cy * nx + cx
 
 
-@compiled
+@compiled(inline="always")
 def cell_of(grid, x, y):  # type: ignore[no-untyped-def]
     """The cell :func:`build` put an agent at ``(x, y)`` in (an agent the grid holds)."""
     geom = grid[2]
@@ -109,7 +109,7 @@ def scratch(grid):  # type: ignore[no-untyped-def]
     return np.empty(grid[1].shape[0], dtype=np.int64)
 
 
-@compiled
+@compiled(inline="always")
 def _span(q, m, o, c, n):  # type: ignore[no-untyped-def]
     """First and last cell (clamped) along one axis of the interval ``[q - m, q + m]``."""
     a = (q - m - o) / c
@@ -121,7 +121,7 @@ def _span(q, m, o, c, n):  # type: ignore[no-untyped-def]
     return first, last
 
 
-@compiled
+@compiled(inline="always")
 def cells(grid, qx, qy, r):  # type: ignore[no-untyped-def]
     """The cells a query of radius ``r`` at ``(qx, qy)`` visits, ``(xa, xb, ya, yb)``
     inclusive (``xb < xa`` or ``yb < ya``: none); cell ``(cx, cy)`` holds
@@ -135,13 +135,17 @@ def cells(grid, qx, qy, r):  # type: ignore[no-untyped-def]
     return xa, xb, ya, yb
 
 
-@compiled
+@compiled(inline="always")
 def gather(grid, qx, qy, r, out):  # type: ignore[no-untyped-def]
-    """Write the candidates within ``r`` of ``(qx, qy)`` to ``out``, in increasing index
-    order (a superset of the included agents that pass a ``<= r`` distance test);
-    return their number."""
+    """The candidates within ``r`` of ``(qx, qy)``, in increasing index order (a
+    superset of the included agents that pass a ``<= r`` distance test): a view of
+    ``out``, where they are written, or, for a grid of one cell, the grid's own list of
+    every included agent (no copy: a small world's query then costs what the loop over
+    every agent does; copying it cost ~75 ns a query, 25 a side)."""
     starts, items, geom, heads, ends = grid
     nx = int(geom[3])
+    if nx * int(geom[4]) == 1:
+        return items
     xa, xb, ya, yb = cells(grid, qx, qy, r)
     runs = 0
     for cy in range(ya, yb + 1):
@@ -150,10 +154,10 @@ def gather(grid, qx, qy, r, out):  # type: ignore[no-untyped-def]
             if s < e:
                 heads[runs], ends[runs] = s, e
                 runs += 1
-    return _merge(items, heads, ends, runs, out)
+    return out[: _merge(items, heads, ends, runs, out)]
 
 
-@compiled
+@compiled(inline="always")
 def _merge(items, heads, ends, runs, out):  # type: ignore[no-untyped-def]
     """Merge the ascending runs ``items[heads[t]:ends[t]]`` into ``out``."""
     m = 0

@@ -96,8 +96,7 @@ def contacts(pos, alive, n_e, e_range2, a_range2, seen, sees, now):  # type: ign
         sees[j - n_e] = False
         if not alive[j]:
             continue
-        for q in range(gather(grid, pos[j, 0], pos[j, 1], reach, near)):
-            i = near[q]
+        for i in gather(grid, pos[j, 0], pos[j, 1], reach, near):
             d2 = dist2(pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1])
             if d2 <= e_range2:
                 seen[j - n_e] = True
@@ -117,8 +116,7 @@ def perceived_by_team(pos, alive, n_e, range2):  # type: ignore[no-untyped-def]
     for j in range(n_e, n):
         if not alive[j]:
             continue
-        for q in range(gather(grid, pos[j, 0], pos[j, 1], reach, near)):
-            i = near[q]
+        for i in gather(grid, pos[j, 0], pos[j, 1], reach, near):
             if in_range(pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1], range2):
                 out[j - n_e] = True
                 break
@@ -148,8 +146,7 @@ def _within(a, alive_a, b, alive_b, range2):  # type: ignore[no-untyped-def]
     for i in range(a.shape[0]):
         if not alive_a[i]:
             continue
-        for q in range(gather(grid, a[i, 0], a[i, 1], reach, near)):
-            j = near[q]
+        for j in gather(grid, a[i, 0], a[i, 1], reach, near):
             if in_range(a[i, 0], a[i, 1], b[j, 0], b[j, 1], range2):
                 out[i, j] = True
     return out
@@ -197,8 +194,7 @@ def neighbour_lists(pos, alive, range2):  # type: ignore[no-untyped-def]
         indptr[i + 1] = indptr[i]
         if not alive[i]:
             continue
-        for q in range(gather(grid, pos[i, 0], pos[i, 1], reach, near)):
-            k = near[q]
+        for k in gather(grid, pos[i, 0], pos[i, 1], reach, near):
             if k == i or not in_range(pos[i, 0], pos[i, 1], pos[k, 0], pos[k, 1], range2):
                 continue
             if indptr[i + 1] == indices.shape[0]:

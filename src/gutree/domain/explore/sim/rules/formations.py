@@ -199,8 +199,7 @@ def formation_units(  # type: ignore[no-untyped-def]
     for i in range(n_e):
         if not free[i]:
             continue
-        for q in range(gather(grid, pos[i, 0], pos[i, 1], sense_range, near)):
-            k = near[q]
+        for k in gather(grid, pos[i, 0], pos[i, 1], sense_range, near):
             if k <= i or group[k] != group[i] or target[k] != target[i]:
                 continue
             if in_range(pos[i, 0], pos[i, 1], pos[k, 0], pos[k, 1], r2):
