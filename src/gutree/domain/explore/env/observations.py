@@ -61,7 +61,7 @@ from gutree.domain.explore.env.spaces import (
     STATE,
     EnvConfig,
 )
-from gutree.domain.explore.sim.grid import build, gather, scratch
+from gutree.domain.explore.sim.grid import build, gather, one_cell, scratch
 from gutree.domain.explore.sim.perception import dist2, in_range, perceived_by_team
 from gutree.domain.explore.targeting import NEAREST, pick, rule_key
 
@@ -146,6 +146,7 @@ def explorer_orders(  # type: ignore[no-untyped-def]
     reach = math.sqrt(sense2)
     aliens = build(pos, alive, n_e, pos.shape[0], reach)
     cand, seen_list = scratch(aliens), scratch(aliens)
+    all_a, one_a = aliens[1], one_cell(aliens)  # (as in build_obs)
     n_seen = _seen_list(seen, n_e, seen_list) if team else 0
     changed = 0
     for i in range(n_e):
@@ -156,7 +157,10 @@ def explorer_orders(  # type: ignore[no-untyped-def]
         elif alive[i] and a != A_ADVANCE:
             f, g = (ATTACK, 1) if a < A_DEFEND else (DEFEND, 2)
             rule = (a - A_ATTACK) % N_RULES
-            near = seen_list[:n_seen] if team else gather(aliens, pos[i, 0], pos[i, 1], reach, cand)
+            if team:
+                near = seen_list[:n_seen]
+            else:
+                near = all_a if one_a else gather(aliens, pos[i, 0], pos[i, 1], reach, cand)
             t = explorer_target(i, rule, pos, energy, hp, alive, n_e, sense2, team, seen, near,
                                 near.shape[0])  # fmt: skip
         if formation[i] != f or target[i] != t or group[i] != g or move[i] != m:
@@ -250,7 +254,11 @@ def alien_orders(actions, pos, energy, hp, alive, n_e, sense2, cur_target, targe
     counts = np.zeros(n_e, dtype=np.int64)
     reach = math.sqrt(sense2)
     explorers, aliens = build(pos, alive, 0, n_e, reach), build(pos, alive, n_e, n, reach)
+    all_e, all_a = explorers[1], aliens[1]  # every living agent of a side (small worlds)
+    one_e, one_a = one_cell(explorers), one_cell(aliens)
     near_e, near_a = scratch(explorers), scratch(aliens)
+    all_e, all_a = explorers[1], aliens[1]  # (as in build_obs)
+    one_e, one_a = one_cell(explorers), one_cell(aliens)
     for j in range(n_e, n):
         k = j - n_e
         a = actions[j]
@@ -258,11 +266,11 @@ def alien_orders(actions, pos, energy, hp, alive, n_e, sense2, cur_target, targe
         t, md = -1, INDEPENDENT
         if alive[j] and a != A_HOLD:
             rule = NEAREST if a == A_DEPENDENT else a - A_TARGET
-            near = gather(explorers, pos[j, 0], pos[j, 1], reach, near_e)
+            near = all_e if one_e else gather(explorers, pos[j, 0], pos[j, 1], reach, near_e)
             t = alien_target(j, rule, pos, energy, hp, alive, n_e, sense2, near, near.shape[0])
         if alive[j] and a == A_DEPENDENT:
             md = DEPENDENT
-            near = gather(aliens, pos[j, 0], pos[j, 1], reach, near_a)
+            near = all_a if one_a else gather(aliens, pos[j, 0], pos[j, 1], reach, near_a)
             top = neighbours_target(j, pos, alive, n_e, sense2, cur_target, counts, near,
                                     near.shape[0])  # fmt: skip
             t = top if top >= 0 else t
@@ -335,7 +343,9 @@ def build_obs(  # type: ignore[no-untyped-def]
     d2s = np.empty(n)
     idx = np.empty(n, dtype=np.int64)
     reach = max(e_range, q[Q.alien_sensing_range])
-    sides = (build(pos, alive, 0, n_e, reach), build(pos, alive, n_e, n, reach))
+    explorers, aliens = build(pos, alive, 0, n_e, reach), build(pos, alive, n_e, n, reach)
+    all_e, all_a = explorers[1], aliens[1]  # every living agent of a side (small worlds)
+    one_e, one_a = one_cell(explorers), one_cell(aliens)
     cand, seen_list = np.empty(n, dtype=np.int64), np.empty(n, dtype=np.int64)
     both = np.empty(2 * n, dtype=np.int64)
     n_seen = _seen_list(seen, n_e, seen_list) if team else 0
@@ -359,12 +369,20 @@ def build_obs(  # type: ignore[no-untyped-def]
         row[OWN.has_target] = tg >= 0 and alive[tg]
         row[OWN.time] = time_frac
         row[OWN.side] = side
-        near = gather(sides[side], pos[g, 0], pos[g, 1], rng, cand)
+        if side == 0:
+            near = all_e if one_e else gather(explorers, pos[g, 0], pos[g, 1], rng, cand)
+        else:
+            near = all_a if one_a else gather(aliens, pos[g, 0], pos[g, 1], rng, cand)
         m = nearest_k(g, False, k_a, pos, alive, n_e, rng, team, seen, d2s, idx, near,
                       near.shape[0])  # fmt: skip
         others_block(row, N_OWN, g, False, m, idx, tg, pos, hp, energy, q, rng)
-        near = gather(sides[1 - side], pos[g, 0], pos[g, 1], rng, cand)
-        if side == 0 and team:  # in range or perceived by the team
+        if side == 0:
+            near = all_a if one_a else gather(aliens, pos[g, 0], pos[g, 1], rng, cand)
+        else:
+            near = all_e if one_e else gather(explorers, pos[g, 0], pos[g, 1], rng, cand)
+        if side == 0 and team and near.shape[0] < all_a.shape[0]:
+            # in range or perceived by the team (a query that returned every living
+            # alien, as in a small world, already holds them all)
             c = _union(near, near.shape[0], seen_list, n_seen, both)
             m = nearest_k(g, True, k_e, pos, alive, n_e, rng, team, seen, d2s, idx, both, c)
         else:

@@ -136,16 +136,24 @@ def cells(grid, qx, qy, r):  # type: ignore[no-untyped-def]
 
 
 @compiled(inline="always")
+def one_cell(grid):  # type: ignore[no-untyped-def]
+    """Whether ``grid`` is a single cell: every query returns all its agents, ``grid[1]``
+    (callers with many queries take that list once: each query's look into the tuple
+    costs reference counts, ~40 ns, more than a small world's loop)."""
+    return grid[2][3] * grid[2][4] == 1.0
+
+
+@compiled(inline="always")
 def gather(grid, qx, qy, r, out):  # type: ignore[no-untyped-def]
     """The candidates within ``r`` of ``(qx, qy)``, in increasing index order (a
     superset of the included agents that pass a ``<= r`` distance test): a view of
     ``out``, where they are written, or, for a grid of one cell, the grid's own list of
     every included agent (no copy: a small world's query then costs what the loop over
     every agent does; copying it cost ~75 ns a query, 25 a side)."""
+    if one_cell(grid):
+        return grid[1]
     starts, items, geom, heads, ends = grid
     nx = int(geom[3])
-    if nx * int(geom[4]) == 1:
-        return items
     xa, xb, ya, yb = cells(grid, qx, qy, r)
     runs = 0
     for cy in range(ya, yb + 1):
@@ -181,4 +189,4 @@ def _merge(items, heads, ends, runs, out):  # type: ignore[no-untyped-def]
     return m
 
 
-__all__ = ["MARGIN", "ONE_CELL", "build", "cell_of", "cells", "gather", "scratch"]
+__all__ = ["MARGIN", "ONE_CELL", "build", "cell_of", "cells", "gather", "one_cell", "scratch"]

@@ -33,7 +33,7 @@ from gutree._jit import compiled
 from gutree.domain.explore.codes import BoolArray, FloatArray
 from gutree.domain.explore.config import ExploreConfig
 from gutree.domain.explore.contract import Adjacency, AlienView, ExplorerView
-from gutree.domain.explore.sim.grid import build, gather, scratch
+from gutree.domain.explore.sim.grid import build, gather, one_cell, scratch
 from gutree.domain.explore.sim.state import ExploreState
 
 
@@ -83,11 +83,19 @@ def contacts(pos, alive, n_e, e_range2, a_range2, seen, sees, now):  # type: ign
     Fills ``seen[j]`` (alien j perceived by some explorer), ``sees[j]`` (alien j
     perceives some explorer) and ``now[i]`` (explorer i perceives some alien).
     """
-    n = pos.shape[0]
     now[:] = False
-    if n_e * (n - n_e) <= SMALL_PAIRS:
+    if n_e * (pos.shape[0] - n_e) <= SMALL_PAIRS:
         _contacts_pairs(pos, alive, n_e, e_range2, a_range2, seen, sees, now)
-        return
+    else:
+        _contacts_grid(pos, alive, n_e, e_range2, a_range2, seen, sees, now)
+
+
+@compiled
+def _contacts_grid(pos, alive, n_e, e_range2, a_range2, seen, sees, now):  # type: ignore[no-untyped-def]
+    """:func:`contacts` from a grid of the explorers. (Its own function: with the grid's
+    code inside :func:`contacts`, a 25v25 tick ran 4% slower though it never took this
+    path.)"""
+    n = pos.shape[0]
     reach = math.sqrt(max(e_range2, a_range2))
     grid = build(pos, alive, 0, n_e, reach)
     near = scratch(grid)
@@ -112,11 +120,11 @@ def perceived_by_team(pos, alive, n_e, range2):  # type: ignore[no-untyped-def]
     out = np.zeros(n - n_e, dtype=np.bool_)
     reach = math.sqrt(range2)
     grid = build(pos, alive, 0, n_e, reach)
-    near = scratch(grid)
+    near, every, one = scratch(grid), grid[1], one_cell(grid)  # (see grid.one_cell)
     for j in range(n_e, n):
         if not alive[j]:
             continue
-        for i in gather(grid, pos[j, 0], pos[j, 1], reach, near):
+        for i in every if one else gather(grid, pos[j, 0], pos[j, 1], reach, near):
             if in_range(pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1], range2):
                 out[j - n_e] = True
                 break

@@ -38,7 +38,7 @@ import numpy as np
 
 from gutree._jit import compiled
 from gutree.domain.explore.codes import ADVANCE, ATTACK, DEFEND, BoolArray, FloatArray, IntArray
-from gutree.domain.explore.sim.grid import build, gather, scratch
+from gutree.domain.explore.sim.grid import build, gather, one_cell, scratch
 from gutree.domain.explore.sim.perception import in_range
 
 _SQRT3_2 = math.sqrt(3.0) / 2.0
@@ -195,11 +195,11 @@ def formation_units(  # type: ignore[no-untyped-def]
     for i in range(n_e):
         free[i] = alive[i] and move[i] == ADVANCE
     grid = build(pos, free, 0, n_e, sense_range)  # candidates in index order
-    near = scratch(grid)
+    near, every, one = scratch(grid), grid[1], one_cell(grid)
     for i in range(n_e):
         if not free[i]:
             continue
-        for k in gather(grid, pos[i, 0], pos[i, 1], sense_range, near):
+        for k in every if one else gather(grid, pos[i, 0], pos[i, 1], sense_range, near):
             if k <= i or group[k] != group[i] or target[k] != target[i]:
                 continue
             if in_range(pos[i, 0], pos[i, 1], pos[k, 0], pos[k, 1], r2):

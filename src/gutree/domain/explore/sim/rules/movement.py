@@ -89,7 +89,7 @@ def _mean_offset(formation: int, n: int, spacing: float, arm: int) -> tuple[floa
     return mx / max(n, 1), my / max(n, 1)
 
 
-@compiled
+@compiled(inline="always")
 def _unit_mean(mean, g, formation, n, spacing, arm):  # type: ignore[no-untyped-def]
     """:func:`_mean_offset` of unit ``g``, computed once a tick per unit and formation
     (``mean[g] = (formation, mx, my)``, formation -1 when not yet computed): the same
@@ -100,7 +100,7 @@ def _unit_mean(mean, g, formation, n, spacing, arm):  # type: ignore[no-untyped-
     return mean[g, 1], mean[g, 2]
 
 
-@compiled
+@compiled(inline="always")
 def _desired(i, pos, alive, unit, target, formation, slot, move, cnt, cen, p, n_e, free, mean):  # type: ignore[no-untyped-def]
     """Point explorer i heads for and the route length checked for mountains; ``free``:
     the team has disengaged (every moving explorer heads for the treasure); ``mean``:
