@@ -1,7 +1,8 @@
 """Swarm scale: gutree (raw and gut-fc) vs MAgent2 battle, 25 to 5,000 agents a side.
 
 Run: ``.venv/bin/python benchmarks/bench_scale.py [--sizes 25,100,250,1000,5000]
-[--ticks K] [--rounds 3] [--seconds 1.0] [--trial-seconds 10] [--quick] [--out DIR]``
+[--ticks K] [--rounds 3] [--seconds 1.0] [--trial-seconds 10] [--world explore_v1|explore_v0]
+[--quick] [--out DIR]``
 
 Engines, all at the same agent counts ``n`` per side:
 
@@ -70,28 +71,31 @@ COLUMNS = (
     "engine", "agents_per_side", "agents_total", "map_width", "map_height", "ticks_window",
     "rounds", "world_steps_per_s", "ns_per_agent_tick", "speed_ratio", "trial_finished",
     "trial_ticks", "trial_seconds", "trial_steps_per_s", "build_seconds", "peak_rss_mb",
-    "base_rss_mb", "rss_delta_mb", "py_peak_mb", "date", "machine",
+    "base_rss_mb", "rss_delta_mb", "py_peak_mb", "world", "date", "machine",
 )  # fmt: skip
 Stepper = Callable[[int], int]  # run up to k world steps, return the steps run
 
 
 # ------------------------------------------------------------------ worlds (one point)
-def _gutree_world(engine: str, n: int, seed: int) -> tuple[Stepper, tuple[float, float]]:
+def _gutree_world(
+    engine: str, n: int, seed: int, world: str
+) -> tuple[Stepper, tuple[float, float]]:
     from gutree.domain.explore import (
         ExploreConfig,
         NearestExplorers,
         SelfInterestedAliens,
         Simulator,
     )
+    from gutree.domain.explore.config import V0
     from gutree.experiments.spec import TrialSpec
     from gutree.experiments.trial import trial_parts
 
+    config = ExploreConfig.for_teams(n, n, **(V0 if world == "explore_v0" else {}))
     if engine == "gutree-raw":
-        config = ExploreConfig.for_teams(n, n)
         sim = Simulator(config, NearestExplorers(), SelfInterestedAliens(), seed, trace_every=0)
     else:
         spec = TrialSpec("scale", 0, seed, n, n, "gut-fc", "self", "complete")
-        config, explorers, aliens = trial_parts(spec)
+        _, explorers, aliens = trial_parts(spec)  # the policies; the world is ``world``'s
         sim = Simulator(config, explorers, aliens, seed, trace_every=0)
     return sim.step, (config.map_width, config.map_height)
 
@@ -154,28 +158,32 @@ def _magent_world(n: int, seed: int) -> tuple[Stepper, tuple[float, float]]:
     return step, (float(size), float(size))
 
 
-def make_world(engine: str, n: int, seed: int) -> tuple[Stepper, tuple[float, float]]:
+def make_world(
+    engine: str, n: int, seed: int, world: str = "explore_v1"
+) -> tuple[Stepper, tuple[float, float]]:
     """A fresh world of ``engine`` with ``n`` a side: its stepper and map size."""
     if engine == "magent2":
         return _magent_world(n, seed)
-    return _gutree_world(engine, n, seed)
+    return _gutree_world(engine, n, seed, world)
 
 
 # --------------------------------------------------------------------- measuring
-def _warm_up(engine: str, seed: int) -> None:
+def _warm_up(engine: str, seed: int, world: str) -> None:
     """Compilation and first-call costs, outside every timing."""
     if engine != "magent2":
         from gutree.warmup import warm_up
 
         warm_up()
-    make_world(engine, 25, seed)[0](300)
+    make_world(engine, 25, seed, world)[0](300)
 
 
-def _round(engine: str, n: int, seed: int, ticks: int, seconds: float) -> tuple[int, float]:
+def _round(
+    engine: str, n: int, seed: int, ticks: int, seconds: float, world: str
+) -> tuple[int, float]:
     """One round: windows of ``ticks`` from tick 5 of fresh worlds until ``seconds``."""
     ran, timed = 0, 0.0
     while timed < seconds or ran == 0:
-        step = make_world(engine, n, seed)[0]
+        step = make_world(engine, n, seed, world)[0]
         if step(START_TICK) < START_TICK:
             raise RuntimeError(f"{engine} {n}v{n}: the world ended before tick {START_TICK}")
         t0 = time.perf_counter()
@@ -184,11 +192,13 @@ def _round(engine: str, n: int, seed: int, ticks: int, seconds: float) -> tuple[
     return ran, timed
 
 
-def _trial(engine: str, n: int, seed: int, budget: float, per_tick: float) -> dict[str, Any]:
+def _trial(
+    engine: str, n: int, seed: int, budget: float, per_tick: float, world: str
+) -> dict[str, Any]:
     """One whole trial (MAgent2: one episode) within ``budget`` seconds."""
     cap = MAGENT_CYCLES if engine == "magent2" else sys.maxsize
     chunk = max(1, min(10_000, int(0.2 / max(per_tick, 1e-9))))
-    step = make_world(engine, n, seed)[0]
+    step = make_world(engine, n, seed, world)[0]
     ticks, finished, t0 = 0, False, time.perf_counter()
     while time.perf_counter() - t0 < budget:
         want = min(chunk, cap - ticks)
@@ -211,12 +221,13 @@ def _rss_mb() -> float:
 def measure_point(engine: str, n: int, args: argparse.Namespace) -> dict[str, Any]:
     """Every column of one (engine, size) point, measured in this process."""
     ticks = args.ticks or TICKS.get(n, max(20, min(500, 25_000 // n)))
-    _warm_up(engine, args.seed)
+    _warm_up(engine, args.seed, args.world)
     base = _rss_mb()
     t0 = time.perf_counter()
-    _, (width, height) = make_world(engine, n, args.seed)
+    _, (width, height) = make_world(engine, n, args.seed, args.world)
     build = time.perf_counter() - t0
-    rounds = [_round(engine, n, args.seed, ticks, args.seconds) for _ in range(args.rounds)]
+    rounds = [_round(engine, n, args.seed, ticks, args.seconds, args.world)
+              for _ in range(args.rounds)]  # fmt: skip
     per_tick = statistics.median(t / r for r, t in rounds)
     row: dict[str, Any] = {
         "engine": engine, "agents_per_side": n, "agents_total": 2 * n,
@@ -225,9 +236,9 @@ def measure_point(engine: str, n: int, args: argparse.Namespace) -> dict[str, An
         "ns_per_agent_tick": per_tick / (2 * n) * 1e9, "build_seconds": build,
     }  # fmt: skip
     if args.trial_seconds > 0:
-        row.update(_trial(engine, n, args.seed, args.trial_seconds, per_tick))
+        row.update(_trial(engine, n, args.seed, args.trial_seconds, per_tick, args.world))
     tracemalloc.start()
-    make_world(engine, n, args.seed)[0](START_TICK + min(ticks, 20))
+    make_world(engine, n, args.seed, args.world)[0](START_TICK + min(ticks, 20))
     row["py_peak_mb"] = tracemalloc.get_traced_memory()[1] / 2**20
     tracemalloc.stop()
     peak = _rss_mb()
@@ -249,7 +260,7 @@ def run_point(engine: str, n: int, args: argparse.Namespace) -> dict[str, Any]:
     """One point in a fresh subprocess (a clean peak RSS); its JSON row."""
     cmd = [sys.executable, __file__, "--point", engine, str(n), "--rounds", str(args.rounds),
            "--seconds", str(args.seconds), "--trial-seconds", str(args.trial_seconds),
-           "--seed", str(args.seed), "--ticks", str(args.ticks)]  # fmt: skip
+           "--seed", str(args.seed), "--ticks", str(args.ticks), "--world", args.world]  # fmt: skip
     done = subprocess.run(cmd, capture_output=True, text=True, check=False, env=os.environ)
     lines = [x for x in done.stdout.splitlines() if x.startswith("RESULT ")]
     if done.returncode != 0 or not lines:
@@ -344,6 +355,8 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     ap.add_argument("--seconds", type=float, default=1.0, help="timed seconds a round (min)")
     ap.add_argument("--trial-seconds", type=float, default=10.0, help="whole-trial budget")
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--world", choices=("explore_v1", "explore_v0"), default="explore_v1",
+                    help="gutree's world (explore_v0: no bodies, the first world)")  # fmt: skip
     ap.add_argument("--quick", action="store_true", help="smoke test: 25,100, few ticks")
     ap.add_argument("--out", type=Path, default=RESULTS, help="where scale.csv/png go")
     ap.add_argument("--point", nargs=2, metavar=("ENGINE", "N"), help=argparse.SUPPRESS)
@@ -370,13 +383,14 @@ def main(argv: list[str] | None = None) -> int:
     if missing is not None:
         print(f"MAgent2 is not available ({missing}): measuring gutree only")
     stamp = datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d %H:%M UTC")
-    caption = f"{stamp}; {machine()}"
+    caption = f"{stamp}; {machine()}; gutree world {args.world}"
     print(f"bench_scale {caption}\nsizes {args.size_list}; a subprocess per point\n")
     rows = []
     for n in args.size_list:
         for engine in engines:
             row = run_point(engine, n, args)
-            row.update(date=stamp, machine=machine())
+            world = args.world if engine != "magent2" else ""
+            row.update(date=stamp, machine=machine(), world=world)
             rows.append(row)
             print(f"  {engine} {n}v{n}: {row['world_steps_per_s']:,.1f} world-steps/s", flush=True)
     add_ratios(rows)

@@ -17,12 +17,14 @@ from types import ModuleType
 
 import pytest
 
+from gutree.domain.explore import ExploreConfig
+
 SCRIPT = Path(__file__).resolve().parents[2] / "benchmarks" / "bench_scale.py"
 COLUMNS = [
     "engine", "agents_per_side", "agents_total", "map_width", "map_height", "ticks_window",
     "rounds", "world_steps_per_s", "ns_per_agent_tick", "speed_ratio", "trial_finished",
     "trial_ticks", "trial_seconds", "trial_steps_per_s", "build_seconds", "peak_rss_mb",
-    "base_rss_mb", "rss_delta_mb", "py_peak_mb", "date", "machine",
+    "base_rss_mb", "rss_delta_mb", "py_peak_mb", "world", "date", "machine",
 ]  # fmt: skip
 POSITIVE = ("world_steps_per_s", "ns_per_agent_tick", "peak_rss_mb", "base_rss_mb",
             "py_peak_mb", "map_width", "map_height")  # fmt: skip
@@ -69,6 +71,7 @@ def test_quick_mode_measures_every_engine_it_can(tmp_path: Path) -> None:
     ]
     for row in rows:
         _check_row(row)
+        assert row["world"] == ("" if row["engine"] == "magent2" else "explore_v1")
     if not has_magent:
         assert "MAgent2 is not available" in stdout
         return
@@ -88,12 +91,17 @@ def test_without_magent2_it_says_so_and_measures_gutree(tmp_path: Path) -> None:
     (fake / "__init__.py").write_text("raise ImportError('hidden for the test')\n")
     path = os.pathsep.join(filter(None, [str(fake.parent), os.environ.get("PYTHONPATH")]))
     env = {**os.environ, "PYTHONPATH": path}
-    stdout, rows = _run(tmp_path / "out", "--sizes", "25", "--trial-seconds", "0", env=env)
+    stdout, rows = _run(tmp_path / "out", "--sizes", "25", "--trial-seconds", "0",
+                        "--world", "explore_v0", env=env)  # fmt: skip
     assert "MAgent2 is not available (ImportError: hidden for the test)" in stdout
     assert [r["engine"] for r in rows] == ["gutree-raw", "gutree-gut-fc"]
+    v0 = ExploreConfig.explore_v0()
     for row in rows:
         _check_row(row)
         assert row["speed_ratio"] == "" and row["trial_steps_per_s"] == ""
+        assert row["world"] == "explore_v0"
+        assert (float(row["map_width"]), float(row["map_height"])) == (v0.map_width,
+                                                                       v0.map_height)  # fmt: skip
 
 
 @pytest.mark.parametrize("n", [1, 25, 100, 250, 1000, 5000])

@@ -31,9 +31,12 @@ moves a body; a push that the map's edge or the mountains cancel for both agents
 nothing (the positions are the same as when such pushes counted: a pass that moves nothing
 is followed by identical passes).
 
-Cost (measured 2026-12-15, one pass over a crowded GUT (FC) world, explore_v1): all pairs
-2.2 us at 25 a side, 245 us at 250 and 3.5 ms at 1,000; the grid 225 us at 250 and about
-1 ms at 1,000 (hence :data:`SMALL_BODIES`). At 1,000 a side a team pressed on its target
+Cost (measured 2026-12-15, one pass, explore_v1): over all pairs 2.2 us at 25 a side, 76
+us at 150, 245 us at 250 and 3.5 ms at 1,000 in a crowded GUT (FC) world; the grid 102
+us at 150, 225 us at 250 and about 1 ms at 1,000. Early in a trial (tick 30,
+NearestExplorers, no crowd yet) all pairs cost 80 us at 150 a side and 214 us at 250, the
+grid 60 and 107 us. Hence :data:`SMALL_BODIES` between the two crossovers (about 300
+bodies early, 480 in a crowd). At 1,000 a side a team pressed on its target
 is a crowd some 30 bodies across; pushes travel about one body a pass, so such ticks run
 all :data:`MAX_PASSES` passes and leave overlaps of up to 0.07 (measured at tick 600 of
 seed 1): the stated 0.01 holds at the paper's sizes, not in crowds of that size.
@@ -59,9 +62,9 @@ MAX_PASSES = 64
 #: The overlap two living bodies may keep after a tick (map units; see above).
 STATED_OVERLAP = 0.01
 #: Agents in all up to which a pass loops over every pair (building a grid every pass
-#: costs more than the pairs of a small world; both give the same pushes, tested; the two
-#: cost the same at about 500, see above).
-SMALL_BODIES = 512
+#: costs more than the pairs of a small world; both give the same pushes, tested; where
+#: the two cost the same, see above).
+SMALL_BODIES = 400
 #: How far (map units) an agent may be pushed before its candidates are gathered again.
 SLACK = 2.0
 
