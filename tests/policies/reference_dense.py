@@ -13,17 +13,18 @@ import numpy.typing as npt
 from gutree.domain.explore.codes import ATTACK, DEFEND
 from gutree.domain.explore.contract import ExplorerOrders, ExplorerView
 from gutree.domain.explore.gut.levels import decide_explore
-from gutree.domain.explore.gut.summary import AgentTable, KnowledgeSummary
-from gutree.needs.winning import winning_probability
+from gutree.domain.explore.gut.summary import KnowledgeSummary
 from gutree.policies.base import PolicyBase
+from gutree.policies.communication import component_rounds
 from gutree.policies.info import AlienEstimates, InfoModel
+from gutree.policies.knowledge import ENERGY_FLOOR, summary_row
 from gutree.policies.learned import team_hp_uc
 from gutree.policies.orders import FORMATION_CODE, OrderBuilder, majority, member_groups
+from gutree.policies.qmix_greedy import win_at_means
 
 BoolArray = npt.NDArray[np.bool_]
 IntArray = npt.NDArray[np.int64]
 FloatArray = npt.NDArray[np.float64]
-ENERGY_FLOOR = 1e-6
 
 
 def closed_neighbourhood(adjacency: BoolArray, alive: BoolArray) -> BoolArray:
@@ -94,12 +95,7 @@ def flooding(adjacency: BoolArray, alive: BoolArray) -> tuple[IntArray, IntArray
     live = np.asarray(alive, dtype=bool)
     reach, ecc = hop_reach(adjacency, live)
     labels = _labels(reach, live)
-    rounds = np.zeros(live.shape[0], dtype=np.int64)
-    if live.any():
-        diam = np.zeros(int(labels.max()) + 1, dtype=np.int64)
-        np.maximum.at(diam, labels[live], ecc[live])
-        rounds[live] = diam[labels[live]]
-    return labels, rounds
+    return labels, component_rounds(labels, ecc, live)
 
 
 def complete_graph(alive: BoolArray) -> BoolArray:
@@ -152,21 +148,9 @@ def build_summaries(
     for b in range(mem.shape[0]):
         ei = np.flatnonzero(mem[b])
         ai = np.flatnonzero(al[b])
-        explorers = AgentTable(
-            ei.astype(np.int64),
-            np.asarray(view.positions[ei], dtype=np.float64),
-            np.asarray(view.hp[ei], dtype=np.float64),
-            np.asarray(view.energy[ei], dtype=np.float64),
-            np.asarray(view.unit_attack_cost[ei], dtype=np.float64),
+        out.append(
+            summary_row(view, ei, ai, energy[b], cost[b], None if ids is None else int(ids[b]))
         )
-        known = AgentTable(
-            ai.astype(np.int64),
-            np.asarray(view.alien_positions[ai], dtype=np.float64).reshape(-1, 2),
-            np.asarray(view.alien_hp[ai], dtype=np.float64),
-            energy[b, ai],
-            cost[b, ai],
-        )
-        out.append(KnowledgeSummary(explorers, known, None if ids is None else int(ids[b])))
     return out
 
 
@@ -280,18 +264,7 @@ def local_win_probability_dense(
     """W per decider from (n, m) at the mean energies of its members and known aliens."""
     cfg = policy.needs_config
     mf = members.astype(np.float64)
-    kf = known.astype(np.float64)
     n = mf.sum(axis=1)
-    m = kf.sum(axis=1)
     e_exp = (mf @ np.asarray(view.energy, dtype=np.float64)) / n
     est = estimates_for(view, members, policy.info, rng)
-    e_al = np.maximum((np.asarray(est.energy) * kf).sum(axis=1) / m, ENERGY_FLOOR)
-    return winning_probability(
-        cfg.explorer_gamma * e_exp,
-        cfg.explorer_delta * e_exp,
-        cfg.alien_gamma * e_al,
-        cfg.alien_delta * e_al,
-        n,
-        m,
-        cfg,
-    )
+    return win_at_means(cfg, e_exp, n, known, est)

@@ -220,12 +220,18 @@ def flooding_lists(lists: Lists, alive: npt.ArrayLike) -> tuple[IntArray, IntArr
     live = np.asarray(alive, dtype=bool)
     first, ecc = hop_eccentricity(lists, live)
     labels = _labels(first, live)
+    return labels, component_rounds(labels, ecc, live)
+
+
+def component_rounds(labels: IntArray, ecc: IntArray, live: BoolArray) -> IntArray:
+    """Per agent, its component's hop diameter (the largest eccentricity ``ecc`` among
+    the living agents of its label); 0 for the dead."""
     rounds = np.zeros(live.shape[0], dtype=np.int64)
     if live.any():
         diam = np.zeros(int(labels.max()) + 1, dtype=np.int64)
         np.maximum.at(diam, labels[live], ecc[live])
         rounds[live] = diam[labels[live]]
-    return labels, rounds
+    return rounds
 
 
 def flooding(adjacency: npt.ArrayLike, alive: npt.ArrayLike) -> tuple[IntArray, IntArray]:

@@ -176,6 +176,34 @@ def batched_summary(
     return BatchedSummary(_side(ex, emask), _side(al, amask)), ids
 
 
+def summary_row(
+    view: ExplorerView,
+    members: IntArray,
+    aliens: IntArray,
+    energy: FloatArray,
+    cost: FloatArray,
+    self_id: int | None,
+) -> KnowledgeSummary:
+    """The summary of one decider: its ``members`` (explorer indices) as the view has
+    them, and its known ``aliens`` (indices) with the estimated ``energy`` and attack
+    ``cost`` of every alien (rows of the information model's estimates)."""
+    explorers = AgentTable(
+        members.astype(np.int64),
+        np.asarray(view.positions[members], dtype=np.float64),
+        np.asarray(view.hp[members], dtype=np.float64),
+        np.asarray(view.energy[members], dtype=np.float64),
+        np.asarray(view.unit_attack_cost[members], dtype=np.float64),
+    )
+    known = AgentTable(
+        aliens.astype(np.int64),
+        np.asarray(view.alien_positions[aliens], dtype=np.float64).reshape(-1, 2),
+        np.asarray(view.alien_hp[aliens], dtype=np.float64),
+        energy[aliens],
+        cost[aliens],
+    )
+    return KnowledgeSummary(explorers, known, self_id)
+
+
 def build_summaries(
     view: ExplorerView,
     members: Lists | npt.ArrayLike,
@@ -203,19 +231,7 @@ def build_summaries(
     for b in range(lists.n_rows):
         ei = lists.row(b)
         ai = np.flatnonzero(al[b])
-        explorers = AgentTable(
-            ei.astype(np.int64),
-            np.asarray(view.positions[ei], dtype=np.float64),
-            np.asarray(view.hp[ei], dtype=np.float64),
-            np.asarray(view.energy[ei], dtype=np.float64),
-            np.asarray(view.unit_attack_cost[ei], dtype=np.float64),
+        out.append(
+            summary_row(view, ei, ai, energy[b], cost[b], None if ids is None else int(ids[b]))
         )
-        known = AgentTable(
-            ai.astype(np.int64),
-            np.asarray(view.alien_positions[ai], dtype=np.float64).reshape(-1, 2),
-            np.asarray(view.alien_hp[ai], dtype=np.float64),
-            energy[b, ai],
-            cost[b, ai],
-        )
-        out.append(KnowledgeSummary(explorers, known, None if ids is None else int(ids[b])))
     return out

@@ -28,9 +28,11 @@ import numpy.typing as npt
 
 from gutree.domain.explore.codes import ATTACK, DEFEND
 from gutree.domain.explore.contract import ExplorerOrders, ExplorerView
+from gutree.needs.config import NeedsConfig
 from gutree.needs.winning import winning_probability
 from gutree.policies.base import PolicyBase
 from gutree.policies.communication import Lists, closed_lists
+from gutree.policies.info import AlienEstimates
 from gutree.policies.knowledge import ENERGY_FLOOR, estimates_for, local_aliens, member_sums
 from gutree.policies.orders import OrderBuilder
 
@@ -88,11 +90,19 @@ def local_win_probability(
     boolean ``(B, n_e)`` mask) and known aliens."""
     cfg = policy.needs_config
     lists = members if isinstance(members, Lists) else Lists.from_dense(members)
-    kf = known.astype(np.float64)
     n = lists.sizes.astype(np.float64)
-    m = kf.sum(axis=1)
     e_exp = member_sums(np.asarray(view.energy, dtype=np.float64), lists) / n
     est = estimates_for(view, lists, policy.info, rng)
+    return win_at_means(cfg, e_exp, n, known, est)
+
+
+def win_at_means(
+    cfg: NeedsConfig, e_exp: FloatArray, n: FloatArray, known: BoolArray, est: AlienEstimates
+) -> FloatArray:
+    """W per decider from its ``n`` members' mean energy ``e_exp`` and its known aliens
+    (``known (B, n_a)``) at their mean estimated energy (floored)."""
+    kf = known.astype(np.float64)
+    m = kf.sum(axis=1)
     e_al = np.maximum((np.asarray(est.energy) * kf).sum(axis=1) / m, ENERGY_FLOOR)
     return winning_probability(
         cfg.explorer_gamma * e_exp,

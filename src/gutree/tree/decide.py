@@ -15,6 +15,7 @@ import numpy as np
 import numpy.typing as npt
 
 from gutree.games.batch import solve_valid_batch
+from gutree.games.equilibrium import BatchEquilibrium
 from gutree.tree.cp import situation_probabilities
 from gutree.tree.decision import Decision, LevelStep, make_step
 from gutree.tree.evaluate import LevelSolution, compute_payoffs
@@ -126,16 +127,7 @@ def decide_path(
     prefix = np.ones(batch_size)
     steps: list[list[LevelStep]] = [[] for _ in range(batch_size)]
     for i, level in enumerate(gut.levels):
-        l_i, m_i = level.shape
-        if batch_size == 1:
-            mats = compute_payoffs(level, states, 1, gut.paths(i)[unit])[:, 0]
-        else:
-            needed = np.unique(unit)
-            payoffs = compute_payoffs(level, states, batch_size, gut.paths(i)[needed])
-            mats = payoffs[bidx, np.searchsorted(needed, unit)]
-        eq = solve_valid_batch(mats)  # compute_payoffs has checked them
-        x = np.asarray(eq.row_strategies, dtype=np.float64).reshape(batch_size, l_i)
-        y = np.asarray(eq.col_strategies, dtype=np.float64).reshape(batch_size, m_i)
+        mats, eq, x, y = _level_equilibria(gut, i, states, batch_size, unit, bidx)
         probs = situation_probabilities(x, y)
         g, k = _choose(rule, x, y, probs, rng)
         prefix = prefix * probs[bidx, g, k]
@@ -198,6 +190,32 @@ def map_paths(gut: GUT, states: object, batch_size: int) -> npt.NDArray[np.int64
     return out
 
 
+def _level_equilibria(
+    gut: GUT,
+    i: int,
+    states: object,
+    batch_size: int,
+    unit: npt.NDArray[np.int64],
+    bidx: npt.NDArray[np.intp],
+) -> tuple[npt.NDArray[np.float64], BatchEquilibrium, npt.NDArray[np.float64],
+           npt.NDArray[np.float64]]:  # fmt: skip
+    """Level ``i``'s game of each state's unit ``unit[b]`` and its equilibrium, for the
+    descent rules: ``(mats (B, l, m), eq, x (B, l), y (B, m))``. One payoff computation
+    per distinct unit in the batch."""
+    level = gut.levels[i]
+    l_i, m_i = level.shape
+    if batch_size == 1:
+        mats = compute_payoffs(level, states, 1, gut.paths(i)[unit])[:, 0]
+    else:
+        needed = np.unique(unit)
+        payoffs = compute_payoffs(level, states, batch_size, gut.paths(i)[needed])
+        mats = payoffs[bidx, np.searchsorted(needed, unit)]
+    eq = solve_valid_batch(mats)  # compute_payoffs has checked them
+    x = np.asarray(eq.row_strategies, dtype=np.float64).reshape(batch_size, l_i)
+    y = np.asarray(eq.col_strategies, dtype=np.float64).reshape(batch_size, m_i)
+    return mats, eq, x, y
+
+
 def rule_paths(
     gut: GUT,
     states: object,
@@ -211,16 +229,7 @@ def rule_paths(
     bidx = np.arange(batch_size)
     out = np.zeros((batch_size, len(gut.levels), 2), dtype=np.int64)
     for i, level in enumerate(gut.levels):
-        l_i, m_i = level.shape
-        if batch_size == 1:
-            mats = compute_payoffs(level, states, 1, gut.paths(i)[unit])[:, 0]
-        else:
-            needed = np.unique(unit)
-            payoffs = compute_payoffs(level, states, batch_size, gut.paths(i)[needed])
-            mats = payoffs[bidx, np.searchsorted(needed, unit)]
-        eq = solve_valid_batch(mats)
-        x = np.asarray(eq.row_strategies, dtype=np.float64).reshape(batch_size, l_i)
-        y = np.asarray(eq.col_strategies, dtype=np.float64).reshape(batch_size, m_i)
+        _, _, x, y = _level_equilibria(gut, i, states, batch_size, unit, bidx)
         g, k = _choose(rule, x, y, situation_probabilities(x, y), rng)
         out[:, i, 0], out[:, i, 1] = g, k
         unit = child_index(level, unit, g, k)

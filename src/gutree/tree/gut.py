@@ -96,14 +96,9 @@ class GUT:
         """
         from gutree.tree.decide import decide_map, decide_path
 
-        _check_batch(batch_size)
-        if rule not in RULES:
-            raise ValueError(f"rule: must be one of 'map', 'greedy', 'sample', got {rule!r}")
+        _check_call(batch_size, rule, rng)
         if rule == "map":
             return decide_map(self, states, batch_size)
-        if rule == "sample" and not isinstance(rng, np.random.Generator):
-            got = "None" if rng is None else type(rng).__name__
-            raise ValueError(f"rng: rule 'sample' requires a numpy.random.Generator, got {got}")
         return decide_path(self, states, batch_size, rule, rng)
 
     def decide_paths(
@@ -118,14 +113,9 @@ class GUT:
         one :class:`~gutree.tree.Decision` a state (for large batches)."""
         from gutree.tree.decide import map_paths, rule_paths
 
-        _check_batch(batch_size)
-        if rule not in RULES:
-            raise ValueError(f"rule: must be one of 'map', 'greedy', 'sample', got {rule!r}")
+        _check_call(batch_size, rule, rng)
         if rule == "map":
             return map_paths(self, states, batch_size)
-        if rule == "sample" and not isinstance(rng, np.random.Generator):
-            got = "None" if rng is None else type(rng).__name__
-            raise ValueError(f"rng: rule 'sample' requires a numpy.random.Generator, got {got}")
         return rule_paths(self, states, batch_size, rule, rng)
 
     def decide_one(
@@ -133,6 +123,16 @@ class GUT:
     ) -> Decision:
         """``decide(state, batch_size=1, ...)[0]``: for a batch holding one state."""
         return self.decide(state, 1, rule, rng)[0]
+
+
+def _check_call(batch_size: int, rule: str, rng: np.random.Generator | None) -> None:
+    """The arguments of :meth:`GUT.decide` and :meth:`GUT.decide_paths`."""
+    _check_batch(batch_size)
+    if rule not in RULES:
+        raise ValueError(f"rule: must be one of 'map', 'greedy', 'sample', got {rule!r}")
+    if rule == "sample" and not isinstance(rng, np.random.Generator):
+        got = "None" if rng is None else type(rng).__name__
+        raise ValueError(f"rng: rule 'sample' requires a numpy.random.Generator, got {got}")
 
 
 def _check_batch(batch_size: int) -> None:

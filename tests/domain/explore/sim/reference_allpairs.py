@@ -36,7 +36,7 @@ from gutree.domain.explore.env.spaces import (
 )
 from gutree.domain.explore.sim.params import EV_ALIEN, EV_DONE, EV_EXPLORER
 from gutree.domain.explore.sim.params import INDEX as I
-from gutree.domain.explore.sim.perception import dist2, in_range
+from gutree.domain.explore.sim.perception import _contacts_pairs, dist2, in_range
 from gutree.domain.explore.sim.rules.bodies import MAX_PASSES, _one_pass_all
 from gutree.domain.explore.sim.rules.combat import fight
 from gutree.domain.explore.sim.rules.disengage import disengage
@@ -71,27 +71,10 @@ def graph_dense(pos, alive, radius):  # type: ignore[no-untyped-def]
 
 @compiled
 def contacts(pos, alive, n_e, e_range2, a_range2, seen, sees, now):  # type: ignore[no-untyped-def]
-    """One pass over the living explorer-alien pairs (the tick loop's perception).
-
-    Fills ``seen[j]`` (alien j perceived by some explorer), ``sees[j]`` (alien j
-    perceives some explorer) and ``now[i]`` (explorer i perceives some alien).
-    """
-    n = pos.shape[0]
+    """One pass over every living explorer-alien pair (the tick loop's perception): the
+    simulator's own all-pairs loop, which it uses for small teams."""
     now[:] = False
-    for j in range(n_e, n):
-        seen[j - n_e] = False
-        sees[j - n_e] = False
-        if not alive[j]:
-            continue
-        for i in range(n_e):
-            if not alive[i]:
-                continue
-            d2 = dist2(pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1])
-            if d2 <= e_range2:
-                seen[j - n_e] = True
-                now[i] = True
-            if d2 <= a_range2:
-                sees[j - n_e] = True
+    _contacts_pairs(pos, alive, n_e, e_range2, a_range2, seen, sees, now)
 
 
 @compiled

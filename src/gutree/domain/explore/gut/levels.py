@@ -170,6 +170,19 @@ def build_explore_gut(config: NeedsConfig | None = None, decision_model: str = "
     )
 
 
+def _tree_inputs(
+    batch: BatchedSummary, cfg: NeedsConfig, model: str, rule: str
+) -> tuple[ExploreFeatures, GUT, bool]:
+    """The features of ``batch``, the GUT of ``model`` and whether it is the authors'
+    code (decided by pure strategies, so ``rule`` is checked here; the paper's model
+    checks it in :meth:`GUT.decide`)."""
+    authors = model == "authors-code"
+    if authors and rule not in TREE_RULES:
+        raise ValueError(f"rule: must be one of {TREE_RULES}, got {rule!r}")
+    feats = explore_features(batch, cfg, merged_lists=authors)
+    return feats, build_explore_gut(cfg, model), authors
+
+
 def decide_explore(
     summaries: KnowledgeSummary | Sequence[KnowledgeSummary],
     config: NeedsConfig | None = None,
@@ -200,15 +213,9 @@ def decide_explore(
     out: list[ExploreDecision | None] = [None] * len(items)
     if engaged:
         batch = everyone if len(engaged) == len(items) else stack([items[i] for i in engaged])
-        authors = model == "authors-code"
-        feats = explore_features(batch, cfg, merged_lists=authors)
-        gut = build_explore_gut(cfg, model)
-        if authors:
-            if rule not in TREE_RULES:
-                raise ValueError(f"rule: must be one of {TREE_RULES}, got {rule!r}")
-            tree = decide_pure(gut, feats, len(engaged))
-        else:
-            tree = gut.decide(feats, len(engaged), rule, rng)
+        feats, gut, authors = _tree_inputs(batch, cfg, model, rule)
+        n = len(engaged)
+        tree = decide_pure(gut, feats, n) if authors else gut.decide(feats, n, rule, rng)
         for j, i in enumerate(engaged):
             out[i] = to_explore_decision(items[i], tree[j], feats, j, cfg, levels[i], model)
     return [
@@ -247,15 +254,8 @@ def decide_batch(
     model = check_decision_model(decision_model)
     cfg = DEFAULT_CONFIG if config is None else config
     b = batch.batch_size
-    authors = model == "authors-code"
-    feats = explore_features(batch, cfg, merged_lists=authors)
-    gut = build_explore_gut(cfg, model)
-    if authors:
-        if rule not in TREE_RULES:
-            raise ValueError(f"rule: must be one of {TREE_RULES}, got {rule!r}")
-        path = pure_paths(gut, feats, b)
-    else:
-        path = gut.decide_paths(feats, b, rule, rng)
+    feats, gut, authors = _tree_inputs(batch, cfg, model, rule)
+    path = pure_paths(gut, feats, b) if authors else gut.decide_paths(feats, b, rule, rng)
     r_row = path[:, 1, 0]
     groups = path[:, 2, 0] + 1
     m = feats.m.astype(np.int64)
