@@ -145,7 +145,8 @@ def explorer_orders(  # type: ignore[no-untyped-def]
             return -1
     reach = math.sqrt(sense2)
     aliens = build(pos, alive, n_e, pos.shape[0], reach)
-    cand, seen_list = scratch(aliens), scratch(aliens)
+    work = np.empty(2 * aliens[1].shape[0], dtype=np.int64)  # one allocation for both
+    cand, seen_list = work[: aliens[1].shape[0]], work[aliens[1].shape[0] :]
     all_a, one_a = aliens[1], one_cell(aliens)  # (as in build_obs)
     n_seen = _seen_list(seen, n_e, seen_list) if team else 0
     changed = 0
@@ -254,8 +255,6 @@ def alien_orders(actions, pos, energy, hp, alive, n_e, sense2, cur_target, targe
     counts = np.zeros(n_e, dtype=np.int64)
     reach = math.sqrt(sense2)
     explorers, aliens = build(pos, alive, 0, n_e, reach), build(pos, alive, n_e, n, reach)
-    all_e, all_a = explorers[1], aliens[1]  # every living agent of a side (small worlds)
-    one_e, one_a = one_cell(explorers), one_cell(aliens)
     near_e, near_a = scratch(explorers), scratch(aliens)
     all_e, all_a = explorers[1], aliens[1]  # (as in build_obs)
     one_e, one_a = one_cell(explorers), one_cell(aliens)
@@ -341,13 +340,12 @@ def build_obs(  # type: ignore[no-untyped-def]
     e_range = q[Q.explorer_sensing_range]
     seen = perceived_by_team(pos, alive, n_e, e_range**2) if team else np.zeros(0, np.bool_)
     d2s = np.empty(n)
-    idx = np.empty(n, dtype=np.int64)
     reach = max(e_range, q[Q.alien_sensing_range])
     explorers, aliens = build(pos, alive, 0, n_e, reach), build(pos, alive, n_e, n, reach)
     all_e, all_a = explorers[1], aliens[1]  # every living agent of a side (small worlds)
     one_e, one_a = one_cell(explorers), one_cell(aliens)
-    cand, seen_list = np.empty(n, dtype=np.int64), np.empty(n, dtype=np.int64)
-    both = np.empty(2 * n, dtype=np.int64)
+    work = np.empty(5 * n, dtype=np.int64)  # one allocation (each costs ~40 ns)
+    idx, cand, seen_list, both = work[:n], work[n : 2 * n], work[2 * n : 3 * n], work[3 * n :]
     n_seen = _seen_list(seen, n_e, seen_list) if team else 0
     for r in range(agents.shape[0]):
         g = agents[r]

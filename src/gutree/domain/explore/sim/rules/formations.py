@@ -195,11 +195,14 @@ def formation_units(  # type: ignore[no-untyped-def]
     for i in range(n_e):
         free[i] = alive[i] and move[i] == ADVANCE
     grid = build(pos, free, 0, n_e, sense_range)  # candidates in index order
-    near, every, one = scratch(grid), grid[1], one_cell(grid)
+    every, one = grid[1], one_cell(grid)
+    near = every if one else scratch(grid)  # (one cell: no query, no buffer)
+    t = 0  # free explorers up to i (one cell: every[t - 1] == i, the later ones follow)
     for i in range(n_e):
         if not free[i]:
             continue
-        for k in every if one else gather(grid, pos[i, 0], pos[i, 1], sense_range, near):
+        t += 1
+        for k in every[t:] if one else gather(grid, pos[i, 0], pos[i, 1], sense_range, near):
             if k <= i or group[k] != group[i] or target[k] != target[i]:
                 continue
             if in_range(pos[i, 0], pos[i, 1], pos[k, 0], pos[k, 1], r2):
