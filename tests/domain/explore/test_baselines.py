@@ -100,3 +100,51 @@ def test_the_explorer_view_shows_truth_for_perceived_aliens_only() -> None:
     assert v.observation.tolist() == [[False, True], [True, False]]
     assert v.hp_asc == 0.0
     assert not v.positions.flags.writeable
+
+
+def _self_interested_reference(policy: SelfInterestedAliens, view, rng):  # type: ignore[no-untyped-def]
+    """The per-alien numpy loop that SelfInterestedAliens.decide compiled (the oracle)."""
+    target, mode = view.target.copy(), view.mode.copy()
+    needing = np.flatnonzero(view.needs_target)
+    draws = rng.random(needing.size)
+    n_e = view.explorer_hp.shape[0]
+    for k, j in enumerate(needing):
+        seen = np.flatnonzero(view.perceived[j])
+        if seen.size == 0:
+            target[j] = -1
+            continue
+        d = np.hypot(*(view.explorer_positions[seen] - view.positions[j]).T)
+        choice = int(seen[int(np.argmin(d))])
+        mode[j] = INDEPENDENT
+        if draws[k] < policy.dependent_prob:
+            mode[j] = DEPENDENT
+            mates = view.neighbour_graph.neighbours(int(j))
+            theirs = view.target[mates[view.target[mates] >= 0]]
+            theirs = theirs[view.perceived[j][theirs]] if theirs.size else theirs
+            if theirs.size:
+                choice = int(np.argmax(np.bincount(theirs, minlength=n_e)))
+        target[j] = choice
+    return target, mode
+
+
+@pytest.mark.parametrize("n", [3, 25, 120, 400])
+def test_self_interested_aliens_decide_as_the_per_alien_loop(n: int) -> None:
+    """Mid-trial views (random targets and modes, so that Dependent aliens find
+    neighbours' targets, ties included): the orders equal the numpy loop's, and the
+    random draws are the same."""
+    rng = np.random.default_rng(n)
+    for trial in range(6):
+        cfg = ExploreConfig.for_teams(n, n)
+        sim = Simulator(cfg, NearestExplorers(), SelfInterestedAliens(), trial)
+        sim.step(int(rng.integers(0, 400)))
+        s, n_e = sim.state, sim.state.n_explorers
+        lost = rng.random(s.n_aliens) < 0.5  # half lose their target: they need one
+        s.target[n_e:] = np.where(lost, -1, rng.integers(0, n_e, s.n_aliens))
+        s.target[n_e:][rng.random(s.n_aliens) < 0.3] = rng.integers(0, 3)  # ties, crowds
+        view = sim.alien_view()
+        for prob in (0.0, 0.5, 1.0):
+            policy = SelfInterestedAliens(dependent_prob=prob)
+            want = _self_interested_reference(policy, view, np.random.default_rng(trial))
+            got = policy.decide(view, np.random.default_rng(trial))
+            assert np.array_equal(got.target, want[0]) and np.array_equal(got.mode, want[1])
+            assert view.needs_target.any()

@@ -7,11 +7,13 @@ the interaction table, so that a reader sees whether the GUT beats the obvious a
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
 
+from gutree._jit import compiled
 from gutree.domain.explore.codes import ADVANCE, ATTACK, DEPENDENT, INDEPENDENT, PATROL
 from gutree.domain.explore.contract import AlienOrders, AlienView, ExplorerOrders, ExplorerView
 from gutree.domain.explore.sim.rules.formations import assign_groups
@@ -136,29 +138,57 @@ class SelfInterestedAliens(_Stateless):
 
     def decide(self, view: AlienView, rng: np.random.Generator) -> AlienOrders:
         """Keep valid targets; otherwise nearest (Independent) or neighbours' (Dependent)."""
-        target = view.target.copy()
-        mode = view.mode.copy()
+        target = view.target.astype(np.int64)  # (copies)
+        mode = view.mode.astype(np.int64)
         needing = np.flatnonzero(view.needs_target)
         draws = rng.random(needing.size)
-        n_e = view.explorer_hp.shape[0]
-        for k, j in enumerate(needing):
-            seen = np.flatnonzero(view.perceived[j])
-            if seen.size == 0:
-                target[j] = -1
-                continue
-            d = np.hypot(*(view.explorer_positions[seen] - view.positions[j]).T)
-            nearest = int(seen[int(np.argmin(d))])
-            choice = nearest
-            mode[j] = INDEPENDENT
-            if draws[k] < self.dependent_prob:
-                mode[j] = DEPENDENT
-                mates = view.neighbour_graph.neighbours(int(j))
-                theirs = view.target[mates[view.target[mates] >= 0]]
-                theirs = theirs[view.perceived[j][theirs]] if theirs.size else theirs
-                if theirs.size:
-                    choice = int(np.argmax(np.bincount(theirs, minlength=n_e)))
-            target[j] = choice
-        return AlienOrders(target.astype(np.int64), mode.astype(np.int64))
+        graph = view.neighbour_graph
+        _choose(needing, draws, self.dependent_prob, view.perceived, view.positions,
+                view.explorer_positions, view.target, graph.indptr, graph.indices, target,
+                mode)  # fmt: skip
+        return AlienOrders(target, mode)
+
+
+@compiled
+def _choose(  # type: ignore[no-untyped-def]
+    needing, draws, dependent_prob, perceived, positions, explorers, current, indptr,
+    indices, target, mode,
+):  # fmt: skip
+    """:meth:`SelfInterestedAliens.decide` for every alien of ``needing`` (in order; the
+    k-th uses ``draws[k]``), writing ``target`` and ``mode``: one compiled loop instead of
+    numpy calls an alien (at 1,000 a side those calls cost more than the ticks). Ties go
+    as in numpy's ``argmin`` / ``argmax``: the first, so the lower explorer index."""
+    n_e = explorers.shape[0]
+    counts = np.zeros(n_e, dtype=np.int64)
+    for k in range(needing.shape[0]):
+        j = needing[k]
+        nearest, best = -1, np.inf
+        for i in range(n_e):
+            if perceived[j, i]:
+                d = math.hypot(explorers[i, 0] - positions[j, 0], explorers[i, 1] - positions[j, 1])
+                if d < best or nearest < 0:
+                    nearest, best = i, d
+        if nearest < 0:
+            target[j] = -1
+            continue
+        choice = nearest
+        mode[j] = INDEPENDENT
+        if draws[k] < dependent_prob:
+            mode[j] = DEPENDENT
+            top, top_count = -1, 0  # the most common target the alien perceives
+            for q in range(indptr[j], indptr[j + 1]):
+                t = current[indices[q]]
+                if t >= 0 and perceived[j, t]:
+                    counts[t] += 1
+                    if counts[t] > top_count or (counts[t] == top_count and t < top):
+                        top, top_count = t, counts[t]
+            for q in range(indptr[j], indptr[j + 1]):  # reset for the next alien
+                t = current[indices[q]]
+                if t >= 0:
+                    counts[t] = 0
+            if top >= 0:
+                choice = top
+        target[j] = choice
 
 
 __all__ = ["NearestExplorers", "RushExplorers", "SelfInterestedAliens"]

@@ -135,6 +135,24 @@ def _span(q, m, o, c, n):  # type: ignore[no-untyped-def]
 
 
 @compiled(inline="always")
+def span(geom, qx, qy, r):  # type: ignore[no-untyped-def]
+    """:func:`cells` from the grid's ``geom`` (``grid[2]``), for loops that hold the
+    grid's arrays themselves: a look into the grid's tuple costs reference counts, about
+    40 ns, more than a query of a sparse grid."""
+    x0, y0, c = geom[0], geom[1], geom[2]
+    m = r * (1.0 + MARGIN) + MARGIN * (abs(qx) + abs(qy) + abs(x0) + abs(y0))
+    xa, xb = _span(qx, m, x0, c, int(geom[3]))
+    ya, yb = _span(qy, m, y0, c, int(geom[4]))
+    return xa, xb, ya, yb
+
+
+@compiled(inline="always")
+def cell_at(geom, x, y):  # type: ignore[no-untyped-def]
+    """:func:`cell_of` from the grid's ``geom`` (see :func:`span`)."""
+    return _cell(x, y, geom[0], geom[1], geom[2], int(geom[3]), int(geom[4]))
+
+
+@compiled(inline="always")
 def cells(grid, qx, qy, r):  # type: ignore[no-untyped-def]
     """The cells a query of radius ``r`` at ``(qx, qy)`` visits, ``(xa, xb, ya, yb)``
     inclusive (``xb < xa`` or ``yb < ya``: none); cell ``(cx, cy)`` holds
@@ -202,4 +220,5 @@ def _merge(items, heads, ends, runs, out):  # type: ignore[no-untyped-def]
     return m
 
 
-__all__ = ["MARGIN", "ONE_CELL", "build", "cell_of", "cells", "gather", "one_cell", "scratch"]
+__all__ = ["MARGIN", "ONE_CELL", "build", "cell_at", "cell_of", "cells", "gather", "one_cell"]
+__all__ += ["scratch", "span"]

@@ -49,7 +49,7 @@ import math
 import numpy as np
 
 from gutree._jit import compiled
-from gutree.domain.explore.sim.grid import build, cell_of, cells, scratch
+from gutree.domain.explore.sim.grid import build, cell_at, scratch, span
 from gutree.domain.explore.sim.params import INDEX as I
 from gutree.domain.explore.sim.rules.edge import push_out
 
@@ -127,9 +127,10 @@ def _one_pass(pos, alive, p, polys_e, polys_a, n_e, before, now):  # type: ignor
     n = pos.shape[0]
     reach_max = 2.0 * max(e_body, a_body)
     grid = build(pos, alive, 0, n, reach_max + SLACK)
+    starts, items, geom = grid[0], grid[1], grid[2]  # (once: a look into the tuple costs)
     near = scratch(grid)
     home = pos.copy()  # the positions the grid holds
-    hot = _hot(grid, home, alive, before, now)
+    hot = _hot(geom, home, alive, before, now)
     drift = 0.0  # the farthest any agent has been pushed from its home since
     moved = False
     for i in range(n):
@@ -138,8 +139,8 @@ def _one_pass(pos, alive, p, polys_e, polys_a, n_e, before, now):  # type: ignor
         r_i = _radius(i, n_e, e_body, a_body)
         ax, ay = pos[i, 0], pos[i, 1]
         clean = not (before[i] or now[i])
-        m = _row(grid, pos, i, ax, ay, reach_max + drift + SLACK, r_i, n_e, e_body, a_body,
-                 clean, hot, before, now, near)  # fmt: skip
+        m = _row(starts, items, geom, pos, i, ax, ay, reach_max + drift + SLACK, r_i, n_e,
+                 e_body, a_body, clean, hot, before, now, near)  # fmt: skip
         q = 0
         while q < m:
             j = near[q]
@@ -155,36 +156,39 @@ def _one_pass(pos, alive, p, polys_e, polys_a, n_e, before, now):  # type: ignor
                 if change & bit and not now[k]:
                     now[k] = True
                     if not before[k]:
-                        hot[cell_of(grid, home[k, 0], home[k, 1])] += 1
+                        hot[cell_at(geom, home[k, 0], home[k, 1])] += 1
                 drift = max(drift, math.hypot(pos[k, 0] - home[k, 0], pos[k, 1] - home[k, 1]))
             if drift > reach_max:  # the grid is stale: rebuild it where the agents are
                 grid = build(pos, alive, 0, n, reach_max + SLACK)
+                starts, items, geom = grid[0], grid[1], grid[2]
                 home[:] = pos
-                hot = _hot(grid, home, alive, before, now)
+                hot = _hot(geom, home, alive, before, now)
                 drift = 0.0
             elif not (clean and now[i]) and math.hypot(pos[i, 0] - ax, pos[i, 1] - ay) <= SLACK:
                 continue
             clean = False  # i moved (or the grid changed): the rest of its row from here
             ax, ay = pos[i, 0], pos[i, 1]
-            m = _row(grid, pos, j, ax, ay, reach_max + drift + SLACK, r_i, n_e, e_body,
-                     a_body, False, hot, before, now, near)  # fmt: skip
+            m = _row(starts, items, geom, pos, j, ax, ay, reach_max + drift + SLACK, r_i, n_e,
+                     e_body, a_body, False, hot, before, now, near)  # fmt: skip
             q = 0
     return moved
 
 
 @compiled
-def _hot(grid, home, alive, before, now):  # type: ignore[no-untyped-def]
-    """Per cell of ``grid``, the agents it holds that have moved (``before`` or ``now``)."""
-    hot = np.zeros(grid[0].shape[0] - 1, dtype=np.int64)
+def _hot(geom, home, alive, before, now):  # type: ignore[no-untyped-def]
+    """Per cell of the grid of ``geom``, the agents it holds that have moved (``before``
+    or ``now``)."""
+    hot = np.zeros(int(geom[3]) * int(geom[4]), dtype=np.int64)
     for k in range(home.shape[0]):
         if alive[k] and (before[k] or now[k]):
-            hot[cell_of(grid, home[k, 0], home[k, 1])] += 1
+            hot[cell_at(geom, home[k, 0], home[k, 1])] += 1
     return hot
 
 
 @compiled(inline="always")
 def _row(  # type: ignore[no-untyped-def]
-    grid, pos, after, ax, ay, r, r_i, n_e, e_body, a_body, clean, hot, before, now, out,
+    starts, items, geom, pos, after, ax, ay, r, r_i, n_e, e_body, a_body, clean, hot, before,
+    now, out,
 ):  # fmt: skip
     """Write to ``out``, in increasing index order, the agents ``j > after`` of the cells
     within ``r`` of ``(ax, ay)`` that lie within ``r_i + r_j + SLACK`` of it (every ``j``
@@ -192,9 +196,8 @@ def _row(  # type: ignore[no-untyped-def]
     triangle inequality), only those that have moved if ``clean``; return their number.
     Testing before ordering keeps the sort to the few bodies in contact instead of
     merging every cell's agents."""
-    starts, items = grid[0], grid[1]
-    nx = int(grid[2][3])
-    xa, xb, ya, yb = cells(grid, ax, ay, r)
+    nx = int(geom[3])
+    xa, xb, ya, yb = span(geom, ax, ay, r)
     if clean:
         warm = 0
         for cy in range(ya, yb + 1):
