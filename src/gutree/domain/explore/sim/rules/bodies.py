@@ -29,7 +29,10 @@ second pass on, a pair of which neither agent has moved since the pass before is
 cost a look at the per-cell counts of agents that moved. A pass counts as made when it
 moves a body; a push that the map's edge or the mountains cancel for both agents moves
 nothing (the positions are the same as when such pushes counted: a pass that moves nothing
-is followed by identical passes).
+is followed by identical passes). Before the first pass of a world above
+:data:`SMALL_BODIES`, :func:`_any_overlap` looks for one pair that overlaps by more than
+:data:`SLOP`; when there is none the first pass would push nothing, so no pass runs (the
+result is the same; the test costs less than half a pass).
 
 Cost (measured 2026-12-15, one pass, explore_v1): over all pairs 2.2 us at 25 a side, 76
 us at 150, 245 us at 250 and 3.5 ms at 1,000 in a crowded GUT (FC) world; the grid 102
@@ -81,6 +84,8 @@ def separate(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-d
     small = pos.shape[0] <= SMALL_BODIES
     before = np.ones(pos.shape[0], dtype=np.bool_)  # moved in the pass before: all, at first
     now = np.zeros(pos.shape[0], dtype=np.bool_)
+    if not small and not _any_overlap(pos, alive, p, n_e):
+        return 0  # the first pass would push nothing: it is not needed
     for k in range(MAX_PASSES):
         if small:
             moved = _one_pass_all(pos, alive, p, polys_e, polys_a, n_e)
@@ -172,6 +177,33 @@ def _one_pass(pos, alive, p, polys_e, polys_a, n_e, before, now):  # type: ignor
                      e_body, a_body, False, hot, before, now, near)  # fmt: skip
             q = 0
     return moved
+
+
+@compiled
+def _any_overlap(pos, alive, p, n_e):  # type: ignore[no-untyped-def]
+    """Whether any pair of living bodies overlaps by more than SLOP (the passes' test).
+    If none does, a pass pushes nothing, so :func:`separate` runs none: in open ground
+    most ticks of a large world are such ticks, and this test costs less than half an
+    ordered pass (cells one body diameter wide, rows tested unordered, the first overlap
+    ends it; 2,000 settled bodies: separate 217 -> 94 us)."""
+    e_body, a_body = p[I.explorer_body_radius], p[I.alien_body_radius]
+    n = pos.shape[0]
+    reach_max = 2.0 * max(e_body, a_body)
+    grid = build(pos, alive, 0, n, reach_max)
+    starts, items, geom = grid[0], grid[1], grid[2]
+    nx = int(geom[3])
+    for i in range(n):
+        if not alive[i]:
+            continue
+        r_i = _radius(i, n_e, e_body, a_body)
+        xa, xb, ya, yb = span(geom, pos[i, 0], pos[i, 1], reach_max)
+        for cy in range(ya, yb + 1):
+            for cx in range(xa, xb + 1):
+                for t in range(starts[cy * nx + cx], starts[cy * nx + cx + 1]):
+                    j = items[t]
+                    if j > i and _overlapping(i, j, r_i + _radius(j, n_e, e_body, a_body), pos):
+                        return True
+    return False
 
 
 @compiled
