@@ -138,7 +138,10 @@ def _span(q, m, o, c, n):  # type: ignore[no-untyped-def]
 def span(geom, qx, qy, r):  # type: ignore[no-untyped-def]
     """:func:`cells` from the grid's ``geom`` (``grid[2]``), for loops that hold the
     grid's arrays themselves: a look into the grid's tuple costs reference counts, about
-    40 ns, more than a query of a sparse grid."""
+    40 ns, more than a query of a sparse grid. The cells ``xa..xb`` of a row ``cy`` are
+    consecutive, so their agents are the one run ``items[starts[cy * nx + xa]:starts[cy *
+    nx + xb + 1]]`` (ascending within each cell, not across cells): a loop whose result
+    does not depend on the order of the candidates (flags, counts) reads a row at once."""
     x0, y0, c = geom[0], geom[1], geom[2]
     m = r * (1.0 + MARGIN) + MARGIN * (abs(qx) + abs(qy) + abs(x0) + abs(y0))
     xa, xb = _span(qx, m, x0, c, int(geom[3]))

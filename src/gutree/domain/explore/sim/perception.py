@@ -33,7 +33,7 @@ from gutree._jit import compiled
 from gutree.domain.explore.codes import BoolArray, FloatArray
 from gutree.domain.explore.config import ExploreConfig
 from gutree.domain.explore.contract import Adjacency, AlienView, ExplorerView
-from gutree.domain.explore.sim.grid import build, gather, one_cell, scratch
+from gutree.domain.explore.sim.grid import build, span
 from gutree.domain.explore.sim.state import ExploreState
 
 
@@ -98,19 +98,23 @@ def _contacts_grid(pos, alive, n_e, e_range2, a_range2, seen, sees, now):  # typ
     n = pos.shape[0]
     reach = math.sqrt(max(e_range2, a_range2))
     grid = build(pos, alive, 0, n_e, reach)
-    near = scratch(grid)
+    starts, items, geom = grid[0], grid[1], grid[2]  # (once: see grid.span)
+    nx = int(geom[3])
     for j in range(n_e, n):
         seen[j - n_e] = False
         sees[j - n_e] = False
         if not alive[j]:
             continue
-        for i in gather(grid, pos[j, 0], pos[j, 1], reach, near):
-            d2 = dist2(pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1])
-            if d2 <= e_range2:
-                seen[j - n_e] = True
-                now[i] = True
-            if d2 <= a_range2:
-                sees[j - n_e] = True
+        xa, xb, ya, yb = span(geom, pos[j, 0], pos[j, 1], reach)
+        for cy in range(ya, yb + 1):  # flags only: the order of the pairs does not matter
+            for t in range(starts[cy * nx + xa], starts[cy * nx + xb + 1]):
+                i = items[t]
+                d2 = dist2(pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1])
+                if d2 <= e_range2:
+                    seen[j - n_e] = True
+                    now[i] = True
+                if d2 <= a_range2:
+                    sees[j - n_e] = True
 
 
 @compiled
@@ -120,13 +124,19 @@ def perceived_by_team(pos, alive, n_e, range2):  # type: ignore[no-untyped-def]
     out = np.zeros(n - n_e, dtype=np.bool_)
     reach = math.sqrt(range2)
     grid = build(pos, alive, 0, n_e, reach)
-    near, every, one = scratch(grid), grid[1], one_cell(grid)  # (see grid.one_cell)
+    starts, items, geom = grid[0], grid[1], grid[2]  # (once: see grid.span)
+    nx = int(geom[3])
     for j in range(n_e, n):
         if not alive[j]:
             continue
-        for i in every if one else gather(grid, pos[j, 0], pos[j, 1], reach, near):
-            if in_range(pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1], range2):
-                out[j - n_e] = True
+        xa, xb, ya, yb = span(geom, pos[j, 0], pos[j, 1], reach)
+        for cy in range(ya, yb + 1):  # a flag: the order of the candidates does not matter
+            for t in range(starts[cy * nx + xa], starts[cy * nx + xb + 1]):
+                i = items[t]
+                if in_range(pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1], range2):
+                    out[j - n_e] = True
+                    break
+            if out[j - n_e]:
                 break
     return out
 
@@ -150,13 +160,17 @@ def _within(a, alive_a, b, alive_b, range2):  # type: ignore[no-untyped-def]
         return _within_pairs(a, alive_a, b, alive_b, range2, out)
     reach = math.sqrt(range2)
     grid = build(b, alive_b, 0, b.shape[0], reach)
-    near = scratch(grid)
+    starts, items, geom = grid[0], grid[1], grid[2]  # (once: see grid.span)
+    nx = int(geom[3])
     for i in range(a.shape[0]):
         if not alive_a[i]:
             continue
-        for j in gather(grid, a[i, 0], a[i, 1], reach, near):
-            if in_range(a[i, 0], a[i, 1], b[j, 0], b[j, 1], range2):
-                out[i, j] = True
+        xa, xb, ya, yb = span(geom, a[i, 0], a[i, 1], reach)
+        for cy in range(ya, yb + 1):  # flags: the order does not matter
+            for t in range(starts[cy * nx + xa], starts[cy * nx + xb + 1]):
+                j = items[t]
+                if in_range(a[i, 0], a[i, 1], b[j, 0], b[j, 1], range2):
+                    out[i, j] = True
     return out
 
 
@@ -195,22 +209,30 @@ def neighbour_lists(pos, alive, range2):  # type: ignore[no-untyped-def]
         return _neighbour_pairs(pos, alive, range2)
     reach = math.sqrt(range2)
     grid = build(pos, alive, 0, n, reach)
-    near = scratch(grid)
+    starts, items, geom = grid[0], grid[1], grid[2]  # (once: see grid.span)
+    nx = int(geom[3])
     indptr = np.zeros(n + 1, dtype=np.int64)
     indices = np.empty(max(8 * n, 16), dtype=np.int64)
     for i in range(n):
         indptr[i + 1] = indptr[i]
         if not alive[i]:
             continue
-        for k in gather(grid, pos[i, 0], pos[i, 1], reach, near):
-            if k == i or not in_range(pos[i, 0], pos[i, 1], pos[k, 0], pos[k, 1], range2):
-                continue
-            if indptr[i + 1] == indices.shape[0]:
-                grown = np.empty(2 * indices.shape[0], dtype=np.int64)
-                grown[: indices.shape[0]] = indices
-                indices = grown
-            indices[indptr[i + 1]] = k
-            indptr[i + 1] += 1
+        xa, xb, ya, yb = span(geom, pos[i, 0], pos[i, 1], reach)
+        for cy in range(ya, yb + 1):  # a row's cells at once; the row is sorted below
+            for t in range(starts[cy * nx + xa], starts[cy * nx + xb + 1]):
+                k = items[t]
+                if k == i or not in_range(pos[i, 0], pos[i, 1], pos[k, 0], pos[k, 1], range2):
+                    continue
+                if indptr[i + 1] == indices.shape[0]:
+                    grown = np.empty(2 * indices.shape[0], dtype=np.int64)
+                    grown[: indices.shape[0]] = indices
+                    indices = grown
+                w = indptr[i + 1]  # insertion into the ascending row: the neighbours are
+                while w > indptr[i] and indices[w - 1] > k:  # a set, so sorted they are
+                    indices[w] = indices[w - 1]  # what the ordered query gave
+                    w -= 1
+                indices[w] = k
+                indptr[i + 1] += 1
     return indptr, indices[: indptr[n]].copy()
 
 
@@ -222,6 +244,13 @@ def graph(pos: FloatArray, alive: BoolArray, radius: float) -> Adjacency:
 
 def _ro(a: np.ndarray) -> np.ndarray:
     a = np.array(a, copy=True)
+    a.setflags(write=False)
+    return a
+
+
+def _frozen(a: np.ndarray) -> np.ndarray:
+    """``a`` itself, read-only: for an array made for the view alone (no copy; the
+    deciders x other side ``perceived`` matrix is the view's largest array)."""
     a.setflags(write=False)
     return a
 
@@ -255,7 +284,7 @@ def explorer_view(s: ExploreState, c: ExploreConfig) -> ExplorerView:
         group=_ro(s.group[e]),
         target=_ro(s.target[e]),
         move=_ro(s.move[e]),
-        perceived=_ro(perceived),
+        perceived=_frozen(perceived),
         alien_perceived=_ro(seen),
         alien_positions=_ro(s.pos[a] * mask[:, None]),
         alien_hp=_ro(s.hp[a] * mask),
@@ -289,7 +318,7 @@ def alien_view(s: ExploreState, c: ExploreConfig) -> AlienView:
         attack_ability=_ro(c.alien_gamma * s.energy[a]),
         target=_ro(tgt),
         mode=_ro(s.mode[a]),
-        perceived=_ro(perceived),
+        perceived=_frozen(perceived),
         explorer_positions=_ro(s.pos[e]),
         explorer_hp=_ro(s.hp[e]),
         explorer_energy=_ro(s.energy[e]),

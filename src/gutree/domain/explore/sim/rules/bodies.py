@@ -197,12 +197,11 @@ def _any_overlap(pos, alive, p, n_e):  # type: ignore[no-untyped-def]
             continue
         r_i = _radius(i, n_e, e_body, a_body)
         xa, xb, ya, yb = span(geom, pos[i, 0], pos[i, 1], reach_max)
-        for cy in range(ya, yb + 1):
-            for cx in range(xa, xb + 1):
-                for t in range(starts[cy * nx + cx], starts[cy * nx + cx + 1]):
-                    j = items[t]
-                    if j > i and _overlapping(i, j, r_i + _radius(j, n_e, e_body, a_body), pos):
-                        return True
+        for cy in range(ya, yb + 1):  # a row's cells at once (grid.span)
+            for t in range(starts[cy * nx + xa], starts[cy * nx + xb + 1]):
+                j = items[t]
+                if j > i and _overlapping(i, j, r_i + _radius(j, n_e, e_body, a_body), pos):
+                    return True
     return False
 
 
@@ -238,22 +237,21 @@ def _row(  # type: ignore[no-untyped-def]
         if warm == 0:
             return 0
     m = 0
-    for cy in range(ya, yb + 1):
-        for cx in range(xa, xb + 1):
-            for t in range(starts[cy * nx + cx], starts[cy * nx + cx + 1]):
-                j = items[t]
-                if j <= after or (clean and not (before[j] or now[j])):
-                    continue
-                lim = r_i + _radius(j, n_e, e_body, a_body) + SLACK
-                dx, dy = pos[j, 0] - ax, pos[j, 1] - ay
-                if dx * dx + dy * dy >= lim * lim:
-                    continue
-                w = m  # insertion into the ascending prefix
-                while w > 0 and out[w - 1] > j:
-                    out[w] = out[w - 1]
-                    w -= 1
-                out[w] = j
-                m += 1
+    for cy in range(ya, yb + 1):  # a row's cells at once (grid.span): sorted below
+        for t in range(starts[cy * nx + xa], starts[cy * nx + xb + 1]):
+            j = items[t]
+            if j <= after or (clean and not (before[j] or now[j])):
+                continue
+            lim = r_i + _radius(j, n_e, e_body, a_body) + SLACK
+            dx, dy = pos[j, 0] - ax, pos[j, 1] - ay
+            if dx * dx + dy * dy >= lim * lim:
+                continue
+            w = m  # insertion into the ascending prefix
+            while w > 0 and out[w - 1] > j:
+                out[w] = out[w - 1]
+                w -= 1
+            out[w] = j
+            m += 1
     return m
 
 
