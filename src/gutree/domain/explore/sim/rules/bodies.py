@@ -34,15 +34,17 @@ is followed by identical passes). Before the first pass of a world above
 :data:`SLOP`; when there is none the first pass would push nothing, so no pass runs (the
 result is the same; the test costs less than half a pass).
 
-Cost (measured 2026-12-15, one pass, explore_v1): over all pairs 2.2 us at 25 a side, 76
-us at 150, 245 us at 250 and 3.5 ms at 1,000 in a crowded GUT (FC) world; the grid 102
-us at 150, 225 us at 250 and about 1 ms at 1,000. Early in a trial (tick 30,
-NearestExplorers, no crowd yet) all pairs cost 80 us at 150 a side and 214 us at 250, the
-grid 60 and 107 us. Hence :data:`SMALL_BODIES` between the two crossovers (about 300
-bodies early, 480 in a crowd). At 1,000 a side a team pressed on its target
-is a crowd some 30 bodies across; pushes travel about one body a pass, so such ticks run
-all :data:`MAX_PASSES` passes and leave overlaps of up to 0.07 (measured at tick 600 of
-seed 1): the stated 0.01 holds at the paper's sizes, not in crowds of that size.
+Cost (measured 2026-12-18, explore_v1; both passes on the same crowd, the state of a
+NearestExplorers trial at tick 300 jolted by one step, passes run to the end): all pairs
+206 us at 50 a side, 584 at 75, 1,059 at 100, 4,098 at 200; the grid 303, 670, 1,026 and
+2,086 us. Early (tick 30): all pairs 50, 101, 174 and 444 us at 50, 75, 100 and 150 a
+side, the grid 57, 88, 105 and 173. Hence :data:`SMALL_BODIES` 160, between the two
+crossovers (about 130 bodies early, 200 in a crowd; on 2026-12-15, before the grid's pass
+read a row of cells at once, they were about 300 and 480). At 1,000 a side a team pressed
+on its target is a crowd some 30 bodies across; pushes travel about one body a pass, so
+such ticks run all :data:`MAX_PASSES` passes and leave overlaps of up to 0.07 (measured at
+tick 600 of seed 1): the stated 0.01 holds at the paper's sizes, not in crowds of that
+size.
 """
 
 from __future__ import annotations
@@ -67,7 +69,7 @@ STATED_OVERLAP = 0.01
 #: Agents in all up to which a pass loops over every pair (building a grid every pass
 #: costs more than the pairs of a small world; both give the same pushes, tested; where
 #: the two cost the same, see above).
-SMALL_BODIES = 400
+SMALL_BODIES = 160
 #: How far (map units) an agent may be pushed before its candidates are gathered again.
 SLACK = 2.0
 
