@@ -221,12 +221,13 @@ class Simulator:
         s.move[:n_e] = orders.move
         formation_units(s.pos, s.alive, s.group, s.target, s.move, n_e,
                         c.explorer_sensing_range, s.unit)  # fmt: skip
-        talk = s.alive[:n_e] & (s.energy[:n_e] > 0)
-        rounds = np.where(talk, orders.comm_rounds, 0)
-        new_e = np.maximum(0.0, s.energy[:n_e] - rounds * c.communication_cost)
-        s.counters[C_E_ENERGY] += float((s.energy[:n_e] - new_e).sum())
-        s.energy[:n_e] = new_e
-        s.counters[C_COMM] += float(rounds.sum())
+        if orders.comm_rounds.any():  # (no rounds: nothing to charge; the env's default)
+            talk = s.alive[:n_e] & (s.energy[:n_e] > 0)
+            rounds = np.where(talk, orders.comm_rounds, 0)
+            new_e = np.maximum(0.0, s.energy[:n_e] - rounds * c.communication_cost)
+            s.counters[C_E_ENERGY] += float((s.energy[:n_e] - new_e).sum())
+            s.energy[:n_e] = new_e
+            s.counters[C_COMM] += float(rounds.sum())
         s.counters[C_DECISIONS] += 1.0
         attack, defend = engaged_by_formation(s.alive, orders.target, orders.formation, n_e)
         s.counters[C_ATTACK_ORDERS] += attack
