@@ -90,21 +90,27 @@ def _mean_offset(formation: int, n: int, spacing: float, arm: int) -> tuple[floa
 
 
 @compiled(inline="always")
-def _unit_mean(mean, g, formation, n, spacing, arm):  # type: ignore[no-untyped-def]
-    """:func:`_mean_offset` of unit ``g``, computed once a tick per unit and formation
-    (``mean[g] = (formation, mx, my)``, formation -1 when not yet computed): the same
-    floats as computing it for every member, without the cost of the unit's size."""
+def _unit_mean(mean, g, formation, n, spacing, arm, cx, cy, tx, ty):  # type: ignore[no-untyped-def]
+    """:func:`_mean_offset` of unit ``g`` and the unit direction from its centroid
+    ``(cx, cy)`` to the treasure ``(tx, ty)``, computed once a tick per unit and formation
+    (``mean[g] = (formation, mx, my, fx, fy)``, formation -1 when not yet computed): the
+    same floats as computing them for every member, without the cost of the unit's size
+    (the direction's ``hypot`` was a fifth of an explorer's move)."""
     if mean[g, 0] != formation:
         mean[g, 1], mean[g, 2] = _mean_offset(formation, n, spacing, arm)
+        fx, fy, d = _unit(tx - cx, ty - cy)
+        if d == 0.0:
+            fx, fy = 1.0, 0.0
+        mean[g, 3], mean[g, 4] = fx, fy
         mean[g, 0] = formation
-    return mean[g, 1], mean[g, 2]
+    return mean[g, 1], mean[g, 2], mean[g, 3], mean[g, 4]
 
 
 @compiled(inline="always")
 def _desired(i, pos, alive, unit, target, formation, slot, move, cnt, cen, p, n_e, free, mean):  # type: ignore[no-untyped-def]
     """Point explorer i heads for and the route length checked for mountains; ``free``:
     the team has disengaged (every moving explorer heads for the treasure); ``mean``:
-    the units' mean slot offsets (:func:`_unit_mean`)."""
+    the units' mean slot offsets and directions (:func:`_unit_mean`)."""
     if move[i] == HOLD:
         return pos[i, 0], pos[i, 1], 0.0
     if move[i] == RETREAT and not free:
@@ -143,10 +149,8 @@ def _desired(i, pos, alive, unit, target, formation, slot, move, cnt, cen, p, n_
         dy = ty + vy * r
         route = math.hypot(dx - pos[i, 0], dy - pos[i, 1])
         return dx, dy, min(p[I.explorer_sensing_range], route)
-    fx, fy, d = _unit(p[I.treasure_x] - cen[g, 0], p[I.treasure_y] - cen[g, 1])
-    if d == 0.0:
-        fx, fy = 1.0, 0.0
-    mx, my = _unit_mean(mean, g, formation[i], cnt[g], sp, arm)
+    mx, my, fx, fy = _unit_mean(mean, g, formation[i], cnt[g], sp, arm, cen[g, 0], cen[g, 1],
+                                p[I.treasure_x], p[I.treasure_y])  # fmt: skip
     ox -= mx
     oy -= my
     dx = cen[g, 0] + ox * fx - oy * fy + fx * sp
@@ -169,7 +173,7 @@ def move_explorers(  # type: ignore[no-untyped-def]
     u = np.zeros((n_e, 2))
     dist = np.zeros(n_e)
     hit = np.full((n_e, 3), np.inf)
-    mean = np.full((max(n_e, 1), 3), -1.0)
+    mean = np.full((max(n_e, 1), 5), -1.0)
     for i in range(n_e):
         if not alive[i]:
             continue
