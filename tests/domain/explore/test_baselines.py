@@ -100,6 +100,8 @@ def test_the_explorer_view_shows_truth_for_perceived_aliens_only() -> None:
     assert v.observation.tolist() == [[False, True], [True, False]]
     assert v.hp_asc == 0.0
     assert not v.positions.flags.writeable
+    assert not v.perceived.flags.writeable  # frozen in place, not copied
+    assert not sim.alien_view().perceived.flags.writeable
 
 
 def _self_interested_reference(policy: SelfInterestedAliens, view, rng):  # type: ignore[no-untyped-def]
