@@ -145,9 +145,9 @@ def explorer_orders(  # type: ignore[no-untyped-def]
             return -1
     reach = math.sqrt(sense2)
     aliens = build(pos, alive, n_e, pos.shape[0], reach)
-    work = np.empty(2 * aliens[1].shape[0], dtype=np.int64)  # one allocation for both
-    cand, seen_list = work[: aliens[1].shape[0]], work[aliens[1].shape[0] :]
     all_a, one_a = aliens[1], one_cell(aliens)  # (as in build_obs)
+    work = np.empty(2 * all_a.shape[0], dtype=np.int64)  # one allocation for both
+    cand, seen_list = work[: all_a.shape[0]], work[all_a.shape[0] :]
     n_seen = _seen_list(seen, n_e, seen_list) if team else 0
     changed = 0
     for i in range(n_e):

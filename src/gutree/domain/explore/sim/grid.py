@@ -109,13 +109,6 @@ def _cell(x, y, x0, y0, c, nx, ny):  # type: ignore[no-untyped-def]
     return cy * nx + cx
 
 
-@compiled(inline="always")
-def cell_of(grid, x, y):  # type: ignore[no-untyped-def]
-    """The cell :func:`build` put an agent at ``(x, y)`` in (an agent the grid holds)."""
-    geom = grid[2]
-    return _cell(x, y, geom[0], geom[1], geom[2], int(geom[3]), int(geom[4]))
-
-
 @compiled
 def scratch(grid):  # type: ignore[no-untyped-def]
     """A buffer for :func:`gather`'s output (one slot per included agent)."""
@@ -136,9 +129,12 @@ def _span(q, m, o, c, n):  # type: ignore[no-untyped-def]
 
 @compiled(inline="always")
 def span(geom, qx, qy, r):  # type: ignore[no-untyped-def]
-    """:func:`cells` from the grid's ``geom`` (``grid[2]``), for loops that hold the
-    grid's arrays themselves: a look into the grid's tuple costs reference counts, about
-    40 ns, more than a query of a sparse grid. The cells ``xa..xb`` of a row ``cy`` are
+    """The cells a query of radius ``r`` at ``(qx, qy)`` visits, ``(xa, xb, ya, yb)``
+    inclusive (``xb < xa`` or ``yb < ya``: none), from the grid's ``geom`` (``grid[2]``);
+    cell ``(cx, cy)`` holds ``items[starts[cy * nx + cx]:starts[cy * nx + cx + 1]]``.
+    Loops that run many queries take ``starts``, ``items`` and ``geom`` out of the grid
+    once: a look into the grid's tuple costs reference counts, about 40 ns, more than a
+    query of a sparse grid. The cells ``xa..xb`` of a row ``cy`` are
     consecutive, so their agents are the one run ``items[starts[cy * nx + xa]:starts[cy *
     nx + xb + 1]]`` (ascending within each cell, not across cells): a loop whose result
     does not depend on the order of the candidates (flags, counts) reads a row at once."""
@@ -151,22 +147,9 @@ def span(geom, qx, qy, r):  # type: ignore[no-untyped-def]
 
 @compiled(inline="always")
 def cell_at(geom, x, y):  # type: ignore[no-untyped-def]
-    """:func:`cell_of` from the grid's ``geom`` (see :func:`span`)."""
+    """The cell :func:`build` put an agent at ``(x, y)`` in (an agent the grid holds),
+    from the grid's ``geom`` (see :func:`span`)."""
     return _cell(x, y, geom[0], geom[1], geom[2], int(geom[3]), int(geom[4]))
-
-
-@compiled(inline="always")
-def cells(grid, qx, qy, r):  # type: ignore[no-untyped-def]
-    """The cells a query of radius ``r`` at ``(qx, qy)`` visits, ``(xa, xb, ya, yb)``
-    inclusive (``xb < xa`` or ``yb < ya``: none); cell ``(cx, cy)`` holds
-    ``items[starts[cy * nx + cx]:starts[cy * nx + cx + 1]]``. For callers that test the
-    candidates before ordering them (the bodies); :func:`gather` orders them itself."""
-    geom = grid[2]
-    x0, y0, c = geom[0], geom[1], geom[2]
-    m = r * (1.0 + MARGIN) + MARGIN * (abs(qx) + abs(qy) + abs(x0) + abs(y0))
-    xa, xb = _span(qx, m, x0, c, int(geom[3]))
-    ya, yb = _span(qy, m, y0, c, int(geom[4]))
-    return xa, xb, ya, yb
 
 
 @compiled(inline="always")
@@ -188,7 +171,7 @@ def gather(grid, qx, qy, r, out):  # type: ignore[no-untyped-def]
         return grid[1]
     starts, items, geom, heads, ends = grid
     nx = int(geom[3])
-    xa, xb, ya, yb = cells(grid, qx, qy, r)
+    xa, xb, ya, yb = span(geom, qx, qy, r)
     runs = 0
     for cy in range(ya, yb + 1):
         for cx in range(xa, xb + 1):
@@ -223,5 +206,4 @@ def _merge(items, heads, ends, runs, out):  # type: ignore[no-untyped-def]
     return m
 
 
-__all__ = ["MARGIN", "ONE_CELL", "build", "cell_at", "cell_of", "cells", "gather", "one_cell"]
-__all__ += ["scratch", "span"]
+__all__ = ["MARGIN", "ONE_CELL", "build", "cell_at", "gather", "one_cell", "scratch", "span"]

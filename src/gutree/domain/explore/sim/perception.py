@@ -58,7 +58,9 @@ SMALL_PAIRS = 1024
 
 @compiled
 def _contacts_pairs(pos, alive, n_e, e_range2, a_range2, seen, sees, now):  # type: ignore[no-untyped-def]
-    """:func:`contacts` over every living pair (small teams)."""
+    """:func:`contacts` over every living pair (small teams). (The pair's flags are
+    written out here and in :func:`_contacts_grid` on purpose: as one inlined helper they
+    made a 25v25 tick 10% slower, 69 -> 77 us, measured 2026-12-19.)"""
     for j in range(n_e, pos.shape[0]):
         seen[j - n_e] = False
         sees[j - n_e] = False

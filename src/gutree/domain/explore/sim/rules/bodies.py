@@ -83,20 +83,20 @@ def _radius(k: int, n_e: int, e_body: float, a_body: float) -> float:
 def separate(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
     """Push overlapping bodies apart (module docstring; the loop calls it with bodies
     on only); returns the passes that moved a body."""
-    small = pos.shape[0] <= SMALL_BODIES
+    if pos.shape[0] <= SMALL_BODIES:
+        for k in range(MAX_PASSES):
+            if not _one_pass_all(pos, alive, p, polys_e, polys_a, n_e):
+                return k
+        return MAX_PASSES
+    if not _any_overlap(pos, alive, p, n_e):
+        return 0  # the first pass would push nothing: it is not needed
     before = np.ones(pos.shape[0], dtype=np.bool_)  # moved in the pass before: all, at first
     now = np.zeros(pos.shape[0], dtype=np.bool_)
-    if not small and not _any_overlap(pos, alive, p, n_e):
-        return 0  # the first pass would push nothing: it is not needed
     for k in range(MAX_PASSES):
-        if small:
-            moved = _one_pass_all(pos, alive, p, polys_e, polys_a, n_e)
-        else:
-            now[:] = False
-            moved = _one_pass(pos, alive, p, polys_e, polys_a, n_e, before, now)
-            before, now = now, before
-        if not moved:
+        now[:] = False
+        if not _one_pass(pos, alive, p, polys_e, polys_a, n_e, before, now):
             return k
+        before, now = now, before
     return MAX_PASSES
 
 

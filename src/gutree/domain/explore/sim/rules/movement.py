@@ -90,7 +90,7 @@ def _mean_offset(formation: int, n: int, spacing: float, arm: int) -> tuple[floa
 
 
 @compiled(inline="always")
-def _unit_mean(mean, g, formation, n, spacing, arm, cx, cy, tx, ty):  # type: ignore[no-untyped-def]
+def _unit_frame(mean, g, formation, n, spacing, arm, cx, cy, tx, ty):  # type: ignore[no-untyped-def]
     """:func:`_mean_offset` of unit ``g`` and the unit direction from its centroid
     ``(cx, cy)`` to the treasure ``(tx, ty)``, computed once a tick per unit and formation
     (``mean[g] = (formation, mx, my, fx, fy)``, formation -1 when not yet computed): the
@@ -110,7 +110,7 @@ def _unit_mean(mean, g, formation, n, spacing, arm, cx, cy, tx, ty):  # type: ig
 def _desired(i, pos, alive, unit, target, formation, slot, move, cnt, cen, p, n_e, free, mean):  # type: ignore[no-untyped-def]
     """Point explorer i heads for and the route length checked for mountains; ``free``:
     the team has disengaged (every moving explorer heads for the treasure); ``mean``:
-    the units' mean slot offsets and directions (:func:`_unit_mean`)."""
+    the units' mean slot offsets and directions (:func:`_unit_frame`)."""
     if move[i] == HOLD:
         return pos[i, 0], pos[i, 1], 0.0
     if move[i] == RETREAT and not free:
@@ -149,7 +149,7 @@ def _desired(i, pos, alive, unit, target, formation, slot, move, cnt, cen, p, n_
         dy = ty + vy * r
         route = math.hypot(dx - pos[i, 0], dy - pos[i, 1])
         return dx, dy, min(p[I.explorer_sensing_range], route)
-    mx, my, fx, fy = _unit_mean(mean, g, formation[i], cnt[g], sp, arm, cen[g, 0], cen[g, 1],
+    mx, my, fx, fy = _unit_frame(mean, g, formation[i], cnt[g], sp, arm, cen[g, 0], cen[g, 1],
                                 p[I.treasure_x], p[I.treasure_y])  # fmt: skip
     ox -= mx
     oy -= my
