@@ -37,7 +37,7 @@ from gutree.domain.explore.env.spaces import (
 from gutree.domain.explore.sim.params import EV_ALIEN, EV_DONE, EV_EXPLORER
 from gutree.domain.explore.sim.params import INDEX as I
 from gutree.domain.explore.sim.perception import _contacts_pairs, dist2, in_range
-from gutree.domain.explore.sim.rules.bodies import MAX_PASSES, _one_pass_all
+from gutree.domain.explore.sim.rules.bodies import MAX_PASSES, _overlapping, _push, _radius
 from gutree.domain.explore.sim.rules.combat import fight
 from gutree.domain.explore.sim.rules.disengage import disengage
 from gutree.domain.explore.sim.rules.formations import _root
@@ -145,9 +145,30 @@ def formation_units(  # type: ignore[no-untyped-def]
 
 
 @compiled
+def _one_pass_all(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
+    """One pass over every pair, in index order (the simulator's pass before its contact
+    lists); whether it moved a body. A pair's test and push are the simulator's."""
+    e_body, a_body = p[I.explorer_body_radius], p[I.alien_body_radius]
+    n = pos.shape[0]
+    moved = False
+    for i in range(n):
+        if not alive[i]:
+            continue
+        r_i = _radius(i, n_e, e_body, a_body)
+        for j in range(i + 1, n):
+            if not alive[j]:
+                continue
+            reach = r_i + _radius(j, n_e, e_body, a_body)
+            if _overlapping(i, j, reach, pos) and _push(i, j, reach, pos, p, polys_e,
+                                                        polys_a, n_e):  # fmt: skip
+                moved = True
+    return moved
+
+
+@compiled
 def separate(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
-    """Push overlapping bodies apart, every pass over every pair (the loop the grid's pass
-    must equal; the simulator's own all-pairs pass, used for small worlds)."""
+    """Push overlapping bodies apart, every pass over every pair (the loop the contact
+    lists' passes must equal)."""
     for k in range(MAX_PASSES):
         if not _one_pass_all(pos, alive, p, polys_e, polys_a, n_e):
             return k

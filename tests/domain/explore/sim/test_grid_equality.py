@@ -25,7 +25,6 @@ from gutree.domain.explore.env.spaces import N_OWN as OWN_WIDTH
 from gutree.domain.explore.sim import perception, simulator
 from gutree.domain.explore.sim.mountains import regular_polygon
 from gutree.domain.explore.sim.params import INDEX, pack_params
-from gutree.domain.explore.sim.rules import bodies
 from gutree.domain.explore.sim.rules.bodies import separate
 from gutree.domain.explore.sim.rules.formations import formation_units
 from gutree.policies import make_alien_policy, make_explorer_policy
@@ -156,14 +155,15 @@ def _bodies(wd: dict[str, Any]) -> None:
     assert k1 == k2 and np.array_equal(got, want)
 
 
-@pytest.mark.parametrize("k", range(6))
+@pytest.mark.parametrize("k", range(9))
 def test_crowded_bodies_equal_the_all_pairs_passes(k: int) -> None:
-    """Crowds pressed together (a team converging on its target), above SMALL_BODIES so
-    the grid's pass runs: pushes chain, the grid goes stale and is rebuilt, agents that
-    have not moved skip each other, and still every pass pushes what the all-pairs loop
-    pushes, bit for bit, with or without mountains."""
+    """Crowds pressed together (a team converging on its target), of 30 to 2,000 bodies
+    (k >= 6: at most 160, where the grid may be one cell): pushes chain, bodies on one
+    point are pushed far enough that the lists are made again, agents that have not
+    moved skip each other, and still every pass pushes what the all-pairs loop pushes,
+    bit for bit, with or without mountains."""
     rng = np.random.default_rng(np.random.SeedSequence([11, k]))
-    n = int(rng.integers(bodies.SMALL_BODIES + 1, 2001))
+    n = int(rng.integers(161, 2001) if k < 6 else rng.integers(30, 161))
     n_e = int(rng.integers(n // 4, 3 * n // 4))
     cols = int(np.ceil(np.sqrt(n)))
     spacing = 10.0 + rng.uniform(1e-6, 2.0)  # no pair overlaps on the lattice (reach <= 10)
@@ -184,7 +184,7 @@ def test_crowded_bodies_equal_the_all_pairs_passes(k: int) -> None:
     got, want = pos.copy(), pos.copy()
     k1 = separate(got, wd["alive"], p, polys_e, polys_a, n_e)
     k2 = ref.separate(want, wd["alive"], p, polys_e, polys_a, n_e)
-    assert k1 == k2 and k1 > 8 and np.array_equal(got, want)
+    assert k1 == k2 and k1 > (8 if k < 6 else 4) and np.array_equal(got, want)
 
 
 def _env_orders(wd: dict[str, Any]) -> None:

@@ -17,34 +17,37 @@ overlap above 1e-9 and so ran all 64 passes in every crowded tick: a GUT (FC) tr
 then. So a crowd limits who can reach a target, as colliders do: around an alien, only
 the explorers of the ring of bodies within attack range can hit it.
 
-The pairs of a pass come from a uniform grid (:mod:`..grid`) built at the start of the
-pass, in index order. Pushes move agents during the pass, so a query's radius is widened
-by how far any agent has moved since the grid was built (``drift``), and the row of
-agent ``i`` is gathered again once ``i`` itself has moved more than :data:`SLACK` from
-where its row was gathered (the grid is rebuilt once ``drift`` exceeds two body radii):
-every pair that overlaps when the loop over all pairs would test it is a candidate then,
-so the passes push the same pairs in the same order as that loop, bit for bit. From the
-second pass on, a pair of which neither agent has moved since the pass before is skipped
-(that pass tested the same two positions and moved neither), so agents that have settled
-cost a look at the per-cell counts of agents that moved. A pass counts as made when it
-moves a body; a push that the map's edge or the mountains cancel for both agents moves
-nothing (the positions are the same as when such pushes counted: a pass that moves nothing
-is followed by identical passes). Before the first pass of a world above
-:data:`SMALL_BODIES`, :func:`_any_overlap` looks for one pair that overlaps by more than
-:data:`SLOP`; when there is none the first pass would push nothing, so no pass runs (the
-result is the same; the test costs less than half a pass).
+A pass is the loop over every pair ``i < j`` in index order; it reads only the tick's
+**contact lists**: for each living ``i``, the living ``j > i`` within ``r_i + r_j +``
+:data:`SKIN` of it, ascending, made once at the start of the tick from a uniform grid
+(:mod:`..grid`; one cell, every pair in index order, for a few agents). A pair that is
+not listed was at least ``SKIN`` from touching, so it cannot overlap while no agent has
+moved more than ``SKIN / 2`` since; once one has (``drift``), the lists are made again
+where the agents are, with twice the margin (so a tick makes only a few, even where
+bodies start on one point), and the pass goes on from the pair it stopped at. So the
+passes push the same pairs in the same order as the loop over all pairs, bit for bit
+(tested against it on random worlds and crowds). From the second pass on, a pair of
+which neither agent has moved since the pass before is skipped (that pass tested the
+same two positions and moved neither). A pass counts as made when it moves a body; a
+push that the map's edge or the mountains cancel for both agents moves nothing (the
+positions are the same as when such pushes counted: a pass that moves nothing is
+followed by identical passes). Before the first pass, :func:`_any_overlap` looks for one
+pair that overlaps by more than :data:`SLOP`; when there is none the first pass would
+push nothing, so no pass runs (the result is the same; the test costs less than making
+the lists).
 
-Cost (measured 2026-12-18, explore_v1; both passes on the same crowd, the state of a
-NearestExplorers trial at tick 300 jolted by one step, passes run to the end): all pairs
-206 us at 50 a side, 584 at 75, 1,059 at 100, 4,098 at 200; the grid 303, 670, 1,026 and
-2,086 us. Early (tick 30): all pairs 50, 101, 174 and 444 us at 50, 75, 100 and 150 a
-side, the grid 57, 88, 105 and 173. Hence :data:`SMALL_BODIES` 160, between the two
-crossovers (about 130 bodies early, 200 in a crowd; on 2026-12-15, before the grid's pass
-read a row of cells at once, they were about 300 and 480). At 1,000 a side a team pressed
-on its target is a crowd some 30 bodies across; pushes travel about one body a pass, so
-such ticks run all :data:`MAX_PASSES` passes and leave overlaps of up to 0.07 (measured at
-tick 600 of seed 1): the stated 0.01 holds at the paper's sizes, not in crowds of that
-size.
+Cost (measured 2026-12-19, explore_v1; this phase's inputs recorded from
+NearestExplorers trials of seed 1: whole trials at 25 and 50 a side, ticks 5-505 at 100,
+5-205 at 250, 5-105 at 1,000; best of three runs interleaved with aca668d, whose passes
+gathered each row's candidates from the grid again every pass): 31, 89, 495, 369 and 280
+us a tick at 25, 50, 100, 250 and 1,000 a side, against 66, 264, 2,084, 2,269 and 1,386
+(2.1x, 3.0x, 4.2x, 6.1x and 5.0x less), the same positions bit for bit. A pass is now
+mostly its pushes (at 100 a side about 3,400 a tick over 36 passes on average, about 65
+ns each): the lists leave a few pair tests per body. At 1,000 a side a team pressed on
+its target is a crowd some 30 bodies across; pushes travel about one body a pass, so
+such ticks run all :data:`MAX_PASSES` passes and leave overlaps of up to 0.07 (measured
+at tick 600 of seed 1): the stated 0.01 holds at the paper's sizes, not in crowds of
+that size.
 """
 
 from __future__ import annotations
@@ -54,7 +57,7 @@ import math
 import numpy as np
 
 from gutree._jit import compiled
-from gutree.domain.explore.sim.grid import build, cell_at, scratch, span
+from gutree.domain.explore.sim.grid import build, span
 from gutree.domain.explore.sim.params import INDEX as I
 from gutree.domain.explore.sim.rules.edge import push_out
 
@@ -66,12 +69,13 @@ SLOP = 0.005
 MAX_PASSES = 64
 #: The overlap two living bodies may keep after a tick (map units; see above).
 STATED_OVERLAP = 0.01
-#: Agents in all up to which a pass loops over every pair (building a grid every pass
-#: costs more than the pairs of a small world; both give the same pushes, tested; where
-#: the two cost the same, see above).
-SMALL_BODIES = 160
-#: How far (map units) an agent may be pushed before its candidates are gathered again.
-SLACK = 2.0
+#: How far beyond touching (map units) a pair is kept in a tick's first contact lists;
+#: they are made again, with twice the margin, once two agents may have closed the gap
+#: (one has moved half the margin).
+SKIN = 2.0
+#: Rows of the contact lists longer than this are sorted by numpy, shorter ones by
+#: insertion.
+SHORT_ROW = 32
 
 
 @compiled(inline="always")
@@ -82,103 +86,120 @@ def _radius(k: int, n_e: int, e_body: float, a_body: float) -> float:
 @compiled
 def separate(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
     """Push overlapping bodies apart (module docstring; the loop calls it with bodies
-    on only); returns the passes that moved a body."""
-    if pos.shape[0] <= SMALL_BODIES:
-        for k in range(MAX_PASSES):
-            if not _one_pass_all(pos, alive, p, polys_e, polys_a, n_e):
-                return k
-        return MAX_PASSES
+    on only); returns the passes that moved a body.
+
+    Each pass pushes what a loop over every pair ``i < j`` in index order pushes, bit
+    for bit, by reading only the tick's contact lists (module docstring).
+    ``before[k]``: agent k moved in the pass before (all True at first); ``now[k]``: it
+    has moved in this one. A pair of which neither agent has moved since the pass before
+    is skipped: its test in that pass saw the same two positions and moved neither, so
+    it would move neither again."""
     if not _any_overlap(pos, alive, p, n_e):
         return 0  # the first pass would push nothing: it is not needed
-    before = np.ones(pos.shape[0], dtype=np.bool_)  # moved in the pass before: all, at first
-    now = np.zeros(pos.shape[0], dtype=np.bool_)
+    e_body, a_body = p[I.explorer_body_radius], p[I.alien_body_radius]
+    n = pos.shape[0]
+    first = np.empty(n + 1, dtype=np.int64)  # row i of the lists: others[first[i]:first[i + 1]]
+    skin = SKIN
+    others = _contact_lists(pos, alive, n_e, e_body, a_body, skin, first,
+                            np.empty(8 * n + 16, dtype=np.int64))  # fmt: skip
+    home = pos.copy()  # the positions the lists were made at
+    drift = 0.0  # at least the square of the farthest any agent is from its home
+    before = np.ones(n, dtype=np.bool_)
+    now = np.zeros(n, dtype=np.bool_)
     for k in range(MAX_PASSES):
-        now[:] = False
-        if not _one_pass(pos, alive, p, polys_e, polys_a, n_e, before, now):
+        moved = False
+        for i in range(n):
+            r_i = _radius(i, n_e, e_body, a_body)
+            q = first[i]
+            while q < first[i + 1]:
+                j = others[q]
+                q += 1
+                if not (before[i] or now[i] or before[j] or now[j]):
+                    continue
+                reach = r_i + _radius(j, n_e, e_body, a_body)
+                if not _overlapping(i, j, reach, pos):
+                    continue
+                change = _push(i, j, reach, pos, p, polys_e, polys_a, n_e)
+                if not change:
+                    continue
+                moved = True
+                for m, bit in ((i, 1), (j, 2)):
+                    if change & bit:
+                        now[m] = True
+                        dx, dy = pos[m, 0] - home[m, 0], pos[m, 1] - home[m, 1]
+                        drift = max(drift, dx * dx + dy * dy)
+                if drift > 0.25 * skin * skin:  # a pair not listed may overlap: list again
+                    skin *= 2.0  # (with a wider margin: a few lists a tick, at most)
+                    others = _contact_lists(pos, alive, n_e, e_body, a_body, skin, first,
+                                            others)  # fmt: skip
+                    home[:] = pos
+                    drift = 0.0
+                    q = first[i]  # the rest of row i: its agents after j
+                    while q < first[i + 1] and others[q] <= j:
+                        q += 1
+        if not moved:
             return k
         before, now = now, before
+        now[:] = False
     return MAX_PASSES
 
 
 @compiled
-def _one_pass_all(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
-    """One pass over every pair, in index order (small teams: no grid to build each
-    pass); whether it moved a body."""
-    e_body, a_body = p[I.explorer_body_radius], p[I.alien_body_radius]
+def _contact_lists(pos, alive, n_e, e_body, a_body, skin, first, others):  # type: ignore[no-untyped-def]
+    """Row by row, the living ``j > i`` within ``r_i + r_j + skin`` of each living ``i``,
+    ascending, into ``others`` (grown if it is too short: the array is returned) with
+    row ``i`` at ``others[first[i]:first[i + 1]]``, from a grid of cells ``2 * max radius
+    + skin`` wide (one cell, in index order, for a few agents)."""
     n = pos.shape[0]
-    moved = False
+    m = 0
+    reach_max = 2.0 * max(e_body, a_body) + skin
+    grid = build(pos, alive, 0, n, reach_max)
+    starts, items, geom = grid[0], grid[1], grid[2]  # (once: a look into the tuple costs)
+    nx = int(geom[3])
     for i in range(n):
+        first[i] = m
         if not alive[i]:
             continue
         r_i = _radius(i, n_e, e_body, a_body)
-        for j in range(i + 1, n):
-            if not alive[j]:
-                continue
-            reach = r_i + _radius(j, n_e, e_body, a_body)
-            if _overlapping(i, j, reach, pos) and _push(i, j, reach, pos, p, polys_e,
-                                                        polys_a, n_e):  # fmt: skip
-                moved = True
-    return moved
+        xa, xb, ya, yb = span(geom, pos[i, 0], pos[i, 1], reach_max)
+        for cy in range(ya, yb + 1):  # a row's cells at once (grid.span): sorted below
+            for t in range(starts[cy * nx + xa], starts[cy * nx + xb + 1]):
+                j = items[t]
+                if j <= i or not _within(i, j, r_i + _radius(j, n_e, e_body, a_body) + skin,
+                                         pos):  # fmt: skip
+                    continue
+                if m == others.shape[0]:
+                    others = _grown(others)
+                others[m] = j
+                m += 1
+        row = others[first[i] : m]
+        if row.shape[0] > SHORT_ROW:
+            row[:] = np.sort(row)
+        else:
+            for w in range(1, row.shape[0]):  # insertion: a row is a few bodies in contact
+                j, v = row[w], w
+                while v > 0 and row[v - 1] > j:
+                    row[v] = row[v - 1]
+                    v -= 1
+                row[v] = j
+    first[n] = m
+    return others
+
+
+@compiled(inline="always")
+def _within(i, j, r, pos):  # type: ignore[no-untyped-def]
+    """Whether agents i and j are nearer than ``r``."""
+    dx = pos[j, 0] - pos[i, 0]
+    dy = pos[j, 1] - pos[i, 1]
+    return dx * dx + dy * dy < r * r
 
 
 @compiled
-def _one_pass(pos, alive, p, polys_e, polys_a, n_e, before, now):  # type: ignore[no-untyped-def]
-    """:func:`_one_pass_all`'s pushes, bit for bit, from the grid (module docstring).
-
-    ``before[k]``: agent k moved in the pass before this one; ``now[k]`` (all False on
-    entry) is set once it moves in this one. A pair of which neither agent has moved
-    since the pass before is skipped: its test in that pass saw the same two positions
-    and moved neither, so it would move neither again. An agent that has not moved
-    (clean) therefore looks only at agents that have (``hot`` counts them per cell)."""
-    e_body, a_body = p[I.explorer_body_radius], p[I.alien_body_radius]
-    n = pos.shape[0]
-    reach_max = 2.0 * max(e_body, a_body)
-    grid = build(pos, alive, 0, n, reach_max + SLACK)
-    starts, items, geom = grid[0], grid[1], grid[2]  # (once: a look into the tuple costs)
-    near = scratch(grid)
-    home = pos.copy()  # the positions the grid holds
-    hot = _hot(geom, home, alive, before, now)
-    drift = 0.0  # the farthest any agent has been pushed from its home since
-    moved = False
-    for i in range(n):
-        if not alive[i]:
-            continue
-        r_i = _radius(i, n_e, e_body, a_body)
-        ax, ay = pos[i, 0], pos[i, 1]
-        clean = not (before[i] or now[i])
-        m = _row(starts, items, geom, pos, i, ax, ay, reach_max + drift + SLACK, r_i, n_e,
-                 e_body, a_body, clean, hot, before, now, near)  # fmt: skip
-        q = 0
-        while q < m:
-            j = near[q]
-            q += 1
-            reach = r_i + _radius(j, n_e, e_body, a_body)
-            if not _overlapping(i, j, reach, pos):
-                continue
-            change = _push(i, j, reach, pos, p, polys_e, polys_a, n_e)
-            if not change:
-                continue
-            moved = True
-            for k, bit in ((i, 1), (j, 2)):
-                if change & bit and not now[k]:
-                    now[k] = True
-                    if not before[k]:
-                        hot[cell_at(geom, home[k, 0], home[k, 1])] += 1
-                drift = max(drift, math.hypot(pos[k, 0] - home[k, 0], pos[k, 1] - home[k, 1]))
-            if drift > reach_max:  # the grid is stale: rebuild it where the agents are
-                grid = build(pos, alive, 0, n, reach_max + SLACK)
-                starts, items, geom = grid[0], grid[1], grid[2]
-                home[:] = pos
-                hot = _hot(geom, home, alive, before, now)
-                drift = 0.0
-            elif not (clean and now[i]) and math.hypot(pos[i, 0] - ax, pos[i, 1] - ay) <= SLACK:
-                continue
-            clean = False  # i moved (or the grid changed): the rest of its row from here
-            ax, ay = pos[i, 0], pos[i, 1]
-            m = _row(starts, items, geom, pos, j, ax, ay, reach_max + drift + SLACK, r_i, n_e,
-                     e_body, a_body, False, hot, before, now, near)  # fmt: skip
-            q = 0
-    return moved
+def _grown(a):  # type: ignore[no-untyped-def]
+    """``a`` in an array twice as long."""
+    out = np.empty(2 * a.shape[0], dtype=a.dtype)
+    out[: a.shape[0]] = a
+    return out
 
 
 @compiled
@@ -207,56 +228,6 @@ def _any_overlap(pos, alive, p, n_e):  # type: ignore[no-untyped-def]
     return False
 
 
-@compiled
-def _hot(geom, home, alive, before, now):  # type: ignore[no-untyped-def]
-    """Per cell of the grid of ``geom``, the agents it holds that have moved (``before``
-    or ``now``)."""
-    hot = np.zeros(int(geom[3]) * int(geom[4]), dtype=np.int64)
-    for k in range(home.shape[0]):
-        if alive[k] and (before[k] or now[k]):
-            hot[cell_at(geom, home[k, 0], home[k, 1])] += 1
-    return hot
-
-
-@compiled(inline="always")
-def _row(  # type: ignore[no-untyped-def]
-    starts, items, geom, pos, after, ax, ay, r, r_i, n_e, e_body, a_body, clean, hot, before,
-    now, out,
-):  # fmt: skip
-    """Write to ``out``, in increasing index order, the agents ``j > after`` of the cells
-    within ``r`` of ``(ax, ay)`` that lie within ``r_i + r_j + SLACK`` of it (every ``j``
-    that can overlap agent ``i`` while ``i`` stays within SLACK of ``(ax, ay)``: the
-    triangle inequality), only those that have moved if ``clean``; return their number.
-    Testing before ordering keeps the sort to the few bodies in contact instead of
-    merging every cell's agents."""
-    nx = int(geom[3])
-    xa, xb, ya, yb = span(geom, ax, ay, r)
-    if clean:
-        warm = 0
-        for cy in range(ya, yb + 1):
-            for cx in range(xa, xb + 1):
-                warm += hot[cy * nx + cx]
-        if warm == 0:
-            return 0
-    m = 0
-    for cy in range(ya, yb + 1):  # a row's cells at once (grid.span): sorted below
-        for t in range(starts[cy * nx + xa], starts[cy * nx + xb + 1]):
-            j = items[t]
-            if j <= after or (clean and not (before[j] or now[j])):
-                continue
-            lim = r_i + _radius(j, n_e, e_body, a_body) + SLACK
-            dx, dy = pos[j, 0] - ax, pos[j, 1] - ay
-            if dx * dx + dy * dy >= lim * lim:
-                continue
-            w = m  # insertion into the ascending prefix
-            while w > 0 and out[w - 1] > j:
-                out[w] = out[w - 1]
-                w -= 1
-            out[w] = j
-            m += 1
-    return m
-
-
 @compiled(inline="always")
 def _overlapping(i, j, reach, pos):  # type: ignore[no-untyped-def]
     """Whether bodies i and j (radii summing to ``reach``) overlap by more than SLOP.
@@ -269,7 +240,7 @@ def _overlapping(i, j, reach, pos):  # type: ignore[no-untyped-def]
     return dx * dx + dy * dy < (reach - SLOP) * (reach - SLOP)
 
 
-@compiled
+@compiled(inline="always")
 def _push(i, j, reach, pos, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
     """Push the overlapping pair (i, j) apart (:func:`_overlapping` said they overlap);
     return which moved: bit 1 for i, bit 2 for j (0 if the edge or mountains held both)."""
@@ -284,12 +255,15 @@ def _push(i, j, reach, pos, p, polys_e, polys_a, n_e):  # type: ignore[no-untype
     return int(pos[i, 0] != xi or pos[i, 1] != yi) + 2 * int(pos[j, 0] != xj or pos[j, 1] != yj)
 
 
-@compiled
+@compiled(inline="always")
 def _finish(i, j, reach, ux, uy, pos, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
     """If the map's edge or a mountain held one of the pair, the other takes the rest of
     the overlap (first j, then i)."""
     for k, sign in ((j, 1.0), (i, -1.0)):
-        d = math.hypot(pos[j, 0] - pos[i, 0], pos[j, 1] - pos[i, 1])
+        dx, dy = pos[j, 0] - pos[i, 0], pos[j, 1] - pos[i, 1]
+        if dx * dx + dy * dy >= reach * reach * (1.0 + 1e-12):
+            return  # d >= reach for sure, so rest <= TOLERANCE below: no hypot needed
+        d = math.hypot(dx, dy)
         rest = reach - d + TOLERANCE
         if rest <= TOLERANCE:
             return
@@ -297,9 +271,11 @@ def _finish(i, j, reach, ux, uy, pos, p, polys_e, polys_a, n_e):  # type: ignore
                polys_e, polys_a, n_e)  # fmt: skip
 
 
-@compiled
+@compiled(inline="always")
 def _place(k, x, y, pos, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
     """Put agent k at (x, y), out of the mountains and on the map."""
-    x, y = push_out(x, y, polys_e if k < n_e else polys_a)
+    polys = polys_e if k < n_e else polys_a
+    if polys.shape[0] > 0:  # (no call without mountains)
+        x, y = push_out(x, y, polys)
     pos[k, 0] = min(max(x, 0.0), p[I.map_width])
     pos[k, 1] = min(max(y, 0.0), p[I.map_height])
