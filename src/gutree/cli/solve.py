@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import cast
 
 import numpy as np
 import typer
@@ -11,6 +12,7 @@ import typer
 from gutree.cli.config_file import SOLVE, load_config, pick
 from gutree.games import ZeroSumGame, solve
 from gutree.games.equilibrium import Equilibrium
+from gutree.games.solver import Method
 
 _METHODS = ("auto", "pure", "2x2", "support", "lp", "gambit")
 
@@ -123,7 +125,7 @@ def run_solve(
     rl = _labels(row_labels) if row_labels is not None else cfg.get("row_labels")
     cl = _labels(col_labels) if col_labels is not None else cfg.get("col_labels")
     game = ZeroSumGame(np.array(rows, dtype=np.float64), rl, cl)
-    eq = solve(game, method=method)  # type: ignore[arg-type]
+    eq = solve(game, method=cast(Method, method))  # checked against _METHODS above
     return to_json(game, eq) if as_json else format_text(game, eq)
 
 

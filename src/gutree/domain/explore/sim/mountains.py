@@ -42,9 +42,10 @@ def mountain_centres(config: ExploreConfig) -> FloatArray:
 def regular_polygon(centre: FloatArray, radius: float, sides: int) -> FloatArray:
     """Counter-clockwise vertices ``(sides, 2)``, a flat edge facing -x and +x (even k)."""
     theta = math.pi / sides + 2.0 * math.pi * np.arange(sides) / sides
-    return np.asarray(centre, dtype=np.float64) + radius * np.stack(
+    points: FloatArray = np.asarray(centre, dtype=np.float64) + radius * np.stack(
         [np.cos(theta), np.sin(theta)], axis=1
     )
+    return points
 
 
 def mountain_polygons(config: ExploreConfig, inflate: float = 0.0) -> FloatArray:

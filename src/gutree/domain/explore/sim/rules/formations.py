@@ -128,9 +128,10 @@ def circle_slots(n: int, centre: FloatArray, radius: float) -> FloatArray:
     """``n`` evenly spaced points on a circle of ``radius`` around ``centre``: circling the
     treasure once it is reached (the trial is won at that tick; renders use this)."""
     theta = 2.0 * np.pi * np.arange(n) / max(n, 1)
-    return np.asarray(centre, dtype=np.float64) + radius * np.stack(
+    points: FloatArray = np.asarray(centre, dtype=np.float64) + radius * np.stack(
         [np.cos(theta), np.sin(theta)], axis=1
     )
+    return points
 
 
 def assign_groups(positions: FloatArray, alive: BoolArray, targets: FloatArray) -> IntArray:
