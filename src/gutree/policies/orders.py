@@ -5,6 +5,16 @@ explorer (one with a target) whose safety need is unmet retreats (Defend formati
 RETREAT, no attack); one whose basic need is unmet defends (Defend formation); the others
 follow their decision. Patrolling explorers (no alien known) are not gated: Algorithm 1
 prescribes Patrol, and with no adversary there is nothing to retreat from.
+
+A retreat lasts until it is over (``ExplorerView.retreating``: the explorer has perceived
+no living alien for the time it takes to cross its own sensing range, the simulator's
+retreat-over trigger). An explorer whose retreat is not over keeps the orders in force
+(RETREAT, its formation, target and group) when another explorer's event re-decides it,
+whatever the new decision says. Without this hold, an explorer that had just walked out of
+its threat's sensing range perceived nothing, was given Patrol (ungated), walked back into
+range, and was gated to retreat again at its contact event: two such explorers out of phase
+re-triggered each other on consecutive ticks (GUT (NC), 25v25 seed 2006: 714 decisions, 479
+of them within 2 ticks of the one before, one run of 166).
 """
 
 from __future__ import annotations
@@ -143,6 +153,12 @@ class OrderBuilder:
         basic = engaged & (level == BASIC_UNMET)
         self.formation[safety | basic] = DEFEND
         move[safety] = RETREAT
+        if v.retreating is not None:  # a retreat that is not over holds (module docstring)
+            held = alive & np.asarray(v.retreating, dtype=bool) & ~safety
+            self.formation[held] = v.formation[held]
+            self.target[held] = v.target[held]
+            self.group[held] = v.group[held]
+            move[held] = RETREAT
         dead = ~alive
         self.formation[dead] = PATROL
         self.target[dead] = -1

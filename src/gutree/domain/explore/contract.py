@@ -209,6 +209,13 @@ class ExplorerView(SideView):
         Truth for perceived aliens: the explorer each one attacks (-1 none) and its mode
         (INDEPENDENT / DEPENDENT); -1 / 0 for the others. Optional (``None`` when a view
         is built by hand); the simulator always fills them.
+    retreating : (n_e,) bool or None
+        Explorers whose retreat is not over: their move is RETREAT and they have perceived
+        a living alien within the last ``retreat_clear_ticks`` ticks (the sensing range's
+        crossing time; the retreat ends when that many ticks pass without one). The
+        policies' needs gating holds their retreat through other explorers' decision
+        events (:class:`gutree.policies.orders.OrderBuilder`). ``None`` (a view built
+        by hand): nobody is mid-retreat. The simulator always fills it.
     """
 
     defence_ability: FloatArray
@@ -234,6 +241,7 @@ class ExplorerView(SideView):
     treasure: FloatArray
     alien_target: IntArray | None = None
     alien_mode: IntArray | None = None
+    retreating: BoolArray | None = None
 
     @property
     def n_explorers(self) -> int:

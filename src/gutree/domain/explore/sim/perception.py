@@ -30,10 +30,11 @@ from typing import Any
 import numpy as np
 
 from gutree._jit import compiled
-from gutree.domain.explore.codes import BoolArray, FloatArray
+from gutree.domain.explore.codes import RETREAT, BoolArray, FloatArray
 from gutree.domain.explore.config import ExploreConfig
 from gutree.domain.explore.contract import Adjacency, AlienView, ExplorerView
 from gutree.domain.explore.sim.grid import build, span
+from gutree.domain.explore.sim.params import retreat_clear_ticks
 from gutree.domain.explore.sim.state import ExploreState
 
 
@@ -304,6 +305,7 @@ def explorer_view(s: ExploreState, c: ExploreConfig) -> ExplorerView:
         treasure=_ro(np.array([c.treasure_x, c.treasure_y])),
         alien_target=_ro(np.where(seen, s.target[a], -1)),
         alien_mode=_ro(np.where(seen, s.mode[a], 0)),
+        retreating=_ro((s.move[e] == RETREAT) & (s.unseen < retreat_clear_ticks(c))),
     )
 
 
