@@ -50,6 +50,16 @@ BAD: dict[str, tuple[list[str], str, dict[str, str]]] = {
         "--budget: only a fit uses a budget, not --evaluate",
         {},
     ),
+    "start with evaluate": (
+        [*TINY, "--evaluate", "map_scale=1", "--start", "map_scale=0.8"],
+        "--start: only a fit starts somewhere, not --evaluate",
+        {},
+    ),
+    "start out of bounds": (
+        [*TINY, "--budget", "1", "--start", "map_scale=2"],
+        "--start: map_scale must be a number in [0.5, 1.5], got 2",
+        {},
+    ),
     "negative seed": (
         [*TINY, "--seed", "-1"],
         f"--seed: must be an integer in [0, {MAX_SEED}], got -1",
@@ -127,6 +137,24 @@ def test_a_tiny_fit_prints_the_table_and_writes_its_files(
         evals = list(csv.DictReader(handle))
     assert [e["index"] for e in evals] == ["1", "2", "3"]
     assert min(float(e["objective"]) for e in evals) == pytest.approx(data["objective"])
+
+
+@pytest.mark.usefixtures("fake_trials")
+def test_a_fit_starts_where_start_says(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # a frozen fit is rerun from the values it started from, not from today's defaults
+    out = tmp_path / "fit"
+    start = "map_scale=0.9,step_length=0.1,attack_period=7"  # 7: not on the grid
+    argv = [*TINY, "--budget", "2", "--out", str(out), "--start", start]
+    code, _, err = run_cli(argv, capsys)
+    assert code == 0, err
+    with (out / "evaluations.csv").open() as handle:
+        first = next(csv.DictReader(handle))
+    assert (float(first["map_scale"]), float(first["step_length"])) == (0.9, 0.1)
+    assert int(first["attack_period"]) == 7  # the start's integer scale is screened first
+    code, _, err = run_cli([*TINY, "--budget", "2", "--out", str(tmp_path / "d")], capsys)
+    with (tmp_path / "d" / "evaluations.csv").open() as handle:
+        default_first = next(csv.DictReader(handle))
+    assert float(default_first["step_length"]) != 0.1  # without --start: today's defaults
 
 
 @pytest.mark.usefixtures("fake_trials")

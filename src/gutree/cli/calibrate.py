@@ -28,6 +28,7 @@ from gutree.experiments.calibration.scales import (
     config_for,
     fitted_world,
     parse_scales,
+    started_at,
 )
 from gutree.experiments.seeds import MAX_ROOT_SEED
 
@@ -84,6 +85,12 @@ def register(app: typer.Typer) -> None:
             "--evaluate",
             help="Evaluate these scales, no fit: e.g. map_scale=0.7,step_length=0.075",
         ),
+        start: str | None = typer.Option(
+            None,
+            "--start",
+            help="Start the fit from these scales instead of today's defaults (a frozen "
+            "fit is rerun from where it started): e.g. step_length=0.2693,attack_period=4",
+        ),
         out: Path | None = typer.Option(
             None, "--out", help="Write fit.csv, evaluations.csv, calibration.json here."
         ),
@@ -109,12 +116,18 @@ def register(app: typer.Typer) -> None:
         out_dir = check_out_dir("--out", out) if out is not None else None
         n_workers = workers or available_cores()
         if evaluate is not None:
+            if start is not None:
+                raise ConfigError("--start: only a fit starts somewhere, not --evaluate")
             result = _evaluate(evaluate, budget, trials, root, n_workers, model, world)
         else:
+            scales = world.scales
+            if start is not None:
+                scales = started_at(parse_scales(start, scales, "--start"), scales)
             k = budget or DEFAULT_BUDGET
             progress = None if quiet else _progress(k)
-            result = fit_scales(trials, root, k, n_workers, on_evaluation=progress,
-                                decision_model=model, world=world)  # fmt: skip
+            result = fit_scales(trials, root, k, n_workers, scales=scales,
+                                on_evaluation=progress, decision_model=model,
+                                world=world)  # fmt: skip
         if out_dir is not None:
             write_result(result, out_dir)
         typer.echo(json.dumps(result_dict(result), indent=2) if as_json else format_result(result))

@@ -55,9 +55,9 @@ V1: dict[str, Any] = {
     "needs_events": True,
     "patrol_arm": 3,
     "reach": "surface",
-    "step_length": 0.2693,
-    "attack_period": 4,
-    "disengage_fraction": 0.087,
+    "step_length": 0.2964,
+    "attack_period": 2,
+    "disengage_fraction": 0.072,
 }
 #: explore_v0, the first world (gutree 0.1): the Unity layout scaled by 0.7 and the free
 #: scales calibrated then, every explore_v1 rule off (:meth:`ExploreConfig.explore_v0`).
@@ -150,7 +150,7 @@ class ExploreConfig:
     # agents
     initial_hp: float = 100.0
     initial_energy: float = 100.0
-    step_length: float = 0.2693
+    step_length: float = 0.2964
     explorer_sensing_range: float = 15.0
     alien_sensing_range: float = 30.0
     communication_range: float = 40.0
@@ -173,7 +173,7 @@ class ExploreConfig:
     alien_delta: float = 0.0143
     min_defence_fraction: float = 0.1
     # combat and formations
-    attack_period: int = 4
+    attack_period: int = 2
     strong_modifier: float = 4.0 / 3.0
     weak_modifier: float = 2.0 / 3.0
     formation_spacing: float = 7.0
@@ -188,7 +188,7 @@ class ExploreConfig:
     # the rules of explore_v1, off in explore_v0 (docs/explore-domain.md, "World versions")
     bodies: bool = True
     disengage: str = "fraction"
-    disengage_fraction: float = 0.087
+    disengage_fraction: float = 0.072
     needs_events: bool = True
     patrol_arm: int = 3
     reach: str = "surface"

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from gutree.domain.explore.config import UNITY_LAYOUT, V0, V1, WORLDS, ExploreConfig
 from gutree.errors import ConfigError
@@ -203,3 +203,16 @@ def parse_scales(
         except ValueError:
             raise ConfigError(f"{flag}: {name} must be a number, got {raw.strip()!r}") from None
     return complete_scales(given, scales, flag)
+
+
+def started_at(values: Mapping[str, Value], scales: Sequence[FreeScale]) -> tuple[FreeScale, ...]:
+    """``scales`` with their defaults (where a fit starts) set to ``values`` (checked, as
+    :func:`parse_scales` gives them): a fit made before its result was frozen into the
+    defaults is rerun from the values it started from (``gutree calibrate --start``). An
+    integer scale's start joins its grid if it is not on it, so the screen tries it first."""
+    out = []
+    for s in scales:
+        v = values[s.name]
+        grid = tuple(sorted({*s.grid, int(v)})) if s.integer else s.grid
+        out.append(replace(s, default=v, grid=grid))
+    return tuple(out)
