@@ -51,11 +51,13 @@ def _seed(seed: int | None) -> int:
 
 
 def _evaluate(
-    text: str, budget: int | None, trials: int, seed: int, workers: int, model: str,
-    world: FittedWorld,
+    text: str, budget: int | None, start: str | None, trials: int, seed: int, workers: int,
+    model: str, world: FittedWorld,
 ) -> CalibrationResult:  # fmt: skip
     if budget is not None:
         raise ConfigError("--budget: only a fit uses a budget, not --evaluate")
+    if start is not None:
+        raise ConfigError("--start: only a fit starts somewhere, not --evaluate")
     values = parse_scales(text, world.scales)
     try:
         config_for(values, world.base(), world.scales)
@@ -116,9 +118,7 @@ def register(app: typer.Typer) -> None:
         out_dir = check_out_dir("--out", out) if out is not None else None
         n_workers = workers or available_cores()
         if evaluate is not None:
-            if start is not None:
-                raise ConfigError("--start: only a fit starts somewhere, not --evaluate")
-            result = _evaluate(evaluate, budget, trials, root, n_workers, model, world)
+            result = _evaluate(evaluate, budget, start, trials, root, n_workers, model, world)
         else:
             scales = world.scales
             if start is not None:

@@ -235,9 +235,7 @@ def _overlapping(i, j, reach, pos):  # type: ignore[no-untyped-def]
     Inlined into the passes' loops: tested by a call to :func:`_push` instead, a pair cost
     about 50 ns (the call), 30x the test itself (2,000 agents, one all-pairs pass: 103 ms
     against 3.5 ms)."""
-    dx = pos[j, 0] - pos[i, 0]
-    dy = pos[j, 1] - pos[i, 1]
-    return dx * dx + dy * dy < (reach - SLOP) * (reach - SLOP)
+    return _within(i, j, reach - SLOP, pos)
 
 
 @compiled(inline="always")
