@@ -32,11 +32,14 @@ TRIAL_CASES: tuple[tuple[str, str, int, int], ...] = (
     ("qmix-greedy", "self", 2, 10),
     ("rush", "self", 0, 13),
 )
-#: The same in the explore_v1 world (its rules on: docs/explore-domain.md).
+#: The same in the explore_v1 world (its rules on: docs/explore-domain.md); "name@info"
+#: plays the policy with that information model.
 V1_CASES: tuple[tuple[str, str, int, int], ...] = (
     ("gut-fc", "self", 0, 14),
     ("nearest", "self", 2, 15),
     ("gut-nc", "self", 0, 16),
+    ("gut-pc", "self", 0, 17),
+    ("gut-nc@linear", "self", 0, 18),
 )
 TRACE_CASE = ("gut-fc", "self", 2, 11)
 ENV_STEPS = 50
@@ -50,7 +53,9 @@ def _config(mountains: int, world: str = "explore_v0") -> ExploreConfig:
 
 
 def _explorer(name: str) -> Any:
-    return make_explorer_policy(name)
+    """A policy by name; ``"name@info"`` names its information model too."""
+    policy, _, info = name.partition("@")
+    return make_explorer_policy(policy, info or "complete")
 
 
 def _sha(arrays: dict[str, np.ndarray]) -> str:
