@@ -129,8 +129,10 @@ def build_summaries(
     info: InfoModel,
     rng: np.random.Generator,
     self_ids: npt.ArrayLike | None = None,
+    pooled: BoolArray | None = None,
 ) -> list[KnowledgeSummary]:
-    """One :class:`KnowledgeSummary` per row of ``members`` / ``aliens``.
+    """One :class:`KnowledgeSummary` per row of ``members`` / ``aliens``; HP_uc pooled
+    over the rows of ``pooled`` (default ``members``).
 
     The information model is called once for the whole batch (rows in order), so its
     noise is ``rng.standard_normal((2, B, n_a))`` for the B rows (``gutree.policies.info``).
@@ -140,7 +142,7 @@ def build_summaries(
     al = np.asarray(aliens, dtype=bool)
     if mem.shape[0] == 0:
         return []
-    est = estimates_for(view, mem, info, rng)
+    est = estimates_for(view, mem if pooled is None else np.asarray(pooled, bool), info, rng)
     cost = np.asarray(est.attack_cost, dtype=np.float64)
     energy = np.maximum(np.asarray(est.energy, dtype=np.float64), ENERGY_FLOOR)
     ids = None if self_ids is None else np.asarray(self_ids, dtype=np.int64)
@@ -189,7 +191,9 @@ def decide_nc(self: Any, view: ExplorerView, rng: np.random.Generator) -> Explor
     if deciders.size == 0:
         return out.build(self.needs_config)
     members = closed_neighbourhood(view.observation, alive)[deciders]
-    summaries = build_summaries(view, members, known[deciders], self.info, rng, deciders)
+    own = np.zeros((deciders.size, view.n_explorers), dtype=bool)
+    own[np.arange(deciders.size), deciders] = True  # HP_uc: the decider's own hits
+    summaries = build_summaries(view, members, known[deciders], self.info, rng, deciders, own)
     decisions = decide_explore(summaries, self.needs_config, self.rule, rng, self.decision_model)
     for i, d in zip(deciders.tolist(), decisions, strict=True):
         targets = np.asarray(d.target_ids, dtype=np.int64)
@@ -209,10 +213,12 @@ def decide_pc(self: Any, view: ExplorerView, rng: np.random.Generator) -> Explor
     out = OrderBuilder(view)
     alive = np.asarray(view.alive, dtype=bool)
     labels, rounds = flooding(view.observation, alive)
-    out.comm[:] = rounds
     local = closed_neighbourhood(view.observation, alive)
     known = local_aliens(view, local)
     deciders = np.flatnonzero(alive & known.any(axis=1))
+    for i in np.flatnonzero(alive):  # a component nobody in which knows an alien: one round
+        comp = labels == labels[i]
+        out.comm[i] = rounds[i] if known[comp].any() else min(int(rounds[i]), 1)
     if deciders.size == 0:
         return out.build(self.needs_config)
     summaries = build_summaries(view, local[deciders], known[deciders], self.info, rng, deciders)

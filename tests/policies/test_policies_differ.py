@@ -75,6 +75,22 @@ def test_qmix_and_gut_pc_choose_differently_on_a_chain(make_view) -> None:
     assert pc.comm_rounds.tolist() == [2, 2, 2]
 
 
+def test_gut_pc_floods_only_where_there_is_something_to_agree_on(make_view) -> None:
+    # two chains 0 - 1 - 2 and 3 - 4 - 5 (diameter 2 each), far apart; only explorer 0
+    # perceives an alien. The first chain floods to agree on a target (2 rounds each);
+    # the second has nothing to agree on and pays the one local exchange.
+    pos = [[50, 40], [62, 40], [74, 40], [50, 140], [62, 140], [74, 140]]
+    view = make_view(pos, [[40, 40]])
+    assert view.perceived[:, 0].tolist() == [True, False, False, False, False, False]
+    pc = _decide("gut-pc", view)
+    assert pc.comm_rounds.tolist() == [2, 2, 2, 1, 1, 1]
+    assert pc.target.tolist() == [0, 0, 0, -1, -1, -1]
+    quiet = make_view(pos, [[200, 20]])  # nobody perceives the alien: one round each
+    assert _decide("gut-pc", quiet).comm_rounds.tolist() == [1] * 6
+    alone = make_view([[50, 40]], [[200, 20]])  # an isolated explorer talks to nobody
+    assert _decide("gut-pc", alone).comm_rounds.tolist() == [0]
+
+
 def test_qmix_formation_follows_the_w_threshold(make_view) -> None:
     view = make_view([[50, 80], [62, 80], [74, 80]], [[40, 80], [86, 80]], alien_hp=[40, 90])
     pol = QmixGreedy()

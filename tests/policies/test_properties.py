@@ -5,9 +5,11 @@ from __future__ import annotations
 import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from reference_dense import closed_neighbourhood
 
 from gutree.policies import EXPLORER_POLICIES, make_explorer_policy
 from gutree.policies.communication import flooding
+from gutree.policies.knowledge import local_aliens
 
 
 def _random_view(make_view, seed: int):
@@ -53,7 +55,11 @@ def test_orders_respect_each_policys_contract(make_view, seed: int, info: str) -
             assert np.all(t[live] >= 0) == bool(view.alien_alive.any())
         if name == "gut-pc":
             labels, rounds = flooding(view.observation, alive)
-            assert np.array_equal(orders.comm_rounds, rounds)
+            local = closed_neighbourhood(view.observation, alive)
+            knows = local_aliens(view, local).any(axis=1) & alive
+            for i in live:  # the diameter where someone knows an alien, else one round
+                informed = knows[labels == labels[i]].any()
+                assert orders.comm_rounds[i] == (rounds[i] if informed else min(rounds[i], 1))
             for c in set(labels[live].tolist()):
                 comp = live[labels[live] == c]
                 pairs = {(int(orders.group[i]), int(t[i])) for i in comp}

@@ -234,6 +234,24 @@ def component_rounds(labels: IntArray, ecc: IntArray, live: BoolArray) -> IntArr
     return rounds
 
 
+def agreement_rounds(labels: IntArray, rounds: IntArray, informed: BoolArray) -> IntArray:
+    """Rounds paid when a component floods only if it has something to agree on: an agent
+    of a component with an ``informed`` living member (one that knows an alien) pays its
+    ``rounds`` (the hop diameter, :func:`component_rounds`); the members of a component
+    where nobody is informed pay the one local exchange that tells them so
+    (``min(rounds, 1)``: an isolated agent pays none). ``labels`` -1 marks the dead."""
+    lab = np.asarray(labels, dtype=np.int64)
+    out = np.asarray(rounds, dtype=np.int64).copy()
+    live = lab >= 0
+    if not live.any():
+        return out
+    engaged = np.zeros(int(lab.max()) + 1, dtype=bool)
+    engaged[lab[live & np.asarray(informed, dtype=bool)]] = True
+    idle = live & ~engaged[np.where(live, lab, 0)]
+    out[idle] = np.minimum(out[idle], 1)
+    return out
+
+
 def flooding(adjacency: npt.ArrayLike, alive: npt.ArrayLike) -> tuple[IntArray, IntArray]:
     """Component labels (0, 1, ... in order of the lowest member index, -1 for the dead)
     and, per agent, the rounds of flooding until its component reaches information

@@ -3,7 +3,10 @@ Experiments 1; appendix "Relative Definitions").
 
 Each living explorer that perceives an alien decides on its own knowledge summary: itself,
 the explorers within its sensing range (its observation-graph neighbours: it perceives
-them, it does not talk to them) and the aliens *it* perceives. All these trees are solved
+them, it does not talk to them) and the aliens *it* perceives. Under incomplete
+information its regressor reads only its own HP_uc (the hits it received: the hits its
+neighbours received would have to be told), and HP_asc, the paper's average *system*
+cost, as every policy does. All these trees are solved
 in one batched :func:`~gutree.domain.explore.gut.decide_explore` call. Each explorer
 takes its own decision's formation and its own role in it: with one group it engages the
 first-ranked target of its level-2 rule; with g groups it splits the explorers it knows
@@ -22,7 +25,7 @@ from gutree.domain.explore.contract import ExplorerOrders, ExplorerView
 from gutree.domain.explore.gut.levels import decide_batch
 from gutree.policies.base import PolicyBase
 from gutree.policies.communication import closed_lists
-from gutree.policies.knowledge import batched_summary
+from gutree.policies.knowledge import batched_summary, own_rows
 from gutree.policies.orders import OrderBuilder, choice_targets, formation_codes, row_groups
 
 
@@ -45,12 +48,13 @@ class GutNC(PolicyBase):
         if deciders.size == 0:
             return out.build(self.needs_config)
         members = closed_lists(view.observation_graph, alive).take(deciders)
-        batch, ids = batched_summary(view, members, known[deciders], self.info, rng)
+        own = own_rows(deciders, view.n_explorers)  # HP_uc: its own hits (it talks to nobody)
+        batch, ids = batched_summary(view, members, known[deciders], self.info, rng, own)
         choices = decide_batch(batch, self.needs_config, self.rule, rng, self.decision_model)
         targets = choice_targets(choices, ids)
         row = np.repeat(np.arange(deciders.size), members.sizes)
-        own = np.flatnonzero(members.indices == deciders[row])  # each decider's own entry
-        group = row_groups(view, members, targets)[own]
+        entry = np.flatnonzero(members.indices == deciders[row])  # each decider's own entry
+        group = row_groups(view, members, targets)[entry]
         out.formation[deciders] = formation_codes(choices)
         out.group[deciders] = group
         out.target[deciders] = targets[np.arange(deciders.size), group]

@@ -13,7 +13,9 @@ own GUT's formation; a member without an alien in its local knowledge takes its
 component's majority formation (ties: Attack). Communication: agreement on a minimum
 over a component needs as many flooding rounds as the component's hop diameter, so
 every member of a component of diameter D pays D rounds (the first carries the local
-exchange); an isolated explorer pays none.
+exchange); a component in which nobody perceives an alien has nothing to agree on, and
+its members pay only that first round (how each learns that no neighbour perceives one,
+as under ``qmix-greedy``); an isolated explorer pays none.
 """
 
 from __future__ import annotations
@@ -26,7 +28,12 @@ from gutree._jit import compiled
 from gutree.domain.explore.contract import ExplorerOrders, ExplorerView
 from gutree.domain.explore.gut.levels import decide_batch
 from gutree.policies.base import PolicyBase
-from gutree.policies.communication import closed_lists, flooding_lists, member_lists
+from gutree.policies.communication import (
+    agreement_rounds,
+    closed_lists,
+    flooding_lists,
+    member_lists,
+)
 from gutree.policies.knowledge import batched_summary, local_aliens
 from gutree.policies.orders import OrderBuilder, formation_codes
 
@@ -47,9 +54,10 @@ class GutPC(PolicyBase):
         alive = np.asarray(view.alive, dtype=bool)
         local = closed_lists(view.observation_graph, alive)  # self loops: the same searches
         labels, rounds = flooding_lists(local, alive)
-        out.comm[:] = rounds
         known = local_aliens(view, local)
-        deciders = np.flatnonzero(alive & known.any(axis=1))
+        informed = alive & known.any(axis=1)
+        out.comm[:] = agreement_rounds(labels, rounds, informed)
+        deciders = np.flatnonzero(informed)
         if deciders.size == 0:
             return out.build(self.needs_config)
         members = local.take(deciders)

@@ -101,6 +101,13 @@ def pooled_hp_uc(view: ExplorerView, members: Lists) -> FloatArray:
     return out
 
 
+def own_rows(deciders: npt.ArrayLike, n_explorers: int) -> Lists:
+    """One row per decider holding only itself: whose HP_uc a decider that does not
+    communicate knows (its own: the hits it received)."""
+    ids = np.asarray(deciders, dtype=np.int64)
+    return Lists(np.arange(ids.size + 1, dtype=np.int64), ids.copy(), int(n_explorers))
+
+
 def estimates_for(
     view: ExplorerView, members: Lists | npt.ArrayLike, info: InfoModel, rng: np.random.Generator
 ) -> AlienEstimates:
@@ -156,11 +163,15 @@ def batched_summary(
     aliens: BoolArray,
     info: InfoModel,
     rng: np.random.Generator,
+    pooled: Lists | None = None,
 ) -> tuple[BatchedSummary, IntArray]:
     """The deciders' summaries stacked (what :func:`build_summaries` then
     :func:`~gutree.domain.explore.gut.summary.stack` give, the same values), and the
-    ids of each state's aliens ``(B, M)`` (-1 padding). One information-model call."""
-    est = estimates_for(view, members, info, rng)
+    ids of each state's aliens ``(B, M)`` (-1 padding). One information-model call.
+
+    ``pooled``: per decider, the explorers whose HP_uc it knows (default ``members``; a
+    decider that does not communicate knows only its own hits, see :func:`own_rows`)."""
+    est = estimates_for(view, members if pooled is None else pooled, info, rng)
     cols = np.column_stack(
         [np.asarray(view.positions, dtype=np.float64), view.hp, view.energy,
          view.unit_attack_cost]
@@ -211,19 +222,20 @@ def build_summaries(
     info: InfoModel,
     rng: np.random.Generator,
     self_ids: npt.ArrayLike | None = None,
+    pooled: Lists | npt.ArrayLike | None = None,
 ) -> list[KnowledgeSummary]:
     """One :class:`KnowledgeSummary` per row of ``members`` (lists or a boolean mask) /
     ``aliens``.
 
     The information model is called once for the whole batch (rows in order), so its
     noise is ``rng.standard_normal((2, B, n_a))`` for the B rows (``gutree.policies.info``).
-    Every row must hold at least one member.
+    Every row must hold at least one member. ``pooled``: as in :func:`batched_summary`.
     """
     lists = _as_lists(members)
     al = np.asarray(aliens, dtype=bool)
     if lists.n_rows == 0:
         return []
-    est = estimates_for(view, lists, info, rng)
+    est = estimates_for(view, lists if pooled is None else pooled, info, rng)
     cost = np.asarray(est.attack_cost, dtype=np.float64)
     energy = np.maximum(np.asarray(est.energy, dtype=np.float64), ENERGY_FLOOR)
     ids = None if self_ids is None else np.asarray(self_ids, dtype=np.int64)
