@@ -60,6 +60,26 @@ BAD: dict[str, tuple[list[str], str, dict[str, str]]] = {
         "--start: map_scale must be a number in [0.5, 1.5], got 2",
         {},
     ),
+    "scan with evaluate": (
+        [*TINY, "--scan", "2", "--evaluate", "map_scale=1"],
+        "--evaluate: a scan evaluates the whole box, not with --scan",
+        {},
+    ),
+    "scan with budget": (
+        [*TINY, "--scan", "2", "--budget", "3"],
+        "--budget: a scan evaluates the whole box, not with --scan",
+        {},
+    ),
+    "scan of one point a scale": (
+        [*TINY, "--scan", "1"],
+        "--scan: points per continuous scale must be an integer in [2, 12], got 1",
+        {},
+    ),
+    "scan too fine": (
+        [*TINY, "--scan", "13"],
+        "--scan: points per continuous scale must be an integer in [2, 12], got 13",
+        {},
+    ),
     "negative seed": (
         [*TINY, "--seed", "-1"],
         f"--seed: must be an integer in [0, {MAX_SEED}], got -1",
@@ -175,3 +195,38 @@ def test_the_module_entry_point_runs_the_command(capsys: pytest.CaptureFixture[s
 
     assert main([*TINY[1:], "--evaluate", "map_scale=0.7"]) == 0
     assert capsys.readouterr().out.startswith("calibrate (evaluate): explore_v0, 25v25")
+
+
+@pytest.mark.usefixtures("fake_trials")
+def test_a_scan_covers_the_box_and_its_points_are_evaluations(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "scan"
+    code, stdout, err = run_cli([*TINY, "--scan", "2", "--seed", "4", "--out", str(out)], capsys)
+    assert code == 0, err
+    lines = stdout.splitlines()
+    # explore_v0: map_scale and step_length at their two bounds, attack_period's grid of 5
+    assert lines[0].startswith("calibrate (scan): explore_v0") and "20 points" in lines[0]
+    assert sum(1 for line in lines if line.startswith(("gut-fc ", "qmix-greedy ", "gut-nc "))) == 18
+    assert lines[-3].endswith("(|z| <= 2 at one point or another)")
+    assert lines[-2].startswith("most agreeing: point ")
+    assert lines[-1].startswith("least objective: point ")
+    with (out / "scan.csv").open() as handle:
+        points = list(csv.DictReader(handle))
+    assert len(points) == 20
+    assert {(p["map_scale"], p["step_length"]) for p in points} == {
+        (m, s) for m in ("0.5", "1.5") for s in ("0.03", "0.2")
+    }
+    assert sorted({int(p["attack_period"]) for p in points}) == [4, 6, 8, 12, 16]
+    with (out / "scan_reach.csv").open() as handle:
+        reach = list(csv.DictReader(handle))
+    assert len(reach) == 18
+    for r in reach:  # the best |z| of a statistic is its smallest over the points
+        key = f"z_{r['policy']}_{r['statistic']}".replace("-", "_")
+        assert float(r["best_abs_z"]) == min(abs(float(p[key])) for p in points)
+    # a scan point's table is the table --evaluate gives at the same values
+    p = points[7]
+    values = ",".join(f"{k}={p[k]}" for k in ("map_scale", "step_length", "attack_period"))
+    code, stdout, err = run_cli([*TINY, "--seed", "4", "--evaluate", values, "--json"], capsys)
+    assert code == 0, err
+    assert json.loads(stdout)["objective"] == pytest.approx(float(p["objective"]), rel=1e-12)

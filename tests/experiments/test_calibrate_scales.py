@@ -123,3 +123,15 @@ def test_the_explore_v1_scales_sit_on_explore_v1_and_keep_its_layout() -> None:
     assert set(FITTED_WORLDS) == {"explore_v0", "explore_v1"}
     with pytest.raises(ConfigError, match=r"--world: must be one of explore_v0, explore_v1"):
         fitted_world("explore_v2")
+
+
+def test_a_scan_takes_each_grid_and_evenly_spaced_distinct_values() -> None:
+    from gutree.experiments.calibration.scan import scale_values, scan_values
+
+    cont = FreeScale("x", 0.0, 1.0, 0.5, digits=1)
+    assert scale_values(cont, 3) == (0.0, 0.5, 1.0)
+    assert scale_values(FreeScale("x", 0.0, 1.0, 0.5, digits=0), 5) == (0.0, 1.0)  # rounded
+    whole = FreeScale("k", 2, 24, 4, integer=True, grid=(8, 2, 4))
+    assert scale_values(whole, 7) == (2, 4, 8)  # an integer scale: its grid, ascending
+    points = scan_values((cont, whole), 2)
+    assert points == [{"x": x, "k": k} for x in (0.0, 1.0) for k in (2, 4, 8)]

@@ -1,5 +1,6 @@
-"""``gutree calibrate``: fit the world's free scales to the authors' records, or evaluate
-given scales (``--evaluate``), and print the fit table (``docs/calibration.md``)."""
+"""``gutree calibrate``: fit the world's free scales to the authors' records, evaluate
+given scales (``--evaluate``) or scan the scales' whole box (``--scan K``), and print the
+fit table or the scan (``docs/calibration.md``)."""
 
 from __future__ import annotations
 
@@ -21,7 +22,14 @@ from gutree.experiments.calibration.fit import (
     fit_scales,
 )
 from gutree.experiments.calibration.optimise import Evaluation, OnEvaluation
-from gutree.experiments.calibration.output import format_result, result_dict, write_result
+from gutree.experiments.calibration.output import (
+    format_result,
+    format_scan,
+    result_dict,
+    scan_dict,
+    write_result,
+    write_scan,
+)
 from gutree.experiments.calibration.scales import (
     FITTED_WORLDS,
     FittedWorld,
@@ -30,6 +38,7 @@ from gutree.experiments.calibration.scales import (
     parse_scales,
     started_at,
 )
+from gutree.experiments.calibration.scan import ScanPoint, ScanResult, scan_scales
 from gutree.experiments.seeds import MAX_ROOT_SEED
 
 
@@ -40,6 +49,24 @@ def _progress(budget: int) -> OnEvaluation:
                    f"{e.objective:.3f}", err=True)  # fmt: skip
 
     return line
+
+
+def _scan_progress(point: ScanPoint, total: int) -> None:
+    scales = " ".join(f"{k}={v:g}" for k, v in point.scales)
+    typer.echo(f"scan point {point.index}/{total}: {scales}  objective "
+               f"{point.table.objective:.3f}, {point.table.agree} agree", err=True)  # fmt: skip
+
+
+def _scan(
+    points: int, evaluate: str | None, budget: int | None, start: str | None, trials: int,
+    seed: int, workers: int, model: str, world: FittedWorld, quiet: bool,
+) -> ScanResult:  # fmt: skip
+    for flag, given in (("--evaluate", evaluate), ("--budget", budget), ("--start", start)):
+        if given is not None:
+            raise ConfigError(f"{flag}: a scan evaluates the whole box, not with --scan")
+    progress = None if quiet else _scan_progress
+    return scan_scales(points, trials, seed, workers, decision_model=model, world=world,
+                       on_point=progress)  # fmt: skip
 
 
 def _seed(seed: int | None) -> int:
@@ -93,8 +120,17 @@ def register(app: typer.Typer) -> None:
             help="Start the fit from these scales instead of today's defaults (a frozen "
             "fit is rerun from where it started): e.g. step_length=0.2693,attack_period=4",
         ),
+        scan: int | None = typer.Option(
+            None,
+            "--scan",
+            help="Scan the free scales' whole box, no fit: every integer scale's grid times "
+            "this many evenly spaced values of each continuous scale (2-12).",
+        ),
         out: Path | None = typer.Option(
-            None, "--out", help="Write fit.csv, evaluations.csv, calibration.json here."
+            None,
+            "--out",
+            help="Write fit.csv, evaluations.csv, calibration.json here "
+            "(a scan: scan.csv, scan_reach.csv, scan.json).",
         ),
         quiet: bool = typer.Option(False, "--quiet", help="No progress lines on stderr."),
         as_json: bool = typer.Option(False, "--json", help="Print the result as JSON on stdout."),
@@ -117,6 +153,13 @@ def register(app: typer.Typer) -> None:
         world = fitted_world(world_name)
         out_dir = check_out_dir("--out", out) if out is not None else None
         n_workers = workers or available_cores()
+        if scan is not None:
+            found = _scan(scan, evaluate, budget, start, trials, root, n_workers, model, world,
+                          quiet)  # fmt: skip
+            if out_dir is not None:
+                write_scan(found, out_dir)
+            typer.echo(json.dumps(scan_dict(found), indent=2) if as_json else format_scan(found))
+            return
         if evaluate is not None:
             result = _evaluate(evaluate, budget, start, trials, root, n_workers, model, world)
         else:

@@ -49,7 +49,8 @@ class CalibrationResult:
 DEFAULT_WORLD = FITTED_WORLDS["explore_v1"]
 
 
-def _check(trials: int, seed: int, workers: int) -> None:
+def check_run(trials: int, seed: int, workers: int) -> None:
+    """A run's trials, root seed and workers, or a ConfigError naming the bad one."""
     if trials < 1:
         raise ConfigError(f"trials: must be >= 1, got {trials}")
     if workers < 1:
@@ -69,7 +70,7 @@ def evaluate_scales(
 ) -> CalibrationResult:
     """The fit table of the given scales (no fit) in ``world``, the GUT policies reading
     their tree with ``decision_model``."""
-    _check(trials, seed, workers)
+    check_run(trials, seed, workers)
     scales = world.scales if scales is None else scales
     with TrialPool(workers, trial_fn) as pool:
         evaluator = CandidateEvaluator(pool, trials, seed, scales, decision_model, world.fields)
@@ -96,7 +97,7 @@ def fit_scales(
     """Fit the free scales jointly for the three policies (``docs/calibration.md``); the
     GUT policies read their tree with ``decision_model`` (the issue asks to fit the world
     under ``authors-code``, the model that produced the records), in ``world``."""
-    _check(trials, seed, workers)
+    check_run(trials, seed, workers)
     scales = world.scales if scales is None else scales
     if budget < 1:
         raise ConfigError(f"budget: must be >= 1, got {budget}")

@@ -14,6 +14,7 @@ from typing import Any
 
 from gutree.experiments.calibration.fit import CalibrationResult
 from gutree.experiments.calibration.objective import AGREE_Z, FitRow, Summary
+from gutree.experiments.calibration.scan import ScanResult
 
 FIT_CSV, EVALUATIONS_CSV, JSON_FILE = "fit.csv", "evaluations.csv", "calibration.json"
 SIDE_FIELDS = ("n", "mean", "sd", "se")
@@ -102,3 +103,95 @@ def _write_csv(path: Path, rows: list[dict[str, Any]]) -> None:
         writer = csv.DictWriter(handle, fieldnames=list(rows[0]))
         writer.writeheader()
         writer.writerows(rows)
+
+
+SCAN_CSV, SCAN_REACH_CSV, SCAN_JSON = "scan.csv", "scan_reach.csv", "scan.json"
+
+
+def _row_key(row: FitRow) -> str:
+    return f"z_{row.policy}_{row.statistic}".replace("-", "_")
+
+
+def scan_dict(result: ScanResult) -> dict[str, Any]:
+    """A scan as plain JSON data: every point (scales, objective, agreeing, each z), the
+    reach of each statistic, and the best points."""
+    return {
+        "mode": "scan",
+        "world": result.world,
+        "decision_model": result.decision_model,
+        "trials": result.trials,
+        "seed": result.seed,
+        "points_per_scale": result.points_per_scale,
+        "best_objective": result.best_objective.index,
+        "most_agreeing": result.most_agreeing.index,
+        "points": [
+            {
+                "index": p.index,
+                **p.values,
+                "objective": p.table.objective,
+                "terms": p.table.terms,
+                "within_2se": p.table.agree,
+                **{_row_key(r): r.z for r in p.table.rows},
+            }
+            for p in result.points
+        ],
+        "reach": [
+            {
+                "policy": r.policy,
+                "statistic": r.statistic,
+                "authors_mean": r.authors_mean,
+                "ours_low": r.low,
+                "ours_high": r.high,
+                "best_abs_z": r.best_abs_z,
+                "best_point": r.best_point,
+                "reachable": r.best_abs_z is not None and r.best_abs_z <= AGREE_Z,
+            }
+            for r in result.reach()
+        ],
+    }
+
+
+def _num(value: float | None, digits: int) -> str:
+    return "n/a" if value is None else f"{value:.{digits}f}"
+
+
+def format_scan(result: ScanResult) -> str:
+    """The scan as printed by ``gutree calibrate --scan``: each statistic's reach over the
+    box, then the point agreeing most and the point of least objective."""
+    lines = [
+        f"calibrate (scan): {result.world}, 25v25 complete, no mountains, aliens self; "
+        f"{result.trials} trials a policy, seed {result.seed}, decision model "
+        f"{result.decision_model}; {len(result.points)} points "
+        f"({result.points_per_scale} per continuous scale)",
+        f"{'policy':12s} {'statistic':22s} {'authors':>9s} {'ours: lowest':>13s} "
+        f"{'highest':>9s} {'best |z|':>9s} {'at':>4s}",
+    ]
+    for r in result.reach():
+        digits = 3 if r.statistic in ("win_rate", "attack_share") else 1
+        lines.append(
+            f"{r.policy:12s} {r.statistic:22s} {_num(r.authors_mean, digits):>9s} "
+            f"{_num(r.low, digits):>13s} {_num(r.high, digits):>9s} "
+            f"{_num(r.best_abs_z, 2):>9s} {r.best_point or '':>4}"
+        )
+    reachable = sum(1 for r in result.reach() if r.best_abs_z is not None
+                    and r.best_abs_z <= AGREE_Z)  # fmt: skip
+    lines.append(f"{reachable} of {len(result.reach())} statistics agree somewhere in the box "
+                 f"(|z| <= {AGREE_Z:g} at one point or another)")  # fmt: skip
+    for label, p in (("most agreeing", result.most_agreeing),
+                     ("least objective", result.best_objective)):  # fmt: skip
+        scales = " ".join(f"{k}={v:g}" for k, v in p.scales)
+        lines.append(f"{label}: point {p.index} ({scales}): {p.table.agree} of "
+                     f"{p.table.terms} agree, objective {p.table.objective:.3f}")  # fmt: skip
+    return "\n".join(lines)
+
+
+def write_scan(result: ScanResult, out: Path) -> list[Path]:
+    """Write ``scan.csv`` (a row a point), ``scan_reach.csv`` (a row a statistic) and
+    ``scan.json`` under ``out``."""
+    out.mkdir(parents=True, exist_ok=True)
+    data = scan_dict(result)
+    paths = [out / SCAN_CSV, out / SCAN_REACH_CSV, out / SCAN_JSON]
+    _write_csv(paths[0], data["points"])
+    _write_csv(paths[1], data["reach"])
+    paths[2].write_text(json.dumps(data, indent=2) + "\n", encoding="utf-8")
+    return paths
