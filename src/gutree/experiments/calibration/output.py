@@ -166,16 +166,16 @@ def format_scan(result: ScanResult) -> str:
         f"{'policy':12s} {'statistic':22s} {'authors':>9s} {'ours: lowest':>13s} "
         f"{'highest':>9s} {'best |z|':>9s} {'at':>4s}",
     ]
-    for r in result.reach():
+    reach = result.reach()
+    for r in reach:
         digits = 3 if r.statistic in ("win_rate", "attack_share") else 1
         lines.append(
             f"{r.policy:12s} {r.statistic:22s} {_num(r.authors_mean, digits):>9s} "
             f"{_num(r.low, digits):>13s} {_num(r.high, digits):>9s} "
             f"{_num(r.best_abs_z, 2):>9s} {r.best_point or '':>4}"
         )
-    reachable = sum(1 for r in result.reach() if r.best_abs_z is not None
-                    and r.best_abs_z <= AGREE_Z)  # fmt: skip
-    lines.append(f"{reachable} of {len(result.reach())} statistics agree somewhere in the box "
+    reachable = sum(1 for r in reach if r.best_abs_z is not None and r.best_abs_z <= AGREE_Z)
+    lines.append(f"{reachable} of {len(reach)} statistics agree somewhere in the box "
                  f"(|z| <= {AGREE_Z:g} at one point or another)")  # fmt: skip
     for label, p in (("most agreeing", result.most_agreeing),
                      ("least objective", result.best_objective)):  # fmt: skip
