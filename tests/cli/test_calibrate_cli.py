@@ -224,6 +224,8 @@ def test_a_scan_covers_the_box_and_its_points_are_evaluations(
     for r in reach:  # the best |z| of a statistic is its smallest over the points
         key = f"z_{r['policy']}_{r['statistic']}".replace("-", "_")
         assert float(r["best_abs_z"]) == min(abs(float(p[key])) for p in points)
+        ours = [float(p[key.replace("z_", "ours_", 1)]) for p in points]
+        assert (float(r["ours_low"]), float(r["ours_high"])) == (min(ours), max(ours))
     # a scan point's table is the table --evaluate gives at the same values
     p = points[7]
     values = ",".join(f"{k}={p[k]}" for k in ("map_scale", "step_length", "attack_period"))

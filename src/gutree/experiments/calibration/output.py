@@ -108,13 +108,13 @@ def _write_csv(path: Path, rows: list[dict[str, Any]]) -> None:
 SCAN_CSV, SCAN_REACH_CSV, SCAN_JSON = "scan.csv", "scan_reach.csv", "scan.json"
 
 
-def _row_key(row: FitRow) -> str:
-    return f"z_{row.policy}_{row.statistic}".replace("-", "_")
+def _row_key(row: FitRow, prefix: str = "z") -> str:
+    return f"{prefix}_{row.policy}_{row.statistic}".replace("-", "_")
 
 
 def scan_dict(result: ScanResult) -> dict[str, Any]:
-    """A scan as plain JSON data: every point (scales, objective, agreeing, each z), the
-    reach of each statistic, and the best points."""
+    """A scan as plain JSON data: every point (scales, objective, agreeing, each z and
+    our mean of each statistic), the reach of each statistic, and the best points."""
     return {
         "mode": "scan",
         "world": result.world,
@@ -132,6 +132,10 @@ def scan_dict(result: ScanResult) -> dict[str, Any]:
                 "terms": p.table.terms,
                 "within_2se": p.table.agree,
                 **{_row_key(r): r.z for r in p.table.rows},
+                **{
+                    _row_key(r, "ours"): None if r.ours is None else r.ours.mean
+                    for r in p.table.rows
+                },
             }
             for p in result.points
         ],
