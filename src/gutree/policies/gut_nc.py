@@ -6,8 +6,8 @@ the explorers within its sensing range (its observation-graph neighbours: it per
 them, it does not talk to them) and the aliens *it* perceives. Under incomplete
 information its regressor reads only its own HP_uc (the hits it received: the hits its
 neighbours received would have to be told), and HP_asc, the paper's average *system*
-cost, as every policy does. All these trees are solved
-in one batched :func:`~gutree.domain.explore.gut.decide_explore` call. Each explorer
+cost, as every policy does. All these trees are solved in one batched
+:func:`~gutree.domain.explore.gut.decide_explore` call. Each explorer
 takes its own decision's formation and its own role in it: with one group it engages the
 first-ranked target of its level-2 rule; with g groups it splits the explorers it knows
 by :func:`~gutree.domain.explore.formations.assign_groups` and engages its own group's
