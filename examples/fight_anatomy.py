@@ -30,8 +30,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from gutree.domain.explore import ADVANCE, HOLD, RETREAT, ExploreConfig, Simulator
+from gutree.domain.explore.sim.params import attack_reaches
 from gutree.errors import GutreeError
-from gutree.experiments.seeds import trial_rng, trial_seed
+from gutree.experiments.seeds import MAX_ROOT_SEED, trial_rng, trial_seed
+from gutree.limits import MAX_ALIENS, MAX_EXPLORERS
 from gutree.policies import (
     ALIEN_POLICIES,
     EXPLORER_POLICIES,
@@ -80,9 +82,7 @@ def _states(sim: Simulator) -> tuple[list[str], np.ndarray, np.ndarray]:
     """Each explorer's state at the start of a tick, and who is engaged / hitting."""
     s, cfg = sim.state, sim.config
     n_e = cfg.n_explorers
-    reach = cfg.explorer_attack_range
-    if cfg.reach == "surface":
-        reach += cfg.explorer_body_radius + cfg.alien_body_radius
+    reach = attack_reaches(cfg)["explorer_attack_range"]
     target = s.target[:n_e]
     has = (target >= 0) & s.alive[n_e + np.maximum(target, 0)]
     gap = np.hypot(*(s.pos[:n_e] - s.pos[n_e + np.maximum(target, 0)]).T)
@@ -105,9 +105,7 @@ def _states(sim: Simulator) -> tuple[list[str], np.ndarray, np.ndarray]:
 def _aliens_hitting(sim: Simulator) -> int:
     s, cfg = sim.state, sim.config
     n_e = cfg.n_explorers
-    reach = cfg.alien_attack_range
-    if cfg.reach == "surface":
-        reach += cfg.explorer_body_radius + cfg.alien_body_radius
+    reach = attack_reaches(cfg)["alien_attack_range"]
     t = s.target[n_e:]
     ok = s.alive[n_e:] & (t >= 0)
     ok &= s.alive[np.maximum(t, 0)]
@@ -173,6 +171,12 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     if args.trials < 1:
         ap.error(f"--trials: must be >= 1, got {args.trials}")
+    if not 0 <= args.seed <= MAX_ROOT_SEED:
+        ap.error(f"--seed: must be an integer in [0, {MAX_ROOT_SEED}], got {args.seed}")
+    teams = (("--explorers", args.explorers, MAX_EXPLORERS), ("--aliens", args.aliens, MAX_ALIENS))
+    for flag, value, most in teams:
+        if not 1 <= value <= most:
+            ap.error(f"{flag}: must be an integer in [1, {most}], got {value}")
     try:
         config = ExploreConfig(n_explorers=args.explorers, n_aliens=args.aliens)
         summary = run_anatomy(

@@ -38,10 +38,20 @@ def test_hp_and_deaths_are_filed_once(policy: str) -> None:
     assert mod.run_anatomy(cfg, policy, trials=2, seed=5) == a  # same seed, same anatomy
 
 
-def test_bad_input_is_a_clear_error() -> None:
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--explorers", "0"], "--explorers: must be an integer in [1, 5000], got 0"),
+        (["--aliens", "5001"], "--aliens: must be an integer in [1, 5000], got 5001"),
+        (["--seed", "-1"], "--seed: must be an integer in [0, "),
+        (["--trials", "0"], "--trials: must be >= 1, got 0"),
+        (["--policy", "bogus"], "argument --policy: invalid choice: 'bogus'"),
+    ],
+)
+def test_bad_input_is_a_clear_error_naming_the_flag(args: list[str], message: str) -> None:
     proc = subprocess.run(
-        [sys.executable, str(EXAMPLE), "--explorers", "0", "--trials", "1"],
+        [sys.executable, str(EXAMPLE), *args],
         capture_output=True, text=True, timeout=120, check=False,
     )  # fmt: skip
     assert proc.returncode == 2
-    assert "n_explorers" in proc.stderr and "Traceback" not in proc.stderr
+    assert message in proc.stderr and "Traceback" not in proc.stderr

@@ -70,6 +70,11 @@ BAD: dict[str, tuple[list[str], str, dict[str, str]]] = {
         "--budget: a scan evaluates the whole box, not with --scan",
         {},
     ),
+    "scan with start": (
+        [*TINY, "--scan", "2", "--start", "map_scale=0.8"],
+        "--start: a scan evaluates the whole box, not with --scan",
+        {},
+    ),
     "scan of one point a scale": (
         [*TINY, "--scan", "1"],
         "--scan: points per continuous scale must be an integer in [2, 12], got 1",
@@ -206,7 +211,8 @@ def test_a_scan_covers_the_box_and_its_points_are_evaluations(
     assert code == 0, err
     lines = stdout.splitlines()
     # explore_v0: map_scale and step_length at their two bounds, attack_period's grid of 5
-    assert lines[0].startswith("calibrate (scan): explore_v0") and "20 points" in lines[0]
+    assert lines[0].startswith("calibrate (scan): explore_v0")
+    assert "20 points (map_scale 2 x step_length 2 x attack_period 5)" in lines[0]
     assert sum(1 for line in lines if line.startswith(("gut-fc ", "qmix-greedy ", "gut-nc "))) == 18
     assert lines[-3].endswith("(|z| <= 2 at one point or another)")
     assert lines[-2].startswith("most agreeing: point ")

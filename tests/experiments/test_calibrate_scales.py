@@ -131,6 +131,8 @@ def test_a_scan_takes_each_grid_and_evenly_spaced_distinct_values() -> None:
     cont = FreeScale("x", 0.0, 1.0, 0.5, digits=1)
     assert scale_values(cont, 3) == (0.0, 0.5, 1.0)
     assert scale_values(FreeScale("x", 0.0, 1.0, 0.5, digits=0), 5) == (0.0, 1.0)  # rounded
+    # a bound with more decimals than the scale's stays the bound, never outside the box
+    assert scale_values(FreeScale("x", 0.015, 1.0, 0.5, digits=2), 2) == (0.015, 1.0)
     whole = FreeScale("k", 2, 24, 4, integer=True, grid=(8, 2, 4))
     assert scale_values(whole, 7) == (2, 4, 8)  # an integer scale: its grid, ascending
     points = scan_values((cont, whole), 2)

@@ -1,7 +1,9 @@
 """The decision path as it was before adjacency lists and batched summaries: boolean
 ``(n, n)`` matrices, one :class:`KnowledgeSummary` and one :class:`ExploreDecision` a
-decider. Kept here, unchanged, as the reference the rewritten functions must equal
-bit for bit (tests/policies/test_equal_to_dense.py)."""
+decider. Kept here as the reference the rewritten functions must equal bit for bit
+(tests/policies/test_equal_to_dense.py): the data structures are unchanged; a rule that
+changes on purpose changes here too, written densely (2026-12-19: GUT (PC) pays one round
+where a component has nothing to agree on; GUT (NC)'s estimates read its own HP_uc row)."""
 
 from __future__ import annotations
 

@@ -10,6 +10,7 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import connected_components, shortest_path
 
 from gutree.policies.communication import (
+    agreement_rounds,
     component_diameters,
     components,
     flooding,
@@ -75,3 +76,17 @@ def test_matches_scipy(n: int, seed: int, p: float) -> None:
         members = ref == c
         d = dist[np.ix_(members, members)]
         assert np.all(rounds[idx][members] == int(d.max()))
+
+
+def test_agreement_rounds_floods_only_informed_components() -> None:
+    # components 0 (diameter 2, agent 1 informed) and 1 (diameter 1, nobody informed),
+    # agent 2 dead, agent 5 alone
+    labels = np.array([0, 0, -1, 1, 1, 2, 0])
+    rounds = np.array([2, 2, 7, 1, 1, 0, 2])
+    informed = np.array([False, True, True, False, False, False, False])
+    got = agreement_rounds(labels, rounds, informed)
+    assert got.tolist() == [2, 2, 0, 1, 1, 0, 2]  # the dead pay none, even if informed
+    assert got.dtype == np.int64
+    assert agreement_rounds(labels, rounds, np.zeros(7, bool)).tolist() == [1, 1, 0, 1, 1, 0, 1]
+    dead = np.array([-1, -1])
+    assert agreement_rounds(dead, np.array([3, 3]), np.array([True, True])).tolist() == [0, 0]

@@ -1,5 +1,6 @@
 """The decision path on adjacency lists and batched arrays equals, bit for bit, its old
-version on dense ``(n, n)`` matrices (``reference_dense``, kept unchanged) on random
+version on dense ``(n, n)`` matrices (``reference_dense``: its structures unchanged, the
+rules changed on purpose since written there densely too) on random
 views: the same orders and the same random draws, for every GUT policy, decision rule,
 decision model and information model; and each rewritten function equals the one it
 replaced."""

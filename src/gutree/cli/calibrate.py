@@ -26,6 +26,7 @@ from gutree.experiments.calibration.output import (
     format_result,
     format_scan,
     result_dict,
+    scales_text,
     scan_dict,
     write_result,
     write_scan,
@@ -44,16 +45,14 @@ from gutree.experiments.seeds import MAX_ROOT_SEED
 
 def _progress(budget: int) -> OnEvaluation:
     def line(e: Evaluation) -> None:
-        scales = " ".join(f"{k}={v:g}" for k, v in e.scales)
-        typer.echo(f"evaluation {e.index}/{budget} ({e.stage}): {scales}  objective "
+        typer.echo(f"evaluation {e.index}/{budget} ({e.stage}): {scales_text(e.scales)}  objective "
                    f"{e.objective:.3f}", err=True)  # fmt: skip
 
     return line
 
 
 def _scan_progress(point: ScanPoint, total: int) -> None:
-    scales = " ".join(f"{k}={v:g}" for k, v in point.scales)
-    typer.echo(f"scan point {point.index}/{total}: {scales}  objective "
+    typer.echo(f"scan point {point.index}/{total}: {scales_text(point.scales)}  objective "
                f"{point.table.objective:.3f}, {point.table.agree} agree", err=True)  # fmt: skip
 
 

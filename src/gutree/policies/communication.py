@@ -239,10 +239,12 @@ def agreement_rounds(labels: IntArray, rounds: IntArray, informed: BoolArray) ->
     of a component with an ``informed`` living member (one that knows an alien) pays its
     ``rounds`` (the hop diameter, :func:`component_rounds`); the members of a component
     where nobody is informed pay the one local exchange that tells them so
-    (``min(rounds, 1)``: an isolated agent pays none). ``labels`` -1 marks the dead."""
+    (``min(rounds, 1)``: an isolated agent pays none). ``labels`` -1 marks the dead, who
+    pay none."""
     lab = np.asarray(labels, dtype=np.int64)
     out = np.asarray(rounds, dtype=np.int64).copy()
     live = lab >= 0
+    out[~live] = 0
     if not live.any():
         return out
     engaged = np.zeros(int(lab.max()) + 1, dtype=bool)

@@ -222,20 +222,19 @@ def build_summaries(
     info: InfoModel,
     rng: np.random.Generator,
     self_ids: npt.ArrayLike | None = None,
-    pooled: Lists | npt.ArrayLike | None = None,
 ) -> list[KnowledgeSummary]:
     """One :class:`KnowledgeSummary` per row of ``members`` (lists or a boolean mask) /
     ``aliens``.
 
     The information model is called once for the whole batch (rows in order), so its
     noise is ``rng.standard_normal((2, B, n_a))`` for the B rows (``gutree.policies.info``).
-    Every row must hold at least one member. ``pooled``: as in :func:`batched_summary`.
+    Every row must hold at least one member.
     """
     lists = _as_lists(members)
     al = np.asarray(aliens, dtype=bool)
     if lists.n_rows == 0:
         return []
-    est = estimates_for(view, lists if pooled is None else pooled, info, rng)
+    est = estimates_for(view, lists, info, rng)
     cost = np.asarray(est.attack_cost, dtype=np.float64)
     energy = np.maximum(np.asarray(est.energy, dtype=np.float64), ENERGY_FLOOR)
     ids = None if self_ids is None else np.asarray(self_ids, dtype=np.int64)

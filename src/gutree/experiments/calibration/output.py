@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import csv
 import json
+from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
@@ -17,6 +18,15 @@ from gutree.experiments.calibration.objective import AGREE_Z, FitRow, Summary
 from gutree.experiments.calibration.scan import ScanResult
 
 FIT_CSV, EVALUATIONS_CSV, JSON_FILE = "fit.csv", "evaluations.csv", "calibration.json"
+#: The reference cell, as the printouts name it.
+CELL_TEXT = "25v25 complete, no mountains, aliens self"
+
+
+def scales_text(scales: Iterable[tuple[str, float]]) -> str:
+    """``name=value`` pairs as the printouts write them."""
+    return " ".join(f"{k}={v:g}" for k, v in scales)
+
+
 SIDE_FIELDS = ("n", "mean", "sd", "se")
 
 
@@ -63,9 +73,9 @@ def _cell(summary: Summary | None, digits: int) -> str:
 
 def format_result(result: CalibrationResult) -> str:
     """The fit table and the scales, as printed by ``gutree calibrate``."""
-    scales = " ".join(f"{k}={v:g}" for k, v in result.scales.items())
+    scales = scales_text(result.scales.items())
     lines = [
-        f"calibrate ({result.mode}): {result.world}, 25v25 complete, no mountains, aliens self; "
+        f"calibrate ({result.mode}): {result.world}, {CELL_TEXT}; "
         f"{result.trials} trials a policy, seed {result.seed}, decision model "
         f"{result.decision_model}"
         + (f", {len(result.evaluations)} of {result.budget} evaluations" if result.budget else ""),
@@ -122,6 +132,7 @@ def scan_dict(result: ScanResult) -> dict[str, Any]:
         "trials": result.trials,
         "seed": result.seed,
         "points_per_scale": result.points_per_scale,
+        "axes": dict(result.axes),
         "best_objective": result.best_objective.index,
         "most_agreeing": result.most_agreeing.index,
         "points": [
@@ -148,7 +159,7 @@ def scan_dict(result: ScanResult) -> dict[str, Any]:
                 "ours_high": r.high,
                 "best_abs_z": r.best_abs_z,
                 "best_point": r.best_point,
-                "reachable": r.best_abs_z is not None and r.best_abs_z <= AGREE_Z,
+                "reachable": r.reachable,
             }
             for r in result.reach()
         ],
@@ -163,10 +174,10 @@ def format_scan(result: ScanResult) -> str:
     """The scan as printed by ``gutree calibrate --scan``: each statistic's reach over the
     box, then the point agreeing most and the point of least objective."""
     lines = [
-        f"calibrate (scan): {result.world}, 25v25 complete, no mountains, aliens self; "
+        f"calibrate (scan): {result.world}, {CELL_TEXT}; "
         f"{result.trials} trials a policy, seed {result.seed}, decision model "
         f"{result.decision_model}; {len(result.points)} points "
-        f"({result.points_per_scale} per continuous scale)",
+        f"({' x '.join(f'{name} {n}' for name, n in result.axes)})",
         f"{'policy':12s} {'statistic':22s} {'authors':>9s} {'ours: lowest':>13s} "
         f"{'highest':>9s} {'best |z|':>9s} {'at':>4s}",
     ]
@@ -178,13 +189,12 @@ def format_scan(result: ScanResult) -> str:
             f"{_num(r.low, digits):>13s} {_num(r.high, digits):>9s} "
             f"{_num(r.best_abs_z, 2):>9s} {r.best_point or '':>4}"
         )
-    reachable = sum(1 for r in reach if r.best_abs_z is not None and r.best_abs_z <= AGREE_Z)
+    reachable = sum(1 for r in reach if r.reachable)
     lines.append(f"{reachable} of {len(reach)} statistics agree somewhere in the box "
                  f"(|z| <= {AGREE_Z:g} at one point or another)")  # fmt: skip
     for label, p in (("most agreeing", result.most_agreeing),
                      ("least objective", result.best_objective)):  # fmt: skip
-        scales = " ".join(f"{k}={v:g}" for k, v in p.scales)
-        lines.append(f"{label}: point {p.index} ({scales}): {p.table.agree} of "
+        lines.append(f"{label}: point {p.index} ({scales_text(p.scales)}): {p.table.agree} of "
                      f"{p.table.terms} agree, objective {p.table.objective:.3f}")  # fmt: skip
     return "\n".join(lines)
 

@@ -23,7 +23,7 @@ import numpy as np
 from gutree.errors import ConfigError
 from gutree.experiments.calibration.evaluate import CandidateEvaluator, TrialPool
 from gutree.experiments.calibration.fit import DEFAULT_WORLD, check_run
-from gutree.experiments.calibration.objective import FitRow, FitTable
+from gutree.experiments.calibration.objective import AGREE_Z, FitRow, FitTable
 from gutree.experiments.calibration.scales import FittedWorld, FreeScale, Value
 from gutree.experiments.trial import TrialFn
 
@@ -60,6 +60,11 @@ class Reach:
     best_abs_z: float | None
     best_point: int | None
 
+    @property
+    def reachable(self) -> bool:
+        """The statistic agrees (``|z| <= 2``) at one point of the scan or another."""
+        return self.best_abs_z is not None and self.best_abs_z <= AGREE_Z
+
 
 @dataclass(frozen=True)
 class ScanResult:
@@ -71,6 +76,7 @@ class ScanResult:
     seed: int
     points_per_scale: int
     points: tuple[ScanPoint, ...]
+    axes: tuple[tuple[str, int], ...] = ()
 
     @property
     def best_objective(self) -> ScanPoint:
@@ -107,11 +113,14 @@ class ScanResult:
 
 def scale_values(scale: FreeScale, points: int) -> tuple[Value, ...]:
     """The values one scale takes in a scan: an integer scale's grid (ascending), or
-    ``points`` evenly spaced values over a continuous scale's bounds (rounded, distinct)."""
+    ``points`` evenly spaced values over a continuous scale's bounds, rounded to its
+    decimals (a bound with more decimals stays the bound) and distinct (values that round
+    together count once, so an axis may hold fewer than ``points``)."""
     if scale.integer:
         return tuple(sorted(set(scale.grid)))
     raw = np.linspace(scale.low, scale.high, points)
-    return tuple(dict.fromkeys(round(float(v), scale.digits) for v in raw))
+    rounded = (min(max(round(float(v), scale.digits), scale.low), scale.high) for v in raw)
+    return tuple(dict.fromkeys(rounded))
 
 
 def scan_values(scales: Sequence[FreeScale], points: int) -> list[dict[str, Value]]:
@@ -153,4 +162,5 @@ def scan_scales(
             done.append(point)
             if on_point is not None:
                 on_point(point, len(grid))
-    return ScanResult(world.name, decision_model, trials, seed, points, tuple(done))
+    axes = tuple((s.name, len(scale_values(s, points))) for s in world.scales)
+    return ScanResult(world.name, decision_model, trials, seed, points, tuple(done), axes)
