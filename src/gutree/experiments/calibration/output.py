@@ -99,12 +99,21 @@ def format_result(result: CalibrationResult) -> str:
 
 def write_result(result: CalibrationResult, out: Path) -> list[Path]:
     """Write ``fit.csv``, ``evaluations.csv`` and ``calibration.json`` under ``out``."""
-    out.mkdir(parents=True, exist_ok=True)
     data = result_dict(result)
-    paths = [out / FIT_CSV, out / EVALUATIONS_CSV, out / JSON_FILE]
-    _write_csv(paths[0], data["rows"])
-    _write_csv(paths[1], data["evaluations"])
-    paths[2].write_text(json.dumps(data, indent=2) + "\n", encoding="utf-8")
+    return _write_files(out, data, ((FIT_CSV, "rows"), (EVALUATIONS_CSV, "evaluations")), JSON_FILE)
+
+
+def _write_files(
+    out: Path, data: dict[str, Any], tables: tuple[tuple[str, str], ...], json_name: str
+) -> list[Path]:
+    """Each ``(file, key)`` of ``tables`` as a CSV of ``data[key]``, then ``data`` as JSON,
+    under ``out`` (created); the paths in that order."""
+    out.mkdir(parents=True, exist_ok=True)
+    paths = [out / name for name, _ in tables]
+    for path, (_, key) in zip(paths, tables, strict=True):
+        _write_csv(path, data[key])
+    paths.append(out / json_name)
+    paths[-1].write_text(json.dumps(data, indent=2) + "\n", encoding="utf-8")
     return paths
 
 
@@ -202,10 +211,5 @@ def format_scan(result: ScanResult) -> str:
 def write_scan(result: ScanResult, out: Path) -> list[Path]:
     """Write ``scan.csv`` (a row a point), ``scan_reach.csv`` (a row a statistic) and
     ``scan.json`` under ``out``."""
-    out.mkdir(parents=True, exist_ok=True)
     data = scan_dict(result)
-    paths = [out / SCAN_CSV, out / SCAN_REACH_CSV, out / SCAN_JSON]
-    _write_csv(paths[0], data["points"])
-    _write_csv(paths[1], data["reach"])
-    paths[2].write_text(json.dumps(data, indent=2) + "\n", encoding="utf-8")
-    return paths
+    return _write_files(out, data, ((SCAN_CSV, "points"), (SCAN_REACH_CSV, "reach")), SCAN_JSON)
