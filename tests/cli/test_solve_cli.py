@@ -60,7 +60,7 @@ def test_csv_file_and_method(tmp_path: Path) -> None:
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        (["[[3,-1],[-2]]"], "payoffs: rows have different lengths [1, 2]"),
+        (["[[3,-1],[-2]]"], "payoffs: rows have different lengths [2, 1]"),
         (["[[3,-1"], "payoffs: not a JSON matrix like [[3,-1],[-2,4]]"),
         (['[[1,"x"]]'], "payoffs: entries must be numbers, got 'x'"),
         (["[[3,-1],[-2,4]]", "--row-labels", "A"], "row_labels: expected 2 labels"),
@@ -94,7 +94,7 @@ def test_through_gutree_main(capsys: pytest.CaptureFixture[str]) -> None:
     assert json.loads(capsys.readouterr().out)["value"] == pytest.approx(1.0)
     assert main(["solve", "[[3,-1],[-2]]"]) == 2
     err = capsys.readouterr().err
-    assert err == "error: payoffs: rows have different lengths [1, 2]\n"
+    assert err == "error: payoffs: rows have different lengths [2, 1]\n"
 
 
 def test_config_file_gives_payoffs_labels_and_method(tmp_path: Path) -> None:
@@ -125,3 +125,19 @@ def test_config_file_errors_name_the_key(tmp_path: Path, text: str, message: str
     cfg.write_text(text)
     with pytest.raises(ValueError, match=message):
         solve_cli.run_solve(None, None, None, None, None, False, cfg)
+
+
+@pytest.mark.parametrize(
+    ("matrix", "lengths"), [("[[1,2],[3]]", "[2, 1]"), ("[[1],[2,3],[4]]", "[1, 2, 1]")]
+)
+def test_ragged_rows_are_reported_row_by_row(
+    matrix: str, lengths: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from gutree.cli.main import main
+
+    assert main(["solve", matrix]) == 2
+    assert capsys.readouterr().err == f"error: payoffs: rows have different lengths {lengths}\n"
+    f = tmp_path / "ragged.csv"
+    f.write_text("\n".join(",".join(map(str, r)) for r in json.loads(matrix)) + "\n")
+    assert main(["solve", "--file", str(f)]) == 2
+    assert capsys.readouterr().err == f"error: --file: rows have different lengths {lengths}\n"

@@ -25,9 +25,9 @@ def parse_matrix(text: str) -> list[list[float]]:
         raise ValueError(f"payoffs: not a JSON matrix like [[3,-1],[-2,4]] ({exc.msg})") from None
     if not isinstance(data, list) or not all(isinstance(row, list) for row in data):
         raise ValueError("payoffs: must be a list of rows, like [[3,-1],[-2,4]]")
-    lengths = {len(row) for row in data}
-    if len(lengths) > 1:
-        raise ValueError(f"payoffs: rows have different lengths {sorted(lengths)}")
+    lengths = [len(row) for row in data]
+    if len(set(lengths)) > 1:
+        raise ValueError(f"payoffs: rows have different lengths {lengths}")
     for row in data:
         for v in row:
             if isinstance(v, bool) or not isinstance(v, int | float):
@@ -49,9 +49,9 @@ def read_csv(path: Path) -> list[list[float]]:
             raise ValueError(f"--file: line {n} is not comma-separated numbers: {line!r}") from None
     if not rows:
         raise ValueError(f"--file: {str(path)!r} holds no numbers")
-    lengths = {len(r) for r in rows}
-    if len(lengths) > 1:
-        raise ValueError(f"--file: rows have different lengths {sorted(lengths)}")
+    lengths = [len(r) for r in rows]
+    if len(set(lengths)) > 1:
+        raise ValueError(f"--file: rows have different lengths {lengths}")
     return rows
 
 
