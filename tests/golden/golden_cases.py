@@ -1,4 +1,4 @@
-"""The golden cases: whole trials, a trace and an env rollout, reduced to JSON-able values.
+"""The golden cases: whole trials, a trace and env rollouts, reduced to JSON-able values.
 
 ``python tests/golden/golden_cases.py`` rewrites ``golden.json`` from the current code. Do
 that only in a commit that changes a rule or a fitted value on purpose, and say which and
@@ -43,6 +43,10 @@ V1_CASES: tuple[tuple[str, str, int, int], ...] = (
 )
 TRACE_CASE = ("gut-fc", "self", 2, 11)
 ENV_STEPS = 50
+#: The env rollouts by golden key: ``env`` is the env's first version, whose steps ended at
+#: a learner's decision (``step_mode="until-decision"``, pinned before the default became
+#: ``"fixed"``); ``env_fixed`` is the default, steps of exactly ``ticks_per_step`` ticks.
+ENV_CASES: dict[str, str] = {"env": "until-decision", "env_fixed": "fixed"}
 
 
 def _config(mountains: int, world: str = "explore_v0") -> ExploreConfig:
@@ -99,8 +103,8 @@ def trace_record() -> dict[str, Any]:
     return {"result": result.to_record(), "sha256": _sha(arrays), "frames": trace.n_frames}
 
 
-def env_record() -> dict[str, Any]:
-    env = parallel_env(learnable="both", config=_config(0))
+def env_record(step_mode: str = "until-decision") -> dict[str, Any]:
+    env = parallel_env(learnable="both", config=_config(0), step_mode=step_mode)
     obs, _ = env.reset(seed=12)
     rng = np.random.default_rng(12)
     steps = [{"obs": _sha(obs), "state": _sha({"s": env.state()})}]
@@ -122,7 +126,8 @@ def env_record() -> dict[str, Any]:
 
 
 def compute() -> dict[str, Any]:
-    return {"trials": trial_records(), "trace": trace_record(), "env": env_record()}
+    envs = {key: env_record(mode) for key, mode in ENV_CASES.items()}
+    return {"trials": trial_records(), "trace": trace_record(), **envs}
 
 
 if __name__ == "__main__":

@@ -1,4 +1,4 @@
-"""Golden records: whole trials, a trace and 50 env steps, pinned bit for bit.
+"""Golden records: whole trials, a trace and 50 env steps per step mode, pinned bit for bit.
 
 A refactor never changes these. A commit that changes a rule or a fitted value on purpose
 regenerates ``golden.json`` (``python tests/golden/golden_cases.py``) and says why.
@@ -27,6 +27,7 @@ def test_trace_is_unchanged() -> None:
     assert gc.trace_record() == EXPECTED["trace"]
 
 
-def test_env_rollout_is_unchanged() -> None:
-    got = json.loads(json.dumps(gc.env_record()))
-    assert got == EXPECTED["env"]
+@pytest.mark.parametrize(("key", "step_mode"), gc.ENV_CASES.items())
+def test_env_rollout_is_unchanged(key: str, step_mode: str) -> None:
+    got = json.loads(json.dumps(gc.env_record(step_mode)))
+    assert got == EXPECTED[key]

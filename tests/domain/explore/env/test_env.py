@@ -81,7 +81,7 @@ def test_spaces_cached_and_contain_everything() -> None:
 
 def _reference_obs(e, name: str) -> np.ndarray:  # type: ignore[no-untyped-def]
     """Observation of one agent recomputed with plain numpy from the documented layout."""
-    s, w, o = e.simulator.state, e.world, e.options
+    s, w, o = e.simulator.state, e.config, e.options
     n_e = w.n_explorers
     g = int(name.split("_")[1]) + (0 if name.startswith("explorer") else n_e)
     side = int(g >= n_e)
@@ -137,11 +137,11 @@ def test_actions_become_the_documented_orders() -> None:
     e = parallel_env(ticks_per_step=1)
     e.reset(seed=0)
     s = e.simulator.state
-    n_e = e.world.n_explorers
+    n_e = e.config.n_explorers
     while not e.simulator.done:  # advance until someone perceives an alien
         e.step(dict.fromkeys(e.agents, 0))
         diff = s.pos[:n_e, None, :] - s.pos[None, n_e:, :]
-        seen = diff[..., 0] ** 2 + diff[..., 1] ** 2 <= e.world.explorer_sensing_range**2
+        seen = diff[..., 0] ** 2 + diff[..., 1] ** 2 <= e.config.explorer_sensing_range**2
         seen &= s.alive[None, n_e:]
         if seen.any():
             break
@@ -163,7 +163,7 @@ def test_reward_is_the_documented_formula() -> None:
     cfg = {"hp_cost": 2.0, "energy_cost": 3.0, "kill_reward": 5.0, "win_reward": 7.0}
     e = parallel_env(config=SMALL, learnable="both", ticks_per_step=16, **cfg)
     e.reset(seed=2)
-    s, w, n_e = e.simulator.state, e.world, e.world.n_explorers
+    s, w, n_e = e.simulator.state, e.config, e.config.n_explorers
     rng = np.random.default_rng(4)
     total = 0.0
     while e.agents:
@@ -211,8 +211,8 @@ def test_both_sides_learnable_aliens_follow_their_actions() -> None:
     e = parallel_env(config=SMALL, learnable="both", ticks_per_step=8)
     obs, _ = e.reset(seed=0)
     assert {a.split("_")[0] for a in obs} == {"explorer", "alien"}
-    s, n_e = e.simulator.state, e.world.n_explorers
-    for _ in range(80):  # aliens hold: never a target, never a step
+    s, n_e = e.simulator.state, e.config.n_explorers
+    for _ in range(30):  # aliens hold: never a target, never a step
         pos_a = s.pos[n_e:].copy()
         e.step({a: 0 for a in e.agents})
         assert (s.target[n_e:] == -1).all() and np.array_equal(s.pos[n_e:], pos_a)

@@ -1,10 +1,17 @@
-"""The Explore domain as a PettingZoo ``ParallelEnv`` (``explore_v0``).
+"""The Explore domain as a PettingZoo ``ParallelEnv`` (``explore_env_v1``).
 
 A thin layer over :class:`~gutree.domain.explore.sim.Simulator`: an env step turns each
 agent's discrete macro-action into orders (:mod:`.observations`), hands them to the simulator
-(``apply_explorer_orders`` / ``apply_alien_orders``), runs ``ticks_per_step`` ticks and
-reads observations, rewards and terminations off the simulator's arrays. No rule of the
-game is coded here. Spaces, the action table, the observation layout and the reward are
+(``apply_explorer_orders`` / ``apply_alien_orders``), runs ``ticks_per_step`` ticks (a
+learner's decision event inside the step is served at its tick from the actions held;
+``step_mode="until-decision"`` ends the step there instead) and reads observations,
+rewards and terminations off the simulator's arrays. No rule of the game is coded here.
+
+Versions (the env's own, apart from the world's ``ExploreConfig.world``, which
+``metadata["world"]`` and :attr:`ExploreParallelEnv.world` give): ``explore_env_v1`` makes
+a step exactly ``ticks_per_step`` ticks; the env's first version (whose metadata said
+``explore_v0``) ended a step at the learners' next decision event, kept as
+``step_mode="until-decision"``. Spaces, the action table, the observation layout and the reward are
 in :mod:`.spaces` and ``docs/env.md``. At an episode's end every agent's info carries
 the outcome and the costs (:mod:`.episode`).
 
@@ -52,6 +59,8 @@ StepResult = tuple[
     ObsDict, dict[str, float], dict[str, bool], dict[str, bool], dict[str, dict[str, Any]]
 ]
 RENDER_MODES = ("human", "rgb_array")
+#: The env's versioned name (PettingZoo's convention; the world has its own version).
+ENV_NAME = "explore_env_v1"
 
 
 def _world(config: ExploreConfig | Mapping[str, Any] | None) -> ExploreConfig:
@@ -102,12 +111,15 @@ class ExploreParallelEnv(ParallelEnv[str, np.ndarray, int]):  # type: ignore[mis
         Fields of :class:`~gutree.domain.explore.env.spaces.EnvConfig`.
     """
 
+    #: PettingZoo's metadata; an instance adds ``"world"``, the world it plays.
     metadata: ClassVar[dict[str, Any]] = {
         "render_modes": list(RENDER_MODES),
-        "name": "explore_v0",
+        "name": ENV_NAME,
         "is_parallelizable": True,
         "render_fps": 10,
     }
+    #: The world's constants (``penv.world`` is the world's name).
+    config: ExploreConfig
 
     def __init__(
         self,
@@ -119,11 +131,13 @@ class ExploreParallelEnv(ParallelEnv[str, np.ndarray, int]):  # type: ignore[mis
         if render_mode is not None and render_mode not in RENDER_MODES:
             raise ValueError(f"render_mode: must be None or one of {RENDER_MODES}, "
                              f"got {render_mode!r}")  # fmt: skip
-        self.world = _world(config)
+        self.config = _world(config)
         self.options = EnvConfig.from_dict(options)
+        # PettingZoo reads env.metadata; this instance's copy also names its world
+        self.metadata = {**type(self).metadata, "world": self.config.world}  # type: ignore[misc]
         self.render_mode = render_mode
         self.trace_every = int(trace_every)
-        self._n_e = self.world.n_explorers
+        self._n_e = self.config.n_explorers
         self._build_agents()
         self._build_spaces()
         self._buf = self._build_buffers()
@@ -138,7 +152,7 @@ class ExploreParallelEnv(ParallelEnv[str, np.ndarray, int]):  # type: ignore[mis
     # ---------------------------------------------------------------- builders
     def _build_agents(self) -> None:
         """Agent names, which sides learn, and each name's global slot."""
-        w, o = self.world, self.options
+        w, o = self.config, self.options
         names_e = [f"explorer_{i}" for i in range(w.n_explorers)]
         names_a = [f"alien_{j}" for j in range(w.n_aliens)]
         self._learn_e = o.learnable in ("explorers", "both")
@@ -151,7 +165,7 @@ class ExploreParallelEnv(ParallelEnv[str, np.ndarray, int]):  # type: ignore[mis
 
     def _build_spaces(self) -> None:
         """One observation Box and one Discrete action space per agent, the state Box."""
-        obs_box, act_e, act_a, self.state_space = make_spaces(self.options, self.world)
+        obs_box, act_e, act_a, self.state_space = make_spaces(self.options, self.config)
         self.observation_spaces = {
             a: spaces.Box(obs_box.low, obs_box.high, dtype=np.float32) for a in self.possible_agents
         }
@@ -161,7 +175,7 @@ class ExploreParallelEnv(ParallelEnv[str, np.ndarray, int]):  # type: ignore[mis
         }
 
     def _build_buffers(self) -> _Buffers:
-        w, n = self.world, self.world.n_agents
+        w, n = self.config, self.config.n_agents
         return _Buffers(
             q=pack_env_params(w),
             weights=pack_reward_weights(self.options, w),
@@ -173,6 +187,12 @@ class ExploreParallelEnv(ParallelEnv[str, np.ndarray, int]):  # type: ignore[mis
             term=np.zeros(n, dtype=np.bool_),
             trunc=np.zeros(n, dtype=np.bool_),
         )
+
+    @property
+    def world(self) -> str:
+        """The name of the world this env plays (``ExploreConfig.world``, e.g.
+        ``"explore_v1"``); its constants are :attr:`config`."""
+        return self.config.world
 
     # ------------------------------------------------------------------ spaces
     def observation_space(self, agent: str) -> spaces.Space[Any]:
@@ -187,7 +207,7 @@ class ExploreParallelEnv(ParallelEnv[str, np.ndarray, int]):  # type: ignore[mis
     def simulator(self) -> Simulator:
         """The simulator of the current episode (after :meth:`reset`)."""
         if self._sim is None:
-            raise RuntimeError("explore_v0: call reset() before using the env")
+            raise RuntimeError(f"{ENV_NAME}: call reset() before using the env")
         return self._sim
 
     # ------------------------------------------------------------------- reset
@@ -207,7 +227,7 @@ class ExploreParallelEnv(ParallelEnv[str, np.ndarray, int]):  # type: ignore[mis
         rng = np.random.default_rng(self._seedseq.spawn(1)[0])
         e_pol = None if self._learn_e else NearestExplorers()
         a_pol = None if self._learn_a else SelfInterestedAliens()
-        self._sim = Simulator(self.world, e_pol, a_pol, rng, trace_every=self.trace_every)
+        self._sim = Simulator(self.config, e_pol, a_pol, rng, trace_every=self.trace_every)
         self._buf.actions[:] = 0
         self._cycles = 0
         self.agents = self.possible_agents[:]
@@ -220,7 +240,8 @@ class ExploreParallelEnv(ParallelEnv[str, np.ndarray, int]):  # type: ignore[mis
 
         An agent without an action in ``actions`` keeps its previous one (initially 0).
         Phases: record the actions, turn them into orders (:meth:`_order_explorers`,
-        :meth:`_order_aliens`), run the simulator, report (:meth:`_report`).
+        :meth:`_order_aliens`), run the simulator (:meth:`_run_ticks`), report
+        (:meth:`_report`).
         """
         sim = self.simulator
         if not self.agents:
@@ -230,13 +251,39 @@ class ExploreParallelEnv(ParallelEnv[str, np.ndarray, int]):  # type: ignore[mis
             act[slot[name]] = a
         s = sim.state
         hp0, en0, alive0 = s.hp.copy(), s.energy.copy(), s.alive.copy()  # before comm costs
+        self._give_orders(sim)
+        self._run_ticks(sim)
+        self._cycles += 1
+        return self._report(hp0, en0, alive0)
+
+    def _give_orders(self, sim: Simulator) -> None:
+        """The learning sides' held actions as orders (handed over where they changed)."""
         if self._learn_e:
             self._order_explorers(sim)
         if self._learn_a:
             self._order_aliens(sim)
-        sim.step(self.options.ticks_per_step)
-        self._cycles += 1
-        return self._report(hp0, en0, alive0)
+
+    def _run_ticks(self, sim: Simulator) -> None:
+        """Run the step's ticks (``step_mode``, :class:`~.spaces.EnvConfig`).
+
+        ``"fixed"``: exactly ``ticks_per_step`` ticks unless the trial ends; where the
+        simulator stops at a learning side's decision event, the held actions are turned
+        into orders again (:meth:`_give_orders`: a rule such as "attack the nearest"
+        re-targets) and the ticks go on. ``"until-decision"``: one
+        ``Simulator.step(ticks_per_step)``, which stops at that event.
+        """
+        k = self.options.ticks_per_step
+        if self.options.step_mode == "until-decision":
+            sim.step(k)
+            return
+        left = k
+        for _ in range(2 * k + 2):  # each pass runs a tick or serves an event
+            left -= sim.step(left)
+            if left == 0 or sim.done:
+                return
+            self._give_orders(sim)
+            sim.needs_explorer_decision = sim.needs_alien_decision = False
+        raise RuntimeError(f"{ENV_NAME}: the simulator made no progress in one step")
 
     def _order_explorers(self, sim: Simulator) -> None:
         """The explorers' actions as orders; charged communication if they changed."""
@@ -246,7 +293,7 @@ class ExploreParallelEnv(ParallelEnv[str, np.ndarray, int]):  # type: ignore[mis
         f[:], t[:], g[:] = s.formation[:n_e], s.target[:n_e], s.group[:n_e]
         m[:] = s.move[:n_e]
         code = explorer_orders(act, s.pos, s.energy, s.hp, s.alive, n_e,
-                               self.world.explorer_sensing_range**2, team, f, t, g, m)  # fmt: skip
+                               self.config.explorer_sensing_range**2, team, f, t, g, m)  # fmt: skip
         if code < 0:
             top = N_EXPLORER_ACTIONS - 1
             raise ValueError(f"actions: explorer actions must be integers in [0, {top}], "
@@ -262,7 +309,7 @@ class ExploreParallelEnv(ParallelEnv[str, np.ndarray, int]):  # type: ignore[mis
         ta, ma = self._buf.alien_orders
         ta[:], ma[:] = s.target[n_e:], s.mode[n_e:]
         code = alien_orders(act, s.pos, s.energy, s.hp, s.alive, n_e,
-                            self.world.alien_sensing_range**2, s.target, ta, ma)  # fmt: skip
+                            self.config.alien_sensing_range**2, s.target, ta, ma)  # fmt: skip
         if code < 0:
             raise ValueError(f"actions: alien actions must be integers in [0, "
                              f"{N_ALIEN_ACTIONS - 1}], got {act[n_e:].tolist()}")  # fmt: skip
@@ -303,7 +350,7 @@ class ExploreParallelEnv(ParallelEnv[str, np.ndarray, int]):  # type: ignore[mis
 
     # ------------------------------------------------------------ observations
     def _time(self) -> float:
-        return min(1.0, self.simulator.tick / self.world.step_limit)
+        return min(1.0, self.simulator.tick / self.config.step_limit)
 
     def _observe(self, live: np.ndarray) -> ObsDict:
         s, o = self.simulator.state, self.options
@@ -330,11 +377,11 @@ class ExploreParallelEnv(ParallelEnv[str, np.ndarray, int]):  # type: ignore[mis
             return None
         from gutree.render.frame import render_state  # lazy: optional rendering layer
 
-        frame = render_state(self.simulator.state, self.world, caption="explore_v0")
+        frame = render_state(self.simulator.state, self.config, caption=ENV_NAME)
         if self.render_mode == "rgb_array":
             return frame
         if self._viewer is None:
-            self._viewer = HumanViewer(title="explore_v0")
+            self._viewer = HumanViewer(title=ENV_NAME)
         self._viewer.show(frame)
         return None
 
@@ -365,4 +412,4 @@ def env(**kwargs: Any) -> AECEnv[str, np.ndarray, int | None]:
     return parallel_to_aec(parallel_env(**kwargs))
 
 
-__all__ = ["ExploreParallelEnv", "env", "parallel_env", "raw_env"]
+__all__ = ["ENV_NAME", "ExploreParallelEnv", "env", "parallel_env", "raw_env"]

@@ -112,6 +112,11 @@ N_OWN, N_ALLY, N_ENEMY, N_STATE = (
 
 LEARNABLE = ("explorers", "aliens", "both")
 PERCEPTION = ("own", "team")
+#: What one env step is: ``"fixed"`` (default), exactly ``ticks_per_step`` ticks, the
+#: learners' decision events inside it served from the actions they hold;
+#: ``"until-decision"``, the steps of the env's first version: at most ``ticks_per_step``
+#: ticks, ending early at a learner's decision event.
+STEP_MODES = ("fixed", "until-decision")
 
 
 @dataclass(frozen=True)
@@ -129,6 +134,13 @@ class EnvConfig:
         Nearest allies / enemies in an observation (padded with zeros).
     ticks_per_step
         Simulator ticks per env step (the macro-action holds that long).
+    step_mode
+        ``"fixed"`` (default): every step runs exactly ``ticks_per_step`` ticks (fewer
+        only in the step where the trial ends); a decision event of a learning side inside
+        the step (an alien seen, an agent dead) is served at its tick by turning the
+        actions the agents hold into orders again. ``"until-decision"``: a step ends at
+        the next decision event of a learning side, after at most ``ticks_per_step``
+        ticks (possibly none), as the env's first version did.
     max_cycles
         Env steps before truncation (0 = only the simulator's ``step_limit``).
     perception
@@ -146,6 +158,7 @@ class EnvConfig:
     k_allies: int = 4
     k_enemies: int = 5
     ticks_per_step: int = 8
+    step_mode: str = "fixed"
     max_cycles: int = 0
     perception: str = "own"
     comm_rounds: int = 1
@@ -158,6 +171,9 @@ class EnvConfig:
         if self.learnable not in LEARNABLE:
             raise ConfigError(f"EnvConfig.learnable: must be one of {LEARNABLE}, "
                               f"got {self.learnable!r}")  # fmt: skip
+        if self.step_mode not in STEP_MODES:
+            raise ConfigError(f"EnvConfig.step_mode: must be one of {STEP_MODES}, "
+                              f"got {self.step_mode!r}")  # fmt: skip
         if self.perception not in PERCEPTION:
             raise ConfigError(f"EnvConfig.perception: must be one of {PERCEPTION}, "
                               f"got {self.perception!r}")  # fmt: skip
@@ -240,6 +256,7 @@ __all__ = [
     "RULE_NAMES",
     "STATE",
     "STATE_FIELDS",
+    "STEP_MODES",
     "EnvConfig",
     "make_spaces",
     "observation_bounds",
