@@ -78,11 +78,15 @@ def test_sweep_config_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -
         ),
         (
             ["--explorers", "20", "--aliens", "30", "--policies", "gut-xx"],
-            ("policy", "gut-fc", "gut-xx"),
+            ("error: --policies: must be one of", "gut-fc", "gut-xx"),
         ),
         (
             ["--explorers", "20", "--aliens", "30", "--policies", "gut-fc", "--info", "psychic"],
-            ("info", "complete"),
+            ("error: --info: must be one of", "complete", "psychic"),
+        ),
+        (
+            ["--explorers", "20", "--aliens", "30", "--policies", "gut-fc", "--alien-policy", "x"],
+            ("error: --alien-policy: must be one of", "self", "'x'"),
         ),
         (["--explorers", "20", "--aliens", "30"], ("--policies", "required")),
         (["--aliens", "30", "--policies", "gut-fc"], ("--explorers", "required")),
@@ -104,3 +108,14 @@ def test_sweep_bad_input(
 ) -> None:
     code, _, err = run_cli(["sweep", *args, "--trials", "1", "--out", str(tmp_path / "o")], capsys)
     assert_one_line_error(code, err, *needles)
+
+
+def test_an_unknown_name_from_the_config_file_names_its_key(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    cfg = tmp_path / "sweep.yaml"
+    cfg.write_text("explorers: [20]\naliens: [30]\npolicies: [gut-fc, gut-xx]\n")
+    code, _, err = run_cli(
+        ["sweep", "--config", str(cfg), "--trials", "1", "--out", str(tmp_path / "o")], capsys
+    )
+    assert_one_line_error(code, err, "error: config key policies: must be one of", "'gut-xx'")

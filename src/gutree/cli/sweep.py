@@ -62,16 +62,18 @@ def _ints(
 
 
 def _names(cfg: dict[str, Any], cli: str | None, name: str, default: list[str] | None) -> list[str]:
-    """A list flag of names, checked against the registries."""
+    """A list flag of names, checked against the registries; an unknown name is an error
+    naming the flag (or the config file's key) it came from."""
+    flag = "--" + name.replace("_", "-")
     if cli is not None:
-        values = parse_names(cli, "--" + name.replace("_", "-"))
+        values, label = parse_names(cli, flag), flag
     elif name in cfg:
-        values = list(cfg[name])
+        values, label = list(cfg[name]), f"config key {name}"
     elif default is None:
-        raise ConfigError(f"--{name}: required (comma-separated names)")
+        raise ConfigError(f"{flag}: required (comma-separated names)")
     else:
-        values = default
-    check_names({"policies": "policy"}.get(name, name), values)
+        values, label = default, flag
+    check_names({"policies": "policy"}.get(name, name), values, label)
     return values
 
 

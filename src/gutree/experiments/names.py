@@ -19,9 +19,10 @@ def allowed(kind: str) -> tuple[str, ...]:
     return tuple(_REGISTRIES[kind])
 
 
-def check_names(kind: str, values: Sequence[str]) -> None:
-    """Raise a one-line :class:`ConfigError` naming ``kind`` and the allowed names."""
+def check_names(kind: str, values: Sequence[str], label: str | None = None) -> None:
+    """Raise a one-line :class:`ConfigError` naming ``label`` (the flag or config key the
+    values came from; default ``kind``) and the allowed names."""
     names = allowed(kind)
     for value in values:
         if value not in names:
-            raise ConfigError(f"{kind}: must be one of {', '.join(names)}, got {value!r}")
+            raise ConfigError(f"{label or kind}: must be one of {', '.join(names)}, got {value!r}")
