@@ -20,6 +20,7 @@ COMMANDS = {
     "calibrate",
     "report",
     "replay",
+    "policies",
 }
 
 

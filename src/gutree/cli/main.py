@@ -18,6 +18,7 @@ from gutree.cli import (
     calibrate,
     decide,
     landscape,
+    policies,
     replay,
     report,
     reproduce,
@@ -39,7 +40,9 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
 )
 
-for _module in (solve, decide, landscape, simulate, sweep, reproduce, calibrate, report, replay):
+for _module in (
+    solve, decide, landscape, simulate, sweep, reproduce, calibrate, report, replay, policies
+):  # fmt: skip
     _module.register(app)
 
 

@@ -5,15 +5,25 @@ depend on the backend, the number of workers or the completion order (the store 
 them). Specs are sent in small chunks (a few trials a task) so that the per-task overhead
 stays low while a killed run loses at most the chunks in flight; worker processes live for
 the whole run, so imports and compiled (numba) caches are paid once per worker.
+
+Extensions reach every worker through their entry points (``gutree.policies.registry``):
+a worker reads the installed distributions' metadata like any other process, so nothing
+is imported by hand. A local worker does not import the user's ``__main__`` module either
+(:func:`main_hidden`), so a script needs no ``if __name__ == "__main__":`` guard, unless
+the trial function or a run-time registration lives in that script (then Python's spawn
+rule applies: the worker imports it, and the guard is needed).
 """
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing
 import os
 import signal
+import sys
 import threading
 import time
+import types
 from collections.abc import Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
@@ -57,6 +67,30 @@ def stop_workers(pool: ProcessPoolExecutor) -> None:
     processes: dict[int, Any] = getattr(pool, "_processes", None) or {}
     for process in list(processes.values()):
         process.terminate()
+
+
+def workers_need_main(trial_fn: TrialFn) -> bool:
+    """True if worker processes must import ``__main__``: the trial function, or a policy
+    registered at run time, was defined there."""
+    from gutree.policies.registry import registered_in_main
+
+    return getattr(trial_fn, "__module__", None) == "__main__" or registered_in_main()
+
+
+@contextlib.contextmanager
+def main_hidden(hide: bool) -> Iterator[None]:
+    """While worker processes start (``spawn``/``forkserver``), show them an empty
+    ``__main__``, so they do not import the user's script (which, without an ``if
+    __name__ == "__main__":`` guard, would run again in every worker)."""
+    if not hide:
+        yield
+        return
+    real = sys.modules["__main__"]
+    sys.modules["__main__"] = types.ModuleType("__main__")
+    try:
+        yield
+    finally:
+        sys.modules["__main__"] = real
 
 
 def run_chunk(trial_fn: TrialFn, specs: Sequence[TrialSpec]) -> list[Record]:
@@ -137,9 +171,10 @@ class LocalBackend:
             initializer=exit_with_parent,
             initargs=(os.getpid(),),
         ) as pool:
-            pending: set[Future[list[Record]]] = {
-                pool.submit(run_chunk, trial_fn, chunk) for chunk in chunks
-            }
+            with main_hidden(not workers_need_main(trial_fn)):  # the workers start on submit
+                pending: set[Future[list[Record]]] = {
+                    pool.submit(run_chunk, trial_fn, chunk) for chunk in chunks
+                }
             try:
                 while pending:
                     done, pending = wait(pending, return_when=FIRST_COMPLETED)

@@ -157,17 +157,25 @@ def _check(side: str, policy: Any, other: Any, seed: int, protocol: type) -> Pol
     return PolicyReport(name, tuple(results), rec.decisions)
 
 
-def check_explorer_policy(policy: ExplorerPolicy, seed: int = 0) -> PolicyReport:
+def check_explorer_policy(policy: ExplorerPolicy | str, seed: int = 0) -> PolicyReport:
     """Check an explorer policy against the contract (module docstring), playing it
-    against the self-interested aliens; raises :class:`PolicyCheckError`."""
+    against the self-interested aliens; raises :class:`PolicyCheckError`. ``policy`` is
+    a policy object or a registered name (an installed entry point's too)."""
     from gutree.domain.explore.baselines import SelfInterestedAliens
+    from gutree.policies.registry import make_explorer_policy
 
+    if isinstance(policy, str):
+        policy = make_explorer_policy(policy)
     return _check("explorers", policy, SelfInterestedAliens(), seed, ExplorerPolicy)
 
 
-def check_alien_policy(policy: AlienPolicy, seed: int = 0) -> PolicyReport:
+def check_alien_policy(policy: AlienPolicy | str, seed: int = 0) -> PolicyReport:
     """Check an alien policy against the contract, playing it against the ``nearest``
-    explorers; raises :class:`PolicyCheckError`."""
+    explorers; raises :class:`PolicyCheckError`. ``policy`` is a policy object or a
+    registered name."""
     from gutree.domain.explore.baselines import NearestExplorers
+    from gutree.policies.registry import make_alien_policy
 
+    if isinstance(policy, str):
+        policy = make_alien_policy(policy)
     return _check("aliens", policy, NearestExplorers(), seed, AlienPolicy)
