@@ -38,6 +38,11 @@ app = typer.Typer(
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
+    # plain click help: flags without a type column (rich's shows <bool> for --help too)
+    rich_markup_mode=None,
+    # every option shows its default (an option whose default comes from --config or a
+    # rule says so in its show_default text)
+    context_settings={"show_default": True},
 )
 
 for _module in (

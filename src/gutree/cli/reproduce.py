@@ -10,6 +10,18 @@ import typer
 
 from gutree.cli.config_file import REPRODUCE, backend_from, load_config, pick
 from gutree.cli.paths import check_out_dir
+from gutree.cli.run_options import (
+    address_option,
+    backend_option,
+    config_option,
+    force_option,
+    json_option,
+    out_option,
+    quiet_option,
+    seed_option,
+    trials_option,
+    workers_option,
+)
 from gutree.cli.run_output import print_result
 from gutree.errors import ConfigError
 from gutree.experiments.reproduce import (
@@ -48,29 +60,19 @@ def register(app: typer.Typer) -> None:
 
     @app.command("reproduce")
     def reproduce_command(
-        trials: int | None = typer.Option(
-            None, "--trials", help=f"Trials per cell (default {DEFAULT_TRIALS}).", min=1
-        ),
+        trials: int | None = trials_option(),
         quick: bool | None = typer.Option(
             None, "--quick/--no-quick", help=f"Smoke run: {QUICK_TRIALS} trials per cell."
         ),
-        seed: int | None = typer.Option(
-            None, "--seed", help=f"Root seed of every trial (default {DEFAULT_SEED})."
-        ),
-        out: Path | None = typer.Option(
-            None, "--out", help="Output directory (default results/<timestamp>/)."
-        ),
-        workers: int | None = typer.Option(
-            None, "--workers", help="Worker processes (default: all cores).", min=1
-        ),
-        backend: str | None = typer.Option(None, "--backend", help="local or ray."),
-        address: str | None = typer.Option(None, "--address", help="Ray cluster address."),
-        config: Path | None = typer.Option(None, "--config", help="YAML or TOML config file."),
-        quiet: bool | None = typer.Option(None, "--quiet/--no-quiet", help="No progress bar."),
-        force: bool = typer.Option(
-            False, "--force", help="Replace another run held by --out (deletes its records)."
-        ),
-        as_json: bool = typer.Option(False, "--json", help="Print a JSON summary on stdout."),
+        seed: int | None = seed_option(),
+        out: Path | None = out_option(),
+        workers: int | None = workers_option(),
+        backend: str | None = backend_option(),
+        address: str | None = address_option(),
+        config: Path | None = config_option(),
+        quiet: bool | None = quiet_option(),
+        force: bool = force_option(),
+        as_json: bool = json_option(),
     ) -> None:
         """Run every cell of the paper's experiments and write records, tables, figures,
         report.md and report.html; rerunning on the same --out resumes."""

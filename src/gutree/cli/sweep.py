@@ -9,6 +9,18 @@ import typer
 
 from gutree.cli.config_file import SWEEP, backend_from, load_config, pick
 from gutree.cli.paths import check_out_dir
+from gutree.cli.run_options import (
+    address_option,
+    backend_option,
+    config_option,
+    force_option,
+    json_option,
+    out_option,
+    quiet_option,
+    seed_option,
+    trials_option,
+    workers_option,
+)
 from gutree.cli.run_output import print_result
 from gutree.domain.explore.gut.models import check_decision_model
 from gutree.errors import ConfigError
@@ -105,27 +117,39 @@ def register(app: typer.Typer) -> None:
 
     @app.command("sweep")
     def sweep_command(
-        explorers: str | None = typer.Option(None, "--explorers", help="e.g. 15,20,25"),
-        aliens: str | None = typer.Option(None, "--aliens", help="e.g. 30"),
-        policies: str | None = typer.Option(None, "--policies", help="e.g. gut-fc,gut-nc"),
-        alien_policy: str | None = typer.Option(None, "--alien-policy", help="e.g. self"),
-        info: str | None = typer.Option(None, "--info", help="e.g. complete,linear"),
-        mountains: str | None = typer.Option(None, "--mountains", help="e.g. 0,2"),
+        explorers: str | None = typer.Option(
+            None, "--explorers", help="Explorer team sizes, comma-separated, e.g. 15,20,25."
+        ),
+        aliens: str | None = typer.Option(
+            None, "--aliens", help="Alien team sizes, e.g. 30 or 20,30."
+        ),
+        policies: str | None = typer.Option(
+            None, "--policies", help="Explorer policies, e.g. gut-fc,gut-nc (see gutree policies)."
+        ),
+        alien_policy: str | None = typer.Option(
+            None, "--alien-policy", help="Alien policies, e.g. self,qmix-greedy (default self)."
+        ),
+        info: str | None = typer.Option(
+            None, "--info", help="Information models, e.g. complete,linear (default complete)."
+        ),
+        mountains: str | None = typer.Option(
+            None, "--mountains", help="Mountain counts, e.g. 0,2 (default 0)."
+        ),
         decision_model: str | None = typer.Option(
-            None, "--decision-model", help="How GUT policies read their tree: paper, authors-code."
+            None,
+            "--decision-model",
+            help="How GUT policies read their tree: paper, authors-code (default paper).",
         ),
-        trials: int | None = typer.Option(None, "--trials", min=1, help="Trials per cell."),
-        out: Path | None = typer.Option(None, "--out", help="Output directory."),
-        seed: int | None = typer.Option(None, "--seed", help="Root seed."),
-        workers: int | None = typer.Option(None, "--workers", min=1, help="Worker processes."),
-        backend: str | None = typer.Option(None, "--backend", help="local or ray."),
-        address: str | None = typer.Option(None, "--address", help="Ray cluster address."),
-        config: Path | None = typer.Option(None, "--config", help="YAML or TOML config file."),
-        quiet: bool | None = typer.Option(None, "--quiet/--no-quiet", help="No progress bar."),
-        force: bool = typer.Option(
-            False, "--force", help="Replace another run held by --out (deletes its records)."
-        ),
-        as_json: bool = typer.Option(False, "--json", help="Print a JSON summary on stdout."),
+        trials: int | None = trials_option(),
+        out: Path | None = out_option(),
+        seed: int | None = seed_option(),
+        workers: int | None = workers_option(),
+        backend: str | None = backend_option(),
+        address: str | None = address_option(),
+        config: Path | None = config_option(),
+        quiet: bool | None = quiet_option(),
+        force: bool = force_option(),
+        as_json: bool = json_option(),
     ) -> None:
         """Run the cross product of the given values (not only the paper's cells)."""
         cfg = load_config(config, SWEEP)
