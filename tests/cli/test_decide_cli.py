@@ -101,3 +101,28 @@ def test_sample_is_seeded() -> None:
 def test_usage_error_exit_code() -> None:
     result = CliRunner().invoke(_app(), ["decide"])
     assert result.exit_code == 2
+
+
+@pytest.mark.parametrize("rule", ["map", "greedy"])
+def test_the_json_output_fed_back_gives_the_same_output(rule: str, tmp_path: Path) -> None:
+    """``--json`` prints a document that ``gutree decide`` reads again (its summaries):
+    output -> input -> the same output, byte for byte."""
+    first = CliRunner().invoke(_app(), ["decide", str(EXAMPLE), "--json", "--rule", rule])
+    assert first.exit_code == 0, first.output
+    out = tmp_path / "decisions.json"
+    out.write_text(first.output)
+    data = json.loads(first.output)
+    assert data["format"] == "gutree-decisions/1" and len(data["summaries"]) == 1
+    again = CliRunner().invoke(_app(), ["decide", str(out), "--json", "--rule", rule])
+    assert again.exit_code == 0, again.output
+    assert again.output == first.output
+    text = CliRunner().invoke(_app(), ["decide", str(out)])
+    assert text.exit_code == 0 and "GUT decision" in text.output
+
+
+def test_a_decisions_document_with_an_unknown_key_is_refused(tmp_path: Path) -> None:
+    doc = tmp_path / "d.json"
+    doc.write_text(json.dumps({"format": "gutree-decisions/1", "summaries": [], "extra": 1}))
+    result = CliRunner().invoke(_app(), ["decide", str(doc)])
+    assert result.exit_code != 0
+    assert "unknown key(s) ['extra'] in a gutree-decisions/1 document" in str(result.exception)

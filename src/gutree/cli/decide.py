@@ -1,10 +1,13 @@
 """``gutree decide SUMMARY.json``: the Explore GUT's decision for a knowledge summary.
 
 Prints, for each summary in the file, each level's payoff matrix, equilibrium and chosen
-strategies (``ExploreDecision.explain``), or with ``--json`` a JSON object
-``{"decisions": [ExploreDecision.to_dict(), ...]}`` that ``ExploreDecision.from_dict``
-reads back. ``--config FILE`` (JSON, YAML or TOML) holds ``NeedsConfig`` keys, at the top
-level or under a ``needs`` table.
+strategies (``ExploreDecision.explain``), or with ``--json`` the JSON document
+``{"format": "gutree-decisions/1", "summaries": [...], "decisions":
+[ExploreDecision.to_dict(), ...]}``: ``ExploreDecision.from_dict`` reads each decision
+back, and the document is itself a SUMMARY file (``gutree decide out.json`` decides its
+summaries again: the same output, with the same rule and config). ``--config FILE``
+(JSON, YAML or TOML) holds ``NeedsConfig`` keys, at the top level or under a ``needs``
+table.
 """
 
 from __future__ import annotations
@@ -63,7 +66,7 @@ def run_decide(
 ) -> str:
     """The text ``gutree decide`` prints."""
     from gutree.domain.explore.gut.levels import decide_explore
-    from gutree.domain.explore.gut.summary import load_summaries
+    from gutree.domain.explore.gut.summary import DECISIONS_FORMAT, load_summaries
 
     if rule not in ("map", "greedy", "sample"):
         raise ValueError(f"--rule: must be one of map, greedy, sample, got {rule!r}")
@@ -79,7 +82,12 @@ def run_decide(
     rng = None if seed is None else np.random.default_rng(np.random.SeedSequence(seed))
     decisions = decide_explore(summaries, cfg, rule=rule, rng=rng)
     if as_json:
-        return json.dumps({"decisions": [d.to_dict() for d in decisions]}, indent=2)
+        document = {
+            "format": DECISIONS_FORMAT,
+            "summaries": [s.to_dict() for s in summaries],
+            "decisions": [d.to_dict() for d in decisions],
+        }
+        return json.dumps(document, indent=2)
     blocks = []
     for i, d in enumerate(decisions):
         head = f"== summary {i}: {summaries[i].n} explorer(s), {summaries[i].m} alien(s)"
@@ -92,9 +100,13 @@ def register(app: typer.Typer) -> None:
 
     @app.command("decide")
     def decide(
-        summary: Path = typer.Argument(..., help="Knowledge summary JSON (docs/explore-gut.md)."),
+        summary: Path = typer.Argument(
+            ..., help="Knowledge summary JSON (docs/explore-gut.md), or a decide --json output."
+        ),
         rule: str = typer.Option("map", "--rule", help="map, greedy or sample."),
-        as_json: bool = typer.Option(False, "--json", help="Print JSON (round-trips)."),
+        as_json: bool = typer.Option(
+            False, "--json", help="Print the summaries and decisions as JSON (a SUMMARY file too)."
+        ),
         config: Path | None = typer.Option(None, "--config", help="NeedsConfig file."),
         seed: int | None = typer.Option(None, "--seed", help="Seed for --rule sample."),
     ) -> None:

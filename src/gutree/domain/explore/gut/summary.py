@@ -17,7 +17,10 @@ JSON format (``docs/explore-gut.md``)::
                      "attack_cost": 0.03}, ...]    # attack_cost optional (0.03)
     }
 
-A file may also hold a JSON list of such objects (a batch).
+A file may also hold a JSON list of such objects (a batch), or the document ``gutree
+decide --json`` prints (:data:`DECISIONS_FORMAT`: ``{"format": "gutree-decisions/1",
+"summaries": [...], "decisions": [...]}``), whose summaries are read back, so that the
+command's output is also its input.
 """
 
 from __future__ import annotations
@@ -38,6 +41,9 @@ FORMAT = "gutree-knowledge-summary/1"
 DEFAULT_ATTACK_COST = {"explorers": 0.01, "aliens": 0.03}
 _AGENT_KEYS = ("id", "x", "y", "hp", "energy", "attack_cost")
 _TOP_KEYS = ("format", "self_id", "explorers", "aliens")
+#: The document ``gutree decide --json`` prints: the summaries and their decisions.
+DECISIONS_FORMAT = "gutree-decisions/1"
+_DECISIONS_KEYS = ("format", "summaries", "decisions")
 
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
@@ -197,9 +203,23 @@ def load_summaries(path: str | Path) -> list[KnowledgeSummary]:
         data = json.loads(p.read_text())
     except json.JSONDecodeError as exc:
         raise ValueError(f"{p}: not valid JSON ({exc.msg} at line {exc.lineno})") from exc
+    return summaries_from_json(data, str(p))
+
+
+def summaries_from_json(data: Any, where: str = "summary") -> list[KnowledgeSummary]:
+    """The summaries of parsed JSON: one summary, a list of them, or a decisions document
+    (:data:`DECISIONS_FORMAT`, the output of ``gutree decide --json``)."""
+    if isinstance(data, Mapping) and data.get("format") == DECISIONS_FORMAT:
+        unknown = sorted(set(data) - set(_DECISIONS_KEYS))
+        if unknown:
+            raise ValueError(f"{where}: unknown key(s) {unknown} in a {DECISIONS_FORMAT} "
+                             f"document; allowed: {list(_DECISIONS_KEYS)}")  # fmt: skip
+        data = data.get("summaries")
+        if not isinstance(data, list):
+            raise ValueError(f"{where}: a {DECISIONS_FORMAT} document needs a list 'summaries'")
     if isinstance(data, list):
         if not data:
-            raise ValueError(f"{p}: the list of summaries is empty")
+            raise ValueError(f"{where}: the list of summaries is empty")
         return [KnowledgeSummary.from_dict(d) for d in data]
     return [KnowledgeSummary.from_dict(data)]
 
