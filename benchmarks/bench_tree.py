@@ -142,14 +142,14 @@ def main() -> None:
     def naive_with_utilities() -> None:
         # the per-unit approach in full: each unit's payoffs computed alone, then solved
         for level_index, level in enumerate(gut.levels):
-            level_paths = gut.paths(level_index)
+            level_paths = gut.unit_paths(level_index + 1)
             for u in range(level_paths.shape[0]):
                 a = level.utility(feats, 1, level_paths[u : u + 1])[0, 0]
                 gambit_solve(np.ascontiguousarray(a))
 
     t_naive_u = median_time(naive_with_utilities, max(reps // 20, 5))
 
-    paths = [gut.paths(i) for i in range(3)]
+    paths = [gut.unit_paths(n) for n in (1, 2, 3)]
     flat = flat_payoffs([s.payoffs for s in sols], paths)
 
     def flat_gutree() -> int:

@@ -144,8 +144,8 @@ def main(argv: list[str]) -> int:
     greedy = gut.decide(scenes, scenes.size, rule="greedy")
     for n, (d, g) in enumerate(zip(decisions, greedy, strict=True)):
         print(
-            f"scene {n}: MAP {' / '.join(d.row_labels)} (p={d.joint_probability:.3f}); "
-            f"greedy {' / '.join(g.row_labels)} (p={g.joint_probability:.3f})"
+            f"scene {n}: MAP {' / '.join(d.row_choices)} (p={d.joint_probability:.3f}); "
+            f"greedy {' / '.join(g.row_choices)} (p={g.joint_probability:.3f})"
         )
     return 0
 

@@ -102,7 +102,7 @@ def test_check_tree_rejects_non_finite_payoffs(value: float) -> None:
         check_tree([_good("a"), bad], states=np.zeros(1))
     # decide checks the same on every call: NaN never reaches the solver
     with pytest.raises(ValueError, match=re.escape(msg)):
-        GUT([_good("a"), bad]).decide(None)
+        GUT([_good("a"), bad]).decide(None, 1)
 
 
 def _fake_solver(row: list[float], col: list[float]):  # type: ignore[no-untyped-def]

@@ -21,7 +21,7 @@ def test_to_dict_round_trips_through_json(kit, rule: str) -> None:  # type: igno
     back = Decision.from_dict(json.loads(text))
     assert back.to_dict() == data
     assert back.path == d.path
-    assert back.labels == d.labels
+    assert back.choices == d.choices
     assert back.explain() == d.explain()
     for s_back, s in zip(back.steps, d.steps, strict=True):
         np.testing.assert_array_equal(s_back.payoff, s.payoff)
@@ -39,7 +39,7 @@ def test_decision_fields_are_consistent(kit) -> None:  # type: ignore[no-untyped
         assert s.max_marginals is not None
         assert s.max_marginals.max() == pytest.approx(d.map_probability)
     assert d.values == tuple(s.value for s in d.steps)
-    assert d.row_labels == tuple(s.row_labels[s.row] for s in d.steps)
+    assert d.row_choices == tuple(s.row_labels[s.row] for s in d.steps)
     assert d.rows == tuple(r for r, _ in d.path)
 
 
@@ -48,11 +48,11 @@ def test_explain_shows_matrices_equilibria_and_probabilities(kit) -> None:  # ty
     d = gut.decide_one(np.zeros(1))
     text = d.explain()
     lines = text.splitlines()
-    assert lines[0] == "GUT decision: " + " / ".join(d.row_labels)
+    assert lines[0] == "GUT decision: " + " / ".join(d.row_choices)
     assert f"joint probability of the chosen path: {d.joint_probability:.6g}" in text
     assert "MAP probability (tau)" in text
     for n, s in enumerate(d.steps, start=1):
-        assert f"Level {n} '{s.level}' (unit {s.unit}): chose {s.row_label!r}" in text
+        assert f"Level {n} '{s.level}' (unit {s.unit}): chose {s.row_choice!r}" in text
         assert f"value {s.value + 0.0:.6g}" in text
     assert "equilibrium (mixed)" in text
     assert text.count("situation probabilities x_g * y_k:") == 2

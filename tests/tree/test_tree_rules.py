@@ -48,7 +48,7 @@ def test_map_and_greedy_differ_on_crafted_tree() -> None:
     assert greedy.path == ((1, 1), (0, 0))
     assert greedy.joint_probability == pytest.approx(0.36 / 9)
     assert best.path == ((0, 1), (0, 0))
-    assert best.labels == (("a", "B"), ("x", "X"))
+    assert best.choices == (("a", "B"), ("x", "X"))
     assert best.joint_probability == pytest.approx(0.24)
     assert best.map_probability == pytest.approx(0.24)
     jd = joint_distribution(gut, None)

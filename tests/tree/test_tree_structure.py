@@ -41,7 +41,7 @@ def test_node_count_matches_paper_formula(kit) -> None:  # type: ignore[no-untyp
         )
         assert n == paper
         for i, u_i in enumerate(gut.units_per_level):
-            assert gut.paths(i).shape == (u_i, i, 2)
+            assert gut.unit_paths(i + 1).shape == (u_i, i, 2)  # level i + 1
 
 
 def test_explore_shape_has_41_units(kit) -> None:  # type: ignore[no-untyped-def]
@@ -55,7 +55,7 @@ def test_explore_shape_has_41_units(kit) -> None:  # type: ignore[no-untyped-def
 
 def test_paths_enumerate_children_in_unit_order(kit) -> None:  # type: ignore[no-untyped-def]
     gut = kit.make_gut(0, [(2, 3), (2, 2), (2, 2)], children=["situation", "row", "situation"])
-    p1, p2 = gut.paths(1), gut.paths(2)
+    p1, p2 = gut.unit_paths(2), gut.unit_paths(3)
     assert p1.tolist() == [[[g, k]] for g in range(2) for k in range(3)]
     # below a children="row" level the col entry is -1 and there is one child per row
     assert p2.shape == (12, 2, 2)
@@ -75,7 +75,7 @@ def test_row_children_form_decides_and_sums_to_one(kit) -> None:  # type: ignore
         assert units[2] == 3 * path[0][0] + path[1][0]
     d = gut.decide_one(np.zeros(1), "map")
     assert d.joint_probability == pytest.approx(jd.probabilities.max())
-    assert d.path == tuple(map(tuple, jd.paths[jd.most_probable()].tolist()))
+    assert d.path == jd.most_probable().path
 
 
 def test_row_children_with_col_dependent_utility_is_rejected() -> None:

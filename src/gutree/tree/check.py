@@ -12,7 +12,7 @@ import numpy as np
 import numpy.typing as npt
 
 from gutree.tree.evaluate import LevelSolution, compute_payoffs
-from gutree.tree.gut import GUT
+from gutree.tree.gut import GUT, resolve_batch
 from gutree.tree.level import Level, check_labels
 
 __all__ = ["PROB_ATOL", "check_tree"]
@@ -23,7 +23,7 @@ PROB_ATOL = 1e-9
 
 
 def check_tree(
-    gut_or_levels: GUT | Sequence[Level], states: object = None, batch_size: int = 1
+    gut_or_levels: GUT | Sequence[Level], states: object = None, batch_size: int | None = None
 ) -> GUT:
     """Check a GUT (or the levels of one) and, given states, its utilities and probabilities.
 
@@ -34,7 +34,7 @@ def check_tree(
     states
         Optional batch of states; when given, every unit's payoffs are computed and solved.
     batch_size
-        Number of states in ``states``.
+        Number of states in ``states``; left out, :func:`gutree.tree.gut.batch_size_of`.
 
     Returns
     -------
@@ -52,6 +52,7 @@ def check_tree(
         check_labels(level.name, "col", level.col_labels)
     if states is None:
         return gut
+    batch_size = resolve_batch(states, batch_size)
     sols = gut.solve_all(states, batch_size)
     for level, sol in zip(gut.levels, sols, strict=True):
         _check_unit_probabilities(level, sol)
@@ -105,7 +106,7 @@ def _check_row_children(
         if level.children != "row":
             continue
         below = gut.levels[i + 1]
-        paths = np.array(gut.paths(i + 1))
+        paths = np.array(gut.unit_paths(below.name))
         for col in {0, level.shape[1] - 1}:
             paths[:, i, 1] = col
             alt = compute_payoffs(below, states, batch_size, paths)

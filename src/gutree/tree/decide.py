@@ -17,7 +17,7 @@ import numpy.typing as npt
 from gutree.games.batch import solve_valid_batch
 from gutree.games.equilibrium import BatchEquilibrium
 from gutree.tree.cp import situation_probabilities
-from gutree.tree.decision import Decision, LevelStep, make_step
+from gutree.tree.decision import Decision, LevelStep, make_step, read_only
 from gutree.tree.evaluate import LevelSolution, compute_payoffs
 from gutree.tree.rules import first_max, first_max_list, map_backup, sample_flat
 from gutree.tree.structure import child_index
@@ -61,7 +61,7 @@ def decide_map(gut: GUT, states: object, batch_size: int) -> list[Decision]:
                 probs,
                 g,
                 k,
-                qu * prefix,
+                read_only(qu * prefix),
             )
         )
         prefix *= float(probs[g, k])
@@ -90,15 +90,15 @@ def _trace_batch(
         per_level.append(
             (
                 unit.tolist(),
-                list(s.payoffs[bidx, unit]),
-                list(s.row_strategies[bidx, unit]),
-                list(s.col_strategies[bidx, unit]),
+                list(read_only(s.payoffs[bidx, unit])),
+                list(read_only(s.row_strategies[bidx, unit])),
+                list(read_only(s.col_strategies[bidx, unit])),
                 s.values[bidx, unit].tolist(),
                 s.is_pure[bidx, unit].tolist(),
-                list(probs),
+                list(read_only(probs)),
                 g.tolist(),
                 k.tolist(),
-                list(qv * prefix[:, None, None]),
+                list(read_only(qv * prefix[:, None, None])),
             )
         )
         prefix = prefix * probs[bidx, g, k]
@@ -128,7 +128,7 @@ def decide_path(
     steps: list[list[LevelStep]] = [[] for _ in range(batch_size)]
     for i, level in enumerate(gut.levels):
         mats, eq, x, y = _level_equilibria(gut, i, states, batch_size, unit, bidx)
-        probs = situation_probabilities(x, y)
+        probs = read_only(situation_probabilities(x, y))
         g, k = _choose(rule, x, y, probs, rng)
         prefix = prefix * probs[bidx, g, k]
         values = np.asarray(eq.values, dtype=np.float64)
@@ -205,15 +205,15 @@ def _level_equilibria(
     level = gut.levels[i]
     l_i, m_i = level.shape
     if batch_size == 1:
-        mats = compute_payoffs(level, states, 1, gut.paths(i)[unit])[:, 0]
+        mats = compute_payoffs(level, states, 1, gut.unit_paths(i + 1)[unit])[:, 0]
     else:
         needed = np.unique(unit)
-        payoffs = compute_payoffs(level, states, batch_size, gut.paths(i)[needed])
+        payoffs = compute_payoffs(level, states, batch_size, gut.unit_paths(i + 1)[needed])
         mats = payoffs[bidx, np.searchsorted(needed, unit)]
     eq = solve_valid_batch(mats)  # compute_payoffs has checked them
     x = np.asarray(eq.row_strategies, dtype=np.float64).reshape(batch_size, l_i)
     y = np.asarray(eq.col_strategies, dtype=np.float64).reshape(batch_size, m_i)
-    return mats, eq, x, y
+    return read_only(mats), eq, read_only(x), read_only(y)
 
 
 def rule_paths(

@@ -4,10 +4,16 @@ A :class:`Decision` holds, for every level on the chosen path, a :class:`LevelSt
 unit's payoff matrix, its equilibrium, the CP module's situation probabilities and the
 chosen situation. ``explain()`` renders it as text, ``to_dict()`` as JSON-ready data and
 ``Decision.from_dict`` reads that data back.
+
+Words: a level's **labels** (``row_labels``, ``col_labels``) are all its strategies, on
+:class:`~gutree.tree.Level` and :class:`LevelStep` alike; a **choice** is the strategy
+chosen (``LevelStep.row_choice``, ``Decision.row_choices``, ``Decision.choices``). Every
+array of a step is read-only.
 """
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
@@ -18,7 +24,7 @@ import numpy.typing as npt
 if TYPE_CHECKING:
     from gutree.tree.level import Level
 
-__all__ = ["Decision", "LevelStep", "make_step"]
+__all__ = ["Decision", "LevelStep", "make_step", "read_only"]
 
 _STEP_KEYS = (
     "level",
@@ -36,6 +42,18 @@ _STEP_KEYS = (
     "max_marginals",
 )
 _DECISION_KEYS = ("rule", "steps", "joint_probability", "map_probability")
+
+
+def _renamed(old: str, new: str) -> None:
+    warnings.warn(f"{old} is renamed {new} (a level's labels are all its strategies, "
+                  "a choice is the one chosen)", DeprecationWarning, stacklevel=3)  # fmt: skip
+
+
+def read_only(array: npt.NDArray[Any]) -> npt.NDArray[Any]:
+    """A read-only view of ``array`` (the array itself stays as it was)."""
+    view = array.view()
+    view.flags.writeable = False
+    return view
 
 
 def _reject_unknown(name: str, data: Mapping[str, Any], allowed: tuple[str, ...]) -> None:
@@ -58,7 +76,8 @@ class LevelStep:
     unit
         Index of the unit within its level (see :mod:`gutree.tree.structure`).
     row_labels, col_labels
-        Strategy labels (row: deciding side, maximiser; col: adversary).
+        All the level's strategy labels (row: deciding side, maximiser; col: adversary);
+        the chosen ones are :attr:`row_choice` and :attr:`col_choice`.
     payoff
         ``(l, m)`` payoff matrix of the unit (row player's payoff).
     row_strategy, col_strategy
@@ -92,14 +111,26 @@ class LevelStep:
     max_marginals: npt.NDArray[np.float64] | None = None
 
     @property
-    def row_label(self) -> str:
-        """Label of the chosen row strategy."""
+    def row_choice(self) -> str:
+        """Label of the chosen row strategy (``row_labels[row]``)."""
         return self.row_labels[self.row]
 
     @property
-    def col_label(self) -> str:
-        """Label of the chosen column strategy."""
+    def col_choice(self) -> str:
+        """Label of the chosen column strategy (``col_labels[col]``)."""
         return self.col_labels[self.col]
+
+    @property
+    def row_label(self) -> str:
+        """Deprecated name of :attr:`row_choice`."""
+        _renamed("LevelStep.row_label", "LevelStep.row_choice")
+        return self.row_choice
+
+    @property
+    def col_label(self) -> str:
+        """Deprecated name of :attr:`col_choice`."""
+        _renamed("LevelStep.col_label", "LevelStep.col_choice")
+        return self.col_choice
 
     @property
     def probability(self) -> float:
@@ -148,16 +179,20 @@ class LevelStep:
             unit=int(data["unit"]),
             row_labels=tuple(str(s) for s in data["row_labels"]),
             col_labels=tuple(str(s) for s in data["col_labels"]),
-            payoff=np.asarray(data["payoff"], dtype=np.float64),
-            row_strategy=np.asarray(data["row_strategy"], dtype=np.float64),
-            col_strategy=np.asarray(data["col_strategy"], dtype=np.float64),
+            payoff=_array(data["payoff"]),
+            row_strategy=_array(data["row_strategy"]),
+            col_strategy=_array(data["col_strategy"]),
             value=float(data["value"]),
             is_pure=bool(data["is_pure"]),
-            situation_probs=np.asarray(data["situation_probs"], dtype=np.float64),
+            situation_probs=_array(data["situation_probs"]),
             row=int(data["row"]),
             col=int(data["col"]),
-            max_marginals=None if mm is None else np.asarray(mm, dtype=np.float64),
+            max_marginals=None if mm is None else _array(mm),
         )
+
+
+def _array(values: Any) -> npt.NDArray[np.float64]:
+    return read_only(np.array(values, dtype=np.float64))
 
 
 def make_step(
@@ -176,8 +211,9 @@ def make_step(
     """Build a :class:`LevelStep` quickly (the decision rules' hot path).
 
     Equivalent to ``LevelStep(level.name, unit, level.row_labels, level.col_labels, ...)``
-    with already-validated values; it fills the instance dict in one call instead of the
-    frozen dataclass's thirteen ``object.__setattr__`` calls.
+    with already-validated values (and arrays already read-only: views of the batch's
+    read-only arrays); it fills the instance dict in one call instead of the frozen
+    dataclass's thirteen ``object.__setattr__`` calls.
     """
     step = object.__new__(LevelStep)
     step.__dict__.update(
@@ -226,9 +262,9 @@ class Decision:
         return tuple((s.row, s.col) for s in self.steps)
 
     @property
-    def labels(self) -> tuple[tuple[str, str], ...]:
-        """Chosen ``(row_label, col_label)`` per level."""
-        return tuple((s.row_label, s.col_label) for s in self.steps)
+    def choices(self) -> tuple[tuple[str, str], ...]:
+        """Chosen ``(row_choice, col_choice)`` labels per level."""
+        return tuple((s.row_choice, s.col_choice) for s in self.steps)
 
     @property
     def rows(self) -> tuple[int, ...]:
@@ -236,9 +272,21 @@ class Decision:
         return tuple(s.row for s in self.steps)
 
     @property
-    def row_labels(self) -> tuple[str, ...]:
+    def row_choices(self) -> tuple[str, ...]:
         """The deciding side's chosen strategy label per level."""
-        return tuple(s.row_label for s in self.steps)
+        return tuple(s.row_choice for s in self.steps)
+
+    @property
+    def labels(self) -> tuple[tuple[str, str], ...]:
+        """Deprecated name of :attr:`choices`."""
+        _renamed("Decision.labels", "Decision.choices")
+        return self.choices
+
+    @property
+    def row_labels(self) -> tuple[str, ...]:
+        """Deprecated name of :attr:`row_choices` (the chosen labels, not all of them)."""
+        _renamed("Decision.row_labels", "Decision.row_choices")
+        return self.row_choices
 
     @property
     def values(self) -> tuple[float, ...]:

@@ -13,6 +13,7 @@ import numpy.typing as npt
 
 from gutree.games.batch import solve_valid_batch
 from gutree.tree.cp import situation_probabilities
+from gutree.tree.decision import read_only
 from gutree.tree.level import Level
 
 __all__ = ["LevelSolution", "compute_payoffs", "solve_units"]
@@ -20,7 +21,8 @@ __all__ = ["LevelSolution", "compute_payoffs", "solve_units"]
 
 @dataclass(frozen=True, eq=False)
 class LevelSolution:
-    """Equilibria and situation probabilities of ``(B, U)`` units of one level."""
+    """Equilibria and situation probabilities of ``(B, U)`` units of one level (every
+    array read-only, and so every view of it a decision's steps hold)."""
 
     payoffs: npt.NDArray[np.float64]  # (B, U, l, m)
     row_strategies: npt.NDArray[np.float64]  # (B, U, l)
@@ -62,10 +64,10 @@ def solve_units(payoffs: npt.NDArray[np.float64]) -> LevelSolution:
     x = np.asarray(eq.row_strategies, dtype=np.float64).reshape(b, u, l_i)
     y = np.asarray(eq.col_strategies, dtype=np.float64).reshape(b, u, m_i)
     return LevelSolution(
-        payoffs=payoffs,
-        row_strategies=x,
-        col_strategies=y,
-        values=np.asarray(eq.values, dtype=np.float64).reshape(b, u),
-        is_pure=np.asarray(eq.is_pure, dtype=np.bool_).reshape(b, u),
-        probs=situation_probabilities(x, y),
+        payoffs=read_only(payoffs),
+        row_strategies=read_only(x),
+        col_strategies=read_only(y),
+        values=read_only(np.asarray(eq.values, dtype=np.float64).reshape(b, u)),
+        is_pure=read_only(np.asarray(eq.is_pure, dtype=np.bool_).reshape(b, u)),
+        probs=read_only(situation_probabilities(x, y)),
     )

@@ -39,8 +39,8 @@ def _strategy(labels: tuple[str, ...], probs: npt.NDArray[np.float64]) -> str:
 def _step_lines(n: int, step: LevelStep) -> list[str]:
     kind = "pure" if step.is_pure else "mixed"
     out = [
-        f"Level {n} '{step.level}' (unit {step.unit}): chose {step.row_label!r} "
-        f"against {step.col_label!r}, P(situation | parent) = {step.probability:.6g}",
+        f"Level {n} '{step.level}' (unit {step.unit}): chose {step.row_choice!r} "
+        f"against {step.col_choice!r}, P(situation | parent) = {step.probability:.6g}",
         "  payoff (rows: deciding side, maximiser; columns: adversary):",
     ]
     out += ["    " + s for s in format_matrix(step.payoff, step.row_labels, step.col_labels)]
@@ -60,8 +60,9 @@ def _step_lines(n: int, step: LevelStep) -> list[str]:
 
 
 def explain_decision(decision: Decision) -> str:
-    """Multi-line text explaining why the decision was taken."""
-    chosen = " / ".join(s.row_label for s in decision.steps)
+    """Multi-line text explaining why the decision was taken; levels are numbered from 1,
+    as in :meth:`gutree.tree.GUT.unit_paths` and the docs."""
+    chosen = " / ".join(s.row_choice for s in decision.steps)
     lines = [
         f"GUT decision: {chosen}",
         f"rule: {_RULE_TEXT.get(decision.rule, decision.rule)}",

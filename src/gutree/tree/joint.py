@@ -7,10 +7,33 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
+from gutree.tree.decision import read_only
 from gutree.tree.gut import GUT
 from gutree.tree.structure import child_index
 
-__all__ = ["JointDistribution", "joint_distribution"]
+__all__ = ["JointDistribution", "JointPath", "joint_distribution"]
+
+
+@dataclass(frozen=True)
+class JointPath:
+    """One complete path of a :class:`JointDistribution`, labelled.
+
+    Attributes
+    ----------
+    index
+        Its position in :attr:`JointDistribution.paths`.
+    path
+        The ``(row, col)`` situation at each level, top first (as ``Decision.path``).
+    choices
+        The ``(row_choice, col_choice)`` labels at each level (as ``Decision.choices``).
+    probability
+        Its joint probability.
+    """
+
+    index: int
+    path: tuple[tuple[int, int], ...]
+    choices: tuple[tuple[str, str], ...]
+    probability: float
 
 
 @dataclass(frozen=True, eq=False)
@@ -26,16 +49,34 @@ class JointDistribution:
         ``(P,)``: ``prod_i x_g y_k`` along each path; sums to 1.
     units
         int ``(P, w)``: the unit visited at each level.
+    labels
+        Each level's ``(row_labels, col_labels)``, top first.
+
+    The arrays are read-only.
     """
 
     paths: npt.NDArray[np.int64]
     probabilities: npt.NDArray[np.float64]
     units: npt.NDArray[np.int64]
+    labels: tuple[tuple[tuple[str, ...], tuple[str, ...]], ...]
 
-    def most_probable(self) -> int:
-        """Index of the most probable path (first in path order on ties within 1e-12)."""
+    def path(self, index: int) -> JointPath:
+        """The path at ``index``, with its labels and probability."""
+        steps = self.paths[index].tolist()
+        return JointPath(
+            index=int(index),
+            path=tuple((int(g), int(k)) for g, k in steps),
+            choices=tuple(
+                (rows[g], cols[k]) for (g, k), (rows, cols) in zip(steps, self.labels, strict=True)
+            ),
+            probability=float(self.probabilities[index]),
+        )
+
+    def most_probable(self) -> JointPath:
+        """The most probable path, labelled (first in path order on ties within 1e-12):
+        the MAP decision's ``path`` and ``choices``."""
         mx = float(self.probabilities.max())
-        return int(np.argmax(self.probabilities >= mx - 1e-12 * abs(mx)))
+        return self.path(int(np.argmax(self.probabilities >= mx - 1e-12 * abs(mx))))
 
 
 def joint_distribution(gut: GUT, state: object) -> JointDistribution:
@@ -58,4 +99,8 @@ def joint_distribution(gut: GUT, state: object) -> JointDistribution:
         units = np.concatenate([np.repeat(units, l_i * m_i, axis=0), rep_unit[:, None]], axis=1)
         probs = new_probs
         unit = child_index(level, rep_unit, gg, kk)
-    return JointDistribution(paths.astype(np.int64), probs, units.astype(np.int64))
+    labels = tuple((lv.row_labels, lv.col_labels) for lv in gut.levels)
+    return JointDistribution(
+        read_only(paths.astype(np.int64)), read_only(probs), read_only(units.astype(np.int64)),
+        labels,
+    )  # fmt: skip

@@ -56,8 +56,8 @@ def landscape_rows(
             row: Row = dict(point)
             row["rule"] = rule
             for step in dec.steps:
-                row[f"{step.level}_row"] = step.row_label
-                row[f"{step.level}_col"] = step.col_label
+                row[f"{step.level}_row"] = step.row_choice
+                row[f"{step.level}_col"] = step.col_choice
                 row[f"{step.level}_pure"] = bool(step.is_pure)
                 row[f"{step.level}_x"] = ";".join(f"{v:.4g}" for v in step.row_strategy)
             row["joint_probability"] = float(dec.joint_probability)

@@ -8,14 +8,21 @@ batch of states and the situation path leading to that unit.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Literal, Protocol
 
 import numpy as np
 import numpy.typing as npt
 
-__all__ = ["CHILDREN_MODES", "Children", "Level", "UtilityFunction", "check_labels"]
+__all__ = [
+    "CHILDREN_MODES",
+    "Children",
+    "Level",
+    "UtilityFunction",
+    "check_labels",
+    "constant_utility",
+]
 
 Children = Literal["situation", "row"]
 CHILDREN_MODES: tuple[str, ...] = ("situation", "row")
@@ -31,10 +38,11 @@ class UtilityFunction(Protocol):
     batch_size
         B, the number of states in ``states``.
     paths
-        int array of shape ``(U, i, 2)``: for each of the U requested units of level ``i``,
-        the ``(row, col)`` situation chosen at each ancestor level 0..i-1 (shape ``(U, 0, 2)``
-        at level 0). Where an ancestor level has ``children="row"`` its col entry is ``-1``
-        (the child does not depend on it).
+        int array of shape ``(U, n - 1, 2)`` for the U requested units of level ``n``
+        (levels are numbered 1..w, top first): ``paths[u, j - 1]`` is the ``(row, col)``
+        situation chosen at ancestor level ``j``, for ``j = 1..n-1`` (shape ``(U, 0, 2)``
+        at level 1). Where an ancestor level has ``children="row"`` its col entry is
+        ``-1`` (the child does not depend on it).
 
     Returns
     -------
@@ -126,3 +134,60 @@ class Level:
     def children_per_unit(self) -> int:
         """Number of child units each unit of this level has (if a next level exists)."""
         return self._per_unit
+
+
+def constant_utility(
+    payoff: npt.ArrayLike | Callable[[tuple[tuple[int, int], ...]], npt.ArrayLike],
+) -> UtilityFunction:
+    """A utility whose payoffs do not depend on the state.
+
+    ``payoff`` is an ``(l, m)`` matrix, the same for every unit of the level, or a
+    function of a unit's situation path (``((row, col), ...)`` at the levels above, top
+    first; ``()`` at level 1) returning that unit's ``(l, m)`` matrix, called once per
+    distinct path and cached. The utility broadcasts to ``(B, U, l, m)`` (read-only, no
+    copy per state), so ``Level("what", rows, cols, constant_utility([[3, -1], [-2, 4]]))``
+    needs no array code. A matrix that is not 2-D, or not finite, is a ``ValueError`` when
+    the level is first evaluated (the shape against the level's labels then too).
+    """
+    if callable(payoff):
+        by_path = payoff
+        cache: dict[tuple[tuple[int, int], ...], npt.NDArray[np.float64]] = {}
+
+        def per_path(
+            states: object, batch_size: int, paths: npt.NDArray[np.int64]
+        ) -> npt.NDArray[np.float64]:
+            del states
+            mats = []
+            for row in paths.tolist():
+                key = tuple((int(g), int(k)) for g, k in row)
+                if key not in cache:
+                    cache[key] = _matrix(by_path(key), f"payoff{key}")
+                mats.append(cache[key])
+            stacked = np.stack(mats) if mats else np.zeros((0, 0, 0))
+            return np.broadcast_to(stacked, (batch_size, *stacked.shape))
+
+        return per_path
+    matrix = _matrix(payoff, "payoff")
+
+    def constant(
+        states: object, batch_size: int, paths: npt.NDArray[np.int64]
+    ) -> npt.NDArray[np.float64]:
+        del states
+        return np.broadcast_to(matrix, (batch_size, paths.shape[0], *matrix.shape))
+
+    return constant
+
+
+def _matrix(values: npt.ArrayLike, name: str) -> npt.NDArray[np.float64]:
+    """``values`` as a read-only finite 2-D float matrix, else a one-line ValueError."""
+    try:
+        m = np.array(values, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"constant_utility: {name} must be a 2-D matrix of numbers") from None
+    if m.ndim != 2 or 0 in m.shape:
+        raise ValueError(f"constant_utility: {name} must be a non-empty 2-D matrix, "
+                         f"got shape {m.shape}")  # fmt: skip
+    if not np.isfinite(m).all():
+        raise ValueError(f"constant_utility: {name} must be finite (no NaN or inf)")
+    m.flags.writeable = False
+    return m

@@ -1,12 +1,13 @@
 """The static shape of a GUT: units per level, their situation paths and child indices.
 
-Units of level ``i`` are numbered ``0..U_i-1`` in the order of their paths. The child of
-unit ``u`` reached through situation ``(g, k)`` is
+Levels are numbered ``1..w`` (level ``n`` at position ``n - 1`` of the sequences here).
+Units of level ``n`` are numbered ``0..U_n-1`` in the order of their paths. The child of
+unit ``u`` reached through situation ``(g, k)`` of a level of shape ``(l, m)`` is
 
-- ``u * l_i * m_i + g * m_i + k`` when the level has ``children="situation"``;
-- ``u * l_i + g`` when it has ``children="row"`` (the col entry of the path is ``-1``).
+- ``u * l * m + g * m + k`` when the level has ``children="situation"``;
+- ``u * l + g`` when it has ``children="row"`` (the col entry of the path is ``-1``).
 
-So ``U_0 = 1`` and ``U_{i+1} = U_i * l_i * m_i`` (or ``U_i * l_i``), which gives the paper's
+So ``U_1 = 1`` and ``U_{n+1} = U_n * l_n * m_n`` (or ``U_n * l_n``), which gives the paper's
 node count ``N = 1 + l1*m1 + (l1*l2)*(m1*m2) + ...`` for the full form.
 """
 
@@ -47,7 +48,8 @@ def node_count_formula(shapes: Sequence[tuple[int, int]]) -> int:
 
 
 def level_paths(levels: Sequence[Level]) -> tuple[npt.NDArray[np.int64], ...]:
-    """Situation paths of every unit of every level: level ``i`` gives ``(U_i, i, 2)``."""
+    """Situation paths of every unit of every level: level ``n`` (position ``n - 1``)
+    gives ``(U_n, n - 1, 2)``."""
     paths: list[npt.NDArray[np.int64]] = [np.zeros((1, 0, 2), dtype=np.int64)]
     for level in levels[:-1]:
         prev = paths[-1]
