@@ -116,9 +116,7 @@ def test_step_mode_is_checked() -> None:
     ("config", "world"),
     [(None, "explore_v1"), (ExploreConfig.explore_v0(), "explore_v0"), (SMALL, "explore_v1")],
 )
-def test_the_env_has_its_own_name_and_says_which_world_it_plays(
-    config: object, world: str
-) -> None:
+def test_the_env_has_its_own_name_and_says_which_world_it_plays(config: object, world: str) -> None:
     env = parallel_env(config=config)
     assert ENV_NAME == "explore_env_v1" == env.metadata["name"]
     assert env.world == world == env.metadata["world"] == env.config.world
