@@ -231,3 +231,16 @@ def test_run_time_registrations_say_their_module() -> None:
         assert not registry.registered_in_main()
     finally:
         registry.unregister_policy("here-only")
+
+
+def test_docs_extending_shows_the_examples_entry_points() -> None:
+    import tomllib
+
+    project = tomllib.loads((EXAMPLE / "pyproject.toml").read_text())["project"]
+    docs = (ROOT / "docs" / "extending.md").read_text()
+    groups = project["entry-points"]
+    assert set(groups) == set(registry.ENTRY_POINT_GROUPS.values())
+    for group, points in groups.items():
+        assert f'[project.entry-points."{group}"]' in docs
+        for name, value in points.items():
+            assert f'{name} = "{value}"' in docs
