@@ -215,7 +215,7 @@ def main() -> None:
     print(f"  same plan: {tree_plan == flat_plan}")
     rng = np.random.default_rng(np.random.SeedSequence(7))
     states = nc_summaries(rng, 40, 25)
-    for sign in ("paper", "authors-code"):
+    for sign in ("minus", "plus"):
         c = NeedsConfig(utility_sign=sign)
         g = build_explore_gut(c)
         f = explore_features(stack(states), c)

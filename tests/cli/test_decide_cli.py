@@ -55,7 +55,7 @@ def test_json_round_trips(rule: str) -> None:
 
 def test_config_file_changes_the_decision(tmp_path: Path) -> None:
     cfg = tmp_path / "needs.yaml"
-    cfg.write_text("needs:\n  utility_sign: authors-code\n")
+    cfg.write_text("needs:\n  utility_sign: plus\n")
     result = CliRunner().invoke(_app(), ["decide", str(EXAMPLE), "--json", "--config", str(cfg)])
     assert result.exit_code == 0, result.output
     assert json.loads(result.output)["decisions"][0]["groups"] == 3

@@ -50,9 +50,9 @@ def test_writes_table_figures_and_json(tmp_path: Path) -> None:
         (s["utility_sign"], s["ability_model"], s["rule"], s["output"]): s
         for s in data["sensitivity"]
     }
-    key = ("paper", "energy", "map", "what_row")
+    key = ("minus", "energy", "map", "what_row")
     assert sens[key]["m_over_n"] and not sens[key]["explorer_energy"]
-    assert sens[("paper", "energy-hp", "map", "what_row")]["explorer_hp"]
+    assert sens[("minus", "energy-hp", "map", "what_row")]["explorer_hp"]
 
 
 def test_out_must_be_a_directory(tmp_path: Path) -> None:

@@ -21,11 +21,11 @@ def test_defaults_are_the_reference_values() -> None:
     assert c.a1 == 0.3 and c.w_bands[1][1:] == (0.3, 0.5, 1.0, 0.8)
     assert (c.b11, c.b12_explorer, c.b12_alien, c.b13) == (3.0, 1.0, 3.0, 5.0)
     assert (c.rho_explorer, c.rho_alien) == (3.0, 1.0)
-    assert c.utility_sign == "paper" and c.ability_model == "energy"
+    assert c.utility_sign == "minus" and c.ability_model == "energy"
 
 
 def test_round_trip_through_json() -> None:
-    c = NeedsConfig(utility_sign="authors-code", ability_model="energy-hp", speed=5.0)
+    c = NeedsConfig(utility_sign="plus", ability_model="energy-hp", speed=5.0)
     again = NeedsConfig.from_dict(json.loads(json.dumps(c.to_dict())))
     assert again == c
 
@@ -53,3 +53,15 @@ def test_unknown_key_is_rejected_with_its_name() -> None:
 def test_bad_values_name_the_field(kwargs: dict[str, object], message: str) -> None:
     with pytest.raises(ConfigError, match=message):
         NeedsConfig(**kwargs)  # type: ignore[arg-type]
+
+
+def test_the_sign_has_value_names_of_its_own() -> None:
+    """``utility_sign`` no longer reuses the decision models' names ``paper`` and
+    ``authors-code``; the old values are still read, and say what they are now."""
+    from gutree.domain.explore.gut.models import DECISION_MODELS
+
+    assert NeedsConfig().utility_sign == "minus"
+    assert not {"minus", "plus"} & set(DECISION_MODELS)
+    for old, new in (("paper", "minus"), ("authors-code", "plus")):
+        with pytest.warns(DeprecationWarning, match=f"utility_sign '{old}' is now '{new}'"):
+            assert NeedsConfig.from_dict({"utility_sign": old}).utility_sign == new

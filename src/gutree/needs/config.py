@@ -9,13 +9,14 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any, Literal
 
 from gutree.errors import ConfigError, check_known_keys
 
-UtilitySign = Literal["paper", "authors-code"]
+UtilitySign = Literal["minus", "plus"]
 AbilityModel = Literal["energy", "energy-hp"]
 WRule = Literal["normalise", "squash", "clip", "raw"]
 UtilityForm = Literal["closed", "full"]
@@ -35,11 +36,13 @@ DEFAULT_AREA_BANDS: tuple[tuple[float, float, float, float], ...] = (
 )
 
 _CHOICES: dict[str, tuple[str, ...]] = {
-    "utility_sign": ("paper", "authors-code"),
+    "utility_sign": ("minus", "plus"),
     "ability_model": ("energy", "energy-hp"),
     "w_rule": ("normalise", "squash", "clip", "raw"),
     "utility_form": ("closed", "full"),
 }
+#: The values utility_sign had when it shared the decision models' names.
+_OLD_SIGNS = {"paper": "minus", "authors-code": "plus"}
 _POSITIVE = (
     "explorer_gamma",
     "explorer_delta",
@@ -73,9 +76,11 @@ class NeedsConfig:
     Attributes
     ----------
     utility_sign
-        ``"paper"`` (default): explorers' payoff is ``-E`` at level 2 and ``-H`` at level
-        3 (the paper calls both costs). ``"authors-code"``: ``+E`` and ``+H``, maximised
-        as written, as the authors' code did.
+        ``"minus"`` (default): explorers' payoff is ``-E`` at level 2 and ``-H`` at level
+        3 (the paper calls both costs). ``"plus"``: ``+E`` and ``+H``, maximised as
+        written, as the authors' code did. (Values of their own, apart from the decision
+        models ``paper`` and ``authors-code``; the old values ``"paper"`` and
+        ``"authors-code"`` are still read, with a ``DeprecationWarning``.)
     ability_model
         ``"energy"`` (default): ``t = gamma*e``, ``r = delta*e``. ``"energy-hp"``:
         ``r = delta*hp`` (the authors' later Robotarium port).
@@ -90,7 +95,7 @@ class NeedsConfig:
         to ``poisson_tol``) for E and H inside the Explore GUT.
     """
 
-    utility_sign: UtilitySign = "paper"
+    utility_sign: UtilitySign = "minus"
     ability_model: AbilityModel = "energy"
     w_rule: WRule = "normalise"
     pooled: bool = False
@@ -138,6 +143,12 @@ class NeedsConfig:
     basic_threshold: float = 0.10
 
     def __post_init__(self) -> None:
+        old_sign = _OLD_SIGNS.get(self.utility_sign)
+        if old_sign is not None:
+            warnings.warn(f"NeedsConfig.utility_sign {self.utility_sign!r} is now "
+                          f"{old_sign!r} (the decision models keep the names 'paper' and "
+                          "'authors-code')", DeprecationWarning, stacklevel=3)  # fmt: skip
+            object.__setattr__(self, "utility_sign", old_sign)
         for name, allowed in _CHOICES.items():
             value = getattr(self, name)
             if value not in allowed:

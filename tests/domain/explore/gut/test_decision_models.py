@@ -112,13 +112,13 @@ def test_level3_is_plus_h_and_level2_keeps_the_configs_sign() -> None:
     summaries = [_random_summary(rng, n, m, False) for n, m in [(4, 4), (6, 2), (2, 5)]]
     feats = explore_features(stack(summaries), CFG, merged_lists=True)
     authors = build_explore_gut(CFG, AUTHORS).solve_all(feats, 3)
-    plus = build_explore_gut(NeedsConfig(utility_sign="authors-code")).solve_all(feats, 3)
+    plus = build_explore_gut(NeedsConfig(utility_sign="plus")).solve_all(feats, 3)
     minus = build_explore_gut(CFG).solve_all(feats, 3)
     np.testing.assert_array_equal(authors[2].payoffs, plus[2].payoffs)  # +H
     np.testing.assert_array_equal(authors[1].payoffs, minus[1].payoffs)  # -E
     assert not np.array_equal(plus[2].payoffs, minus[2].payoffs)
     # with the config's sign flipped too, level 3 stays +H
-    both = build_explore_gut(NeedsConfig(utility_sign="authors-code"), AUTHORS).solve_all(feats, 3)
+    both = build_explore_gut(NeedsConfig(utility_sign="plus"), AUTHORS).solve_all(feats, 3)
     np.testing.assert_array_equal(both[2].payoffs, plus[2].payoffs)
 
 
@@ -179,7 +179,7 @@ def test_every_explore_unit_is_pure(model: str) -> None:
         _random_summary(rng, int(rng.integers(1, 12)), int(rng.integers(1, 12)), bool(i % 2))
         for i in range(60)
     ]
-    for cfg in (CFG, NeedsConfig(utility_sign="authors-code"), NeedsConfig(w_rule="clip")):
+    for cfg in (CFG, NeedsConfig(utility_sign="plus"), NeedsConfig(w_rule="clip")):
         feats = explore_features(stack(summaries), cfg, merged_lists=model == AUTHORS)
         for sol in build_explore_gut(cfg, model).solve_all(feats, len(summaries)):
             assert sol.is_pure.all()

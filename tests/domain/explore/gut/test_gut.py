@@ -52,7 +52,7 @@ def _oracle_units(s: KnowledgeSummary, cfg: NeedsConfig) -> tuple[np.ndarray, np
     ]
     low, high = int(np.argmin(t_e)), int(np.argmax(t_e))
     explorer_pick = [[int(np.argmin(dist[:, j])) for j in range(m)], [low] * m, [high] * m]
-    sign = -1.0 if cfg.utility_sign == "paper" else 1.0
+    sign = -1.0 if cfg.utility_sign == "minus" else 1.0
     l2 = np.zeros((4, 3, 3))
     l3 = np.zeros((36, 3, 2))
     for u, (g1, k1) in enumerate(itertools.product(range(2), range(2))):
@@ -82,7 +82,7 @@ def test_structure_is_the_full_form_tree() -> None:
     check_tree(gut, explore_features(stack([s]), CFG), 1)
 
 
-@pytest.mark.parametrize("sign", ["paper", "authors-code"])
+@pytest.mark.parametrize("sign", ["minus", "plus"])
 def test_utilities_match_a_per_unit_oracle(sign: str) -> None:
     cfg = NeedsConfig(utility_sign=sign)  # type: ignore[arg-type]
     rng = np.random.default_rng(np.random.SeedSequence(11))
@@ -152,7 +152,7 @@ def test_signs_flip_level3() -> None:
     rng = np.random.default_rng(np.random.SeedSequence(2))
     s = _random_summary(rng, 4, 4)
     (paper,) = decide_explore(s, CFG)
-    (authors,) = decide_explore(s, NeedsConfig(utility_sign="authors-code"))
+    (authors,) = decide_explore(s, NeedsConfig(utility_sign="plus"))
     # paper: -H, fewer groups and dependent aliens; authors' code: +H, the reverse
     assert (paper.groups, paper.alien_coordination) == (1, "dependent")
     assert (authors.groups, authors.alien_coordination) == (3, "independent")
@@ -210,7 +210,7 @@ def test_features_reject_a_state_without_alien_or_with_powerless_aliens() -> Non
 def test_group_i_engages_the_ith_ranked_target() -> None:
     rng = np.random.default_rng(np.random.SeedSequence(9))
     s = _random_summary(rng, 3, 2)
-    (d,) = decide_explore(s, NeedsConfig(utility_sign="authors-code"))
+    (d,) = decide_explore(s, NeedsConfig(utility_sign="plus"))
     assert d.groups == 3
     assert d.group_targets == (d.targets[0], d.targets[1], d.targets[0])
     assert d.target_ids == tuple(int(s.aliens.ids[i]) for i in d.group_targets)
@@ -220,7 +220,7 @@ def test_group_i_engages_the_ith_ranked_target() -> None:
     "cfg",
     [
         NeedsConfig(),
-        NeedsConfig(utility_sign="authors-code", ability_model="energy-hp"),
+        NeedsConfig(utility_sign="plus", ability_model="energy-hp"),
         NeedsConfig(w_rule="raw", pooled=True),
     ],
 )

@@ -76,7 +76,7 @@ def explore_landscape(
     summaries = [grid_summary(N_EXPLORERS, *p) for p in points]
     batch = stack(summaries)
     rows: list[dict[str, Any]] = []
-    for sign, model in itertools.product(("paper", "authors-code"), ("energy", "energy-hp")):
+    for sign, model in itertools.product(("minus", "plus"), ("energy", "energy-hp")):
         cfg = NeedsConfig.from_dict(
             {**base.to_dict(), "utility_sign": sign, "ability_model": model}
         )

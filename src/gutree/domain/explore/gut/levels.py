@@ -83,7 +83,7 @@ class _Whom:
         c = config
         self._config = config
         self._fmod = np.asarray(config.f_modulation, dtype=np.float64)
-        self._sign = -1.0 if config.utility_sign == "paper" else 1.0
+        self._sign = -1.0 if config.utility_sign == "minus" else 1.0
         self._closed = config.utility_form == "closed"
         # closed form: E = b0 + (b1 b11 (n-m) + b3 b13 n / v) d
         #                  + b2 n m (b12e phi_m f - b12a phi_e q)
@@ -123,7 +123,7 @@ class _How:
     def __init__(self, config: NeedsConfig, plus: bool = False) -> None:
         c = config
         self._config = config
-        self._sign = -1.0 if config.utility_sign == "paper" and not plus else 1.0
+        self._sign = -1.0 if config.utility_sign == "minus" and not plus else 1.0
         self._closed = config.utility_form == "closed"
         # closed form: H = c0 + c1 rho_e phi_m k tr_e - c1 rho_a phi_e g tr_m
         self._ke = self._sign * c.c1 * c.rho_explorer * c.phi_alien
