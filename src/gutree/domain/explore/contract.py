@@ -22,8 +22,9 @@ Optional, per order: ``comm_rounds`` (0 = no communication, no energy charged),
 ``move`` (ADVANCE by default), ``group`` (0). Optional attribute ``needs_watch``: a pair
 ``(hp, energy)``; an explorer whose HP (energy) falls below it is a decision event at the
 next tick (a policy that gates on the needs hierarchy declares its thresholds so). To
-be usable by name, register a factory (``gutree.policies.register_explorer_policy``),
-which is called with ``info=`` and
+be usable by name, declare a factory as an entry point of your package (group
+``gutree.explorer_policies``; ``docs/extending.md``) or register it in one process
+(``gutree.policies.register_explorer_policy``); it is called with ``info=`` and
 ``needs_config=`` (accept and ignore them if unused); check it with
 ``gutree.policies.check_explorer_policy``. An alien policy (:class:`AlienPolicy`) is the
 same with :class:`AlienView` and :class:`AlienOrders`.
