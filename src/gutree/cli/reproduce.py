@@ -8,20 +8,9 @@ from typing import Any
 
 import typer
 
+from gutree.cli import run_options as opt
 from gutree.cli.config_file import REPRODUCE, backend_from, load_config, pick
 from gutree.cli.paths import check_out_dir
-from gutree.cli.run_options import (
-    address_option,
-    backend_option,
-    config_option,
-    force_option,
-    json_option,
-    out_option,
-    quiet_option,
-    seed_option,
-    trials_option,
-    workers_option,
-)
 from gutree.cli.run_output import print_result
 from gutree.errors import ConfigError
 from gutree.experiments.reproduce import (
@@ -60,19 +49,19 @@ def register(app: typer.Typer) -> None:
 
     @app.command("reproduce")
     def reproduce_command(
-        trials: int | None = trials_option(),
+        trials: int | None = opt.trials_option(),
         quick: bool | None = typer.Option(
             None, "--quick/--no-quick", help=f"Smoke run: {QUICK_TRIALS} trials per cell."
         ),
-        seed: int | None = seed_option(),
-        out: Path | None = out_option(),
-        workers: int | None = workers_option(),
-        backend: str | None = backend_option(),
-        address: str | None = address_option(),
-        config: Path | None = config_option(),
-        quiet: bool | None = quiet_option(),
-        force: bool = force_option(),
-        as_json: bool = json_option(),
+        seed: int | None = opt.seed_option(),
+        out: Path | None = opt.out_option(),
+        workers: int | None = opt.workers_option(),
+        backend: str | None = opt.backend_option(),
+        address: str | None = opt.address_option(),
+        config: Path | None = opt.config_option(),
+        quiet: bool | None = opt.quiet_option(),
+        force: bool = opt.force_option(),
+        as_json: bool = opt.json_option(),
     ) -> None:
         """Run every cell of the paper's experiments and write records, tables, figures,
         report.md and report.html; rerunning on the same --out resumes."""

@@ -7,20 +7,9 @@ from typing import Any
 
 import typer
 
+from gutree.cli import run_options as opt
 from gutree.cli.config_file import SWEEP, backend_from, load_config, pick
 from gutree.cli.paths import check_out_dir
-from gutree.cli.run_options import (
-    address_option,
-    backend_option,
-    config_option,
-    force_option,
-    json_option,
-    out_option,
-    quiet_option,
-    seed_option,
-    trials_option,
-    workers_option,
-)
 from gutree.cli.run_output import print_result
 from gutree.domain.explore.gut.models import check_decision_model
 from gutree.errors import ConfigError
@@ -112,44 +101,42 @@ def grid_cells(
     )
 
 
+def _list(flag: str, help_text: str) -> Any:
+    """A comma-separated flag whose default comes from the config file, then the rules."""
+    return typer.Option(None, flag, help=help_text)
+
+
 def register(app: typer.Typer) -> None:
     """Add the ``sweep`` command to ``app``."""
 
     @app.command("sweep")
     def sweep_command(
-        explorers: str | None = typer.Option(
-            None, "--explorers", help="Explorer team sizes, comma-separated, e.g. 15,20,25."
+        explorers: str | None = _list("--explorers", "Explorer team sizes, e.g. 15,20,25."),
+        aliens: str | None = _list("--aliens", "Alien team sizes, e.g. 30 or 20,30."),
+        policies: str | None = _list(
+            "--policies", "Explorer policies, e.g. gut-fc,gut-nc (see gutree policies)."
         ),
-        aliens: str | None = typer.Option(
-            None, "--aliens", help="Alien team sizes, e.g. 30 or 20,30."
+        alien_policy: str | None = _list(
+            "--alien-policy", "Alien policies, e.g. self,qmix-greedy (default self)."
         ),
-        policies: str | None = typer.Option(
-            None, "--policies", help="Explorer policies, e.g. gut-fc,gut-nc (see gutree policies)."
+        info: str | None = _list(
+            "--info", "Information models, e.g. complete,linear (default complete)."
         ),
-        alien_policy: str | None = typer.Option(
-            None, "--alien-policy", help="Alien policies, e.g. self,qmix-greedy (default self)."
-        ),
-        info: str | None = typer.Option(
-            None, "--info", help="Information models, e.g. complete,linear (default complete)."
-        ),
-        mountains: str | None = typer.Option(
-            None, "--mountains", help="Mountain counts, e.g. 0,2 (default 0)."
-        ),
-        decision_model: str | None = typer.Option(
-            None,
+        mountains: str | None = _list("--mountains", "Mountain counts, e.g. 0,2 (default 0)."),
+        decision_model: str | None = _list(
             "--decision-model",
-            help="How GUT policies read their tree: paper, authors-code (default paper).",
+            "How GUT policies read their tree: paper, authors-code (default paper).",
         ),
-        trials: int | None = trials_option(),
-        out: Path | None = out_option(),
-        seed: int | None = seed_option(),
-        workers: int | None = workers_option(),
-        backend: str | None = backend_option(),
-        address: str | None = address_option(),
-        config: Path | None = config_option(),
-        quiet: bool | None = quiet_option(),
-        force: bool = force_option(),
-        as_json: bool = json_option(),
+        trials: int | None = opt.trials_option(),
+        out: Path | None = opt.out_option(),
+        seed: int | None = opt.seed_option(),
+        workers: int | None = opt.workers_option(),
+        backend: str | None = opt.backend_option(),
+        address: str | None = opt.address_option(),
+        config: Path | None = opt.config_option(),
+        quiet: bool | None = opt.quiet_option(),
+        force: bool = opt.force_option(),
+        as_json: bool = opt.json_option(),
     ) -> None:
         """Run the cross product of the given values (not only the paper's cells)."""
         cfg = load_config(config, SWEEP)
