@@ -18,6 +18,7 @@ from gutree.cli import (
     calibrate,
     decide,
     landscape,
+    policies,
     replay,
     report,
     reproduce,
@@ -37,9 +38,16 @@ app = typer.Typer(
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
+    # plain click help: flags without a type column (rich's shows <bool> for --help too)
+    rich_markup_mode=None,
+    # every option shows its default (an option whose default comes from --config or a
+    # rule says so in its show_default text)
+    context_settings={"show_default": True},
 )
 
-for _module in (solve, decide, landscape, simulate, sweep, reproduce, calibrate, report, replay):
+for _module in (
+    solve, decide, landscape, simulate, sweep, reproduce, calibrate, report, replay, policies
+):  # fmt: skip
     _module.register(app)
 
 

@@ -8,6 +8,7 @@ from typing import Any
 
 import typer
 
+from gutree.cli import run_options as opt
 from gutree.cli.config_file import REPRODUCE, backend_from, load_config, pick
 from gutree.cli.paths import check_out_dir
 from gutree.cli.run_output import print_result
@@ -48,29 +49,19 @@ def register(app: typer.Typer) -> None:
 
     @app.command("reproduce")
     def reproduce_command(
-        trials: int | None = typer.Option(
-            None, "--trials", help=f"Trials per cell (default {DEFAULT_TRIALS}).", min=1
-        ),
+        trials: int | None = opt.trials_option(),
         quick: bool | None = typer.Option(
             None, "--quick/--no-quick", help=f"Smoke run: {QUICK_TRIALS} trials per cell."
         ),
-        seed: int | None = typer.Option(
-            None, "--seed", help=f"Root seed of every trial (default {DEFAULT_SEED})."
-        ),
-        out: Path | None = typer.Option(
-            None, "--out", help="Output directory (default results/<timestamp>/)."
-        ),
-        workers: int | None = typer.Option(
-            None, "--workers", help="Worker processes (default: all cores).", min=1
-        ),
-        backend: str | None = typer.Option(None, "--backend", help="local or ray."),
-        address: str | None = typer.Option(None, "--address", help="Ray cluster address."),
-        config: Path | None = typer.Option(None, "--config", help="YAML or TOML config file."),
-        quiet: bool | None = typer.Option(None, "--quiet/--no-quiet", help="No progress bar."),
-        force: bool = typer.Option(
-            False, "--force", help="Replace another run held by --out (deletes its records)."
-        ),
-        as_json: bool = typer.Option(False, "--json", help="Print a JSON summary on stdout."),
+        seed: int | None = opt.seed_option(),
+        out: Path | None = opt.out_option(),
+        workers: int | None = opt.workers_option(),
+        backend: str | None = opt.backend_option(),
+        address: str | None = opt.address_option(),
+        config: Path | None = opt.config_option(),
+        quiet: bool | None = opt.quiet_option(),
+        force: bool = opt.force_option(),
+        as_json: bool = opt.json_option(),
     ) -> None:
         """Run every cell of the paper's experiments and write records, tables, figures,
         report.md and report.html; rerunning on the same --out resumes."""

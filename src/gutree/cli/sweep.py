@@ -7,6 +7,7 @@ from typing import Any
 
 import typer
 
+from gutree.cli import run_options as opt
 from gutree.cli.config_file import SWEEP, backend_from, load_config, pick
 from gutree.cli.paths import check_out_dir
 from gutree.cli.run_output import print_result
@@ -62,16 +63,18 @@ def _ints(
 
 
 def _names(cfg: dict[str, Any], cli: str | None, name: str, default: list[str] | None) -> list[str]:
-    """A list flag of names, checked against the registries."""
+    """A list flag of names, checked against the registries; an unknown name is an error
+    naming the flag (or the config file's key) it came from."""
+    flag = "--" + name.replace("_", "-")
     if cli is not None:
-        values = parse_names(cli, "--" + name.replace("_", "-"))
+        values, label = parse_names(cli, flag), flag
     elif name in cfg:
-        values = list(cfg[name])
+        values, label = list(cfg[name]), f"config key {name}"
     elif default is None:
-        raise ConfigError(f"--{name}: required (comma-separated names)")
+        raise ConfigError(f"{flag}: required (comma-separated names)")
     else:
-        values = default
-    check_names({"policies": "policy"}.get(name, name), values)
+        values, label = default, flag
+    check_names({"policies": "policy"}.get(name, name), values, label)
     return values
 
 
@@ -98,32 +101,42 @@ def grid_cells(
     )
 
 
+def _list(flag: str, help_text: str) -> Any:
+    """A comma-separated flag whose default comes from the config file, then the rules."""
+    return typer.Option(None, flag, help=help_text)
+
+
 def register(app: typer.Typer) -> None:
     """Add the ``sweep`` command to ``app``."""
 
     @app.command("sweep")
     def sweep_command(
-        explorers: str | None = typer.Option(None, "--explorers", help="e.g. 15,20,25"),
-        aliens: str | None = typer.Option(None, "--aliens", help="e.g. 30"),
-        policies: str | None = typer.Option(None, "--policies", help="e.g. gut-fc,gut-nc"),
-        alien_policy: str | None = typer.Option(None, "--alien-policy", help="e.g. self"),
-        info: str | None = typer.Option(None, "--info", help="e.g. complete,linear"),
-        mountains: str | None = typer.Option(None, "--mountains", help="e.g. 0,2"),
-        decision_model: str | None = typer.Option(
-            None, "--decision-model", help="How GUT policies read their tree: paper, authors-code."
+        explorers: str | None = _list("--explorers", "Explorer team sizes, e.g. 15,20,25."),
+        aliens: str | None = _list("--aliens", "Alien team sizes, e.g. 30 or 20,30."),
+        policies: str | None = _list(
+            "--policies", "Explorer policies, e.g. gut-fc,gut-nc (see gutree policies)."
         ),
-        trials: int | None = typer.Option(None, "--trials", min=1, help="Trials per cell."),
-        out: Path | None = typer.Option(None, "--out", help="Output directory."),
-        seed: int | None = typer.Option(None, "--seed", help="Root seed."),
-        workers: int | None = typer.Option(None, "--workers", min=1, help="Worker processes."),
-        backend: str | None = typer.Option(None, "--backend", help="local or ray."),
-        address: str | None = typer.Option(None, "--address", help="Ray cluster address."),
-        config: Path | None = typer.Option(None, "--config", help="YAML or TOML config file."),
-        quiet: bool | None = typer.Option(None, "--quiet/--no-quiet", help="No progress bar."),
-        force: bool = typer.Option(
-            False, "--force", help="Replace another run held by --out (deletes its records)."
+        alien_policy: str | None = _list(
+            "--alien-policy", "Alien policies, e.g. self,qmix-greedy (default self)."
         ),
-        as_json: bool = typer.Option(False, "--json", help="Print a JSON summary on stdout."),
+        info: str | None = _list(
+            "--info", "Information models, e.g. complete,linear (default complete)."
+        ),
+        mountains: str | None = _list("--mountains", "Mountain counts, e.g. 0,2 (default 0)."),
+        decision_model: str | None = _list(
+            "--decision-model",
+            "How GUT policies read their tree: paper, authors-code (default paper).",
+        ),
+        trials: int | None = opt.trials_option(),
+        out: Path | None = opt.out_option(),
+        seed: int | None = opt.seed_option(),
+        workers: int | None = opt.workers_option(),
+        backend: str | None = opt.backend_option(),
+        address: str | None = opt.address_option(),
+        config: Path | None = opt.config_option(),
+        quiet: bool | None = opt.quiet_option(),
+        force: bool = opt.force_option(),
+        as_json: bool = opt.json_option(),
     ) -> None:
         """Run the cross product of the given values (not only the paper's cells)."""
         cfg = load_config(config, SWEEP)
