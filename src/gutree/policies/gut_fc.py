@@ -57,6 +57,7 @@ class GutFC(PolicyBase):
 
     def decide(self, view: ExplorerView, rng: np.random.Generator) -> ExplorerOrders:
         """Orders for every explorer (one tree call for all teams)."""
+        self._knew(None)
         self.info.observe(view)
         out = OrderBuilder(view)
         alive = np.asarray(view.alive, dtype=bool)
@@ -76,6 +77,7 @@ class GutFC(PolicyBase):
             return out.build(self.needs_config)
         members = teams.take(engaged)
         batch, ids = batched_summary(view, members, known[engaged], self.info, rng)
+        self._knew((batch, members, ids, None))
         choices = decide_batch(batch, self.needs_config, self.rule, rng, self.decision_model)
         codes = np.repeat(formation_codes(choices), members.sizes)
         out.engage_rows(members, codes, choice_targets(choices, ids))

@@ -40,6 +40,7 @@ class GutNC(PolicyBase):
 
     def decide(self, view: ExplorerView, rng: np.random.Generator) -> ExplorerOrders:
         """Orders for every explorer (one batched tree call for all deciders)."""
+        self._knew(None)
         self.info.observe(view)
         out = OrderBuilder(view)
         alive = np.asarray(view.alive, dtype=bool)
@@ -50,6 +51,7 @@ class GutNC(PolicyBase):
         members = closed_lists(view.observation_graph, alive).take(deciders)
         own = own_rows(deciders, view.n_explorers)  # HP_uc: its own hits (it talks to nobody)
         batch, ids = batched_summary(view, members, known[deciders], self.info, rng, own)
+        self._knew((batch, members, ids, deciders))
         choices = decide_batch(batch, self.needs_config, self.rule, rng, self.decision_model)
         targets = choice_targets(choices, ids)
         row = np.repeat(np.arange(deciders.size), members.sizes)

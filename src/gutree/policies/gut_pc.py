@@ -49,6 +49,7 @@ class GutPC(PolicyBase):
 
     def decide(self, view: ExplorerView, rng: np.random.Generator) -> ExplorerOrders:
         """Orders for every explorer."""
+        self._knew(None)
         self.info.observe(view)
         out = OrderBuilder(view)
         alive = np.asarray(view.alive, dtype=bool)
@@ -61,7 +62,8 @@ class GutPC(PolicyBase):
         if deciders.size == 0:
             return out.build(self.needs_config)
         members = local.take(deciders)
-        batch, _ = batched_summary(view, members, known[deciders], self.info, rng)
+        batch, ids = batched_summary(view, members, known[deciders], self.info, rng)
+        self._knew((batch, members, ids, deciders))
         choices = decide_batch(batch, self.needs_config, self.rule, rng, self.decision_model)
         formation = np.zeros(view.n_explorers, dtype=np.int64)
         groups = np.zeros(view.n_explorers, dtype=np.int64)

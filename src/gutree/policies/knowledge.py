@@ -23,7 +23,7 @@ import numpy as np
 import numpy.typing as npt
 
 from gutree._jit import compiled
-from gutree.domain.explore.contract import ExplorerView
+from gutree.domain.explore.contract import DecisionKnowledge, ExplorerView
 from gutree.domain.explore.gut.summary import (
     AgentTable,
     BatchedSide,
@@ -246,3 +246,35 @@ def build_summaries(
             summary_row(view, ei, ai, energy[b], cost[b], None if ids is None else int(ids[b]))
         )
     return out
+
+
+def _flat(side: BatchedSide) -> tuple[IntArray, FloatArray]:
+    """``(B + 1,)`` row pointers and the ``(K, 5)`` present rows of a padded side."""
+    ptr = np.zeros(side.mask.shape[0] + 1, dtype=np.int64)
+    np.cumsum(side.mask.sum(axis=1), out=ptr[1:])
+    cols = np.concatenate(
+        [side.xy, side.hp[..., None], side.energy[..., None], side.attack_cost[..., None]], axis=2
+    )
+    return ptr, cols[side.mask]
+
+
+def decision_knowledge(
+    batch: BatchedSummary, members: Lists, alien_ids: IntArray, self_ids: IntArray | None
+) -> DecisionKnowledge:
+    """The deciders' summaries of :func:`batched_summary` as flat arrays (what a traced
+    trial records with each decision): members' ids from ``members``, the aliens' from
+    ``alien_ids`` (-1 padding), ``self_ids`` the deciding explorers (None: -1, a team)."""
+    e_ptr, e_state = _flat(batch.explorers)
+    a_ptr, a_state = _flat(batch.aliens)
+    ids = np.asarray(alien_ids, dtype=np.int64)
+    b = batch.batch_size
+    own = np.full(b, -1, dtype=np.int64) if self_ids is None else np.asarray(self_ids, np.int64)
+    return DecisionKnowledge(
+        self_id=own.copy(),
+        explorer_ptr=e_ptr,
+        explorer_id=np.asarray(members.indices, dtype=np.int64).copy(),
+        explorer_state=e_state,
+        alien_ptr=a_ptr,
+        alien_id=ids[batch.aliens.mask].copy(),
+        alien_state=a_state,
+    )

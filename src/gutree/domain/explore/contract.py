@@ -21,9 +21,12 @@ side) everywhere in this module.
 Optional, per order: ``comm_rounds`` (0 = no communication, no energy charged),
 ``move`` (ADVANCE by default), ``group`` (0). Optional attribute ``needs_watch``: a pair
 ``(hp, energy)``; an explorer whose HP (energy) falls below it is a decision event at the
-next tick (a policy that gates on the needs hierarchy declares its thresholds so). To
-be usable by name, register a factory (``gutree.policies.register_explorer_policy``),
-which is called with ``info=`` and
+next tick (a policy that gates on the needs hierarchy declares its thresholds so).
+Optional method ``last_knowledge() -> DecisionKnowledge | None``: what the deciders of
+the last ``decide`` knew (:class:`DecisionKnowledge`, ``None`` when nobody decided on a
+knowledge summary); a traced trial records it with each decision, so that a replay can
+explain the decision (``gutree.render.page``). To be usable by name, register a factory
+(``gutree.policies.register_explorer_policy``), which is called with ``info=`` and
 ``needs_config=`` (accept and ignore them if unused); check it with
 ``gutree.policies.check_explorer_policy``. An alien policy (:class:`AlienPolicy`) is the
 same with :class:`AlienView` and :class:`AlienOrders`.
@@ -393,6 +396,39 @@ class AlienOrders:
         _check_int_array("AlienOrders.mode", self.mode, n_aliens, 0, 1)
 
 
+@dataclass(frozen=True)
+class DecisionKnowledge:
+    """What the deciders of one explorer decision knew: one knowledge summary a decider
+    (``gutree.domain.explore.gut.KnowledgeSummary``), as flat arrays.
+
+    Attributes
+    ----------
+    self_id : (B,) int
+        The deciding explorer of each summary, or -1 (a cluster or the team decides).
+    explorer_ptr : (B + 1,) int
+        Summary b knows the explorers ``explorer_ptr[b]:explorer_ptr[b + 1]`` of
+        ``explorer_id`` / ``explorer_state``.
+    explorer_id : (K,) int; explorer_state : (K, 5) float
+        Their indices and ``x, y, hp, energy, attack_cost`` as the summary holds them.
+    alien_ptr : (B + 1,) int; alien_id : (M,) int; alien_state : (M, 5) float
+        The same for the known aliens, energy and attack cost as the information model
+        estimated them.
+    """
+
+    self_id: IntArray
+    explorer_ptr: IntArray
+    explorer_id: IntArray
+    explorer_state: FloatArray
+    alien_ptr: IntArray
+    alien_id: IntArray
+    alien_state: FloatArray
+
+    @property
+    def n_summaries(self) -> int:
+        """B, the number of deciders."""
+        return int(self.self_id.shape[0])
+
+
 ViewT = TypeVar("ViewT", contravariant=True)
 OrdersT = TypeVar("OrdersT", covariant=True)
 
@@ -439,6 +475,7 @@ __all__ = [
     "AlienOrders",
     "AlienPolicy",
     "AlienView",
+    "DecisionKnowledge",
     "ExplorerOrders",
     "ExplorerPolicy",
     "ExplorerView",

@@ -33,6 +33,8 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from gutree.domain.explore.contract import DecisionKnowledge
+
 FORMAT = "gutree-knowledge-summary/1"
 #: Default unit attack costs (paper, Experiments: one attack costs 0.01 / 0.03 energy).
 DEFAULT_ATTACK_COST = {"explorers": 0.01, "aliens": 0.03}
@@ -188,6 +190,36 @@ def _table_from_list(side: str, rows: Any) -> AgentTable:
             _number(f"{where}.attack_cost", row.get("attack_cost", DEFAULT_ATTACK_COST[side]))
         )
     return AgentTable.build(side, ids, np.array(xy).reshape(-1, 2), hp, energy, cost)
+
+
+def _table(ids: npt.NDArray[np.int64], state: FloatArray) -> AgentTable:
+    return AgentTable(
+        np.asarray(ids, dtype=np.int64),
+        np.asarray(state[:, 0:2], dtype=np.float64).reshape(-1, 2),
+        np.asarray(state[:, 2], dtype=np.float64),
+        np.asarray(state[:, 3], dtype=np.float64),
+        np.asarray(state[:, 4], dtype=np.float64),
+    )
+
+
+def summaries_from_knowledge(knowledge: DecisionKnowledge) -> list[KnowledgeSummary]:
+    """The deciders' summaries of one decision as a traced trial recorded them
+    (:class:`~gutree.domain.explore.contract.DecisionKnowledge`), in their order: the same
+    values the policy decided on, so :func:`decide_explore` gives its decision again."""
+    k = knowledge
+    out = []
+    for b in range(k.n_summaries):
+        e0, e1 = int(k.explorer_ptr[b]), int(k.explorer_ptr[b + 1])
+        a0, a1 = int(k.alien_ptr[b]), int(k.alien_ptr[b + 1])
+        own = int(k.self_id[b])
+        out.append(
+            KnowledgeSummary(
+                _table(k.explorer_id[e0:e1], k.explorer_state[e0:e1]),
+                _table(k.alien_id[a0:a1], k.alien_state[a0:a1]),
+                None if own < 0 else own,
+            )
+        )
+    return out
 
 
 def load_summaries(path: str | Path) -> list[KnowledgeSummary]:

@@ -238,7 +238,7 @@ class Simulator:
         s.died_pending[:] = False
         self.needs_explorer_decision = False
         if self._trace is not None:
-            self._trace.decision(s)
+            self._trace.decision(s, _knowledge(self.explorer_policy))
 
     def apply_alien_orders(self, orders: contract.AlienOrders) -> None:
         """Put alien orders in force (aliens do not communicate: no energy charged)."""
@@ -295,6 +295,13 @@ class Simulator:
             policy=self.explorer_policy.name if self.explorer_policy else "external",
             alien_policy=self.alien_policy.name if self.alien_policy else "external",
         )
+
+
+def _knowledge(policy: contract.ExplorerPolicy | None) -> contract.DecisionKnowledge | None:
+    """What the deciders of the policy's last decision knew (the contract's optional
+    ``last_knowledge``); None for a policy without it, or orders given from outside."""
+    last = getattr(policy, "last_knowledge", None)
+    return None if last is None else last()
 
 
 def run_trial(
