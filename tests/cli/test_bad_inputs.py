@@ -283,7 +283,7 @@ def test_a_late_render_failure_keeps_the_printed_record(
     def fail(*_: object) -> None:
         raise GutreeError("render: the writer failed")
 
-    monkeypatch.setattr("gutree.cli.simulate.render_replay", fail)
+    monkeypatch.setattr("gutree.cli.trial_outputs.write_gif", fail)
     argv = ["simulate", "--explorers", "3", "--aliens", "2", "--json", "--render"]
     code, out, err = run_cli([*argv, str(tmp_path / "r.gif")], capsys)
     assert (code, err) == (2, "error: render: the writer failed\n")

@@ -62,7 +62,7 @@ def run_decide(
     summary: Path, rule: str, as_json: bool, config: Path | None, seed: int | None
 ) -> str:
     """The text ``gutree decide`` prints."""
-    from gutree.domain.explore.gut.levels import decide_explore
+    from gutree.domain.explore.gut.levels import decide_document, decide_explore
     from gutree.domain.explore.gut.summary import load_summaries
 
     if rule not in ("map", "greedy", "sample"):
@@ -77,9 +77,9 @@ def run_decide(
     cfg = load_needs_config(config)
     summaries = load_summaries(summary)
     rng = None if seed is None else np.random.default_rng(np.random.SeedSequence(seed))
+    if as_json:  # the replay page's explanations come from the same function
+        return json.dumps(decide_document(summaries, cfg, rule=rule, rng=rng), indent=2)
     decisions = decide_explore(summaries, cfg, rule=rule, rng=rng)
-    if as_json:
-        return json.dumps({"decisions": [d.to_dict() for d in decisions]}, indent=2)
     blocks = []
     for i, d in enumerate(decisions):
         head = f"== summary {i}: {summaries[i].n} explorer(s), {summaries[i].m} alien(s)"

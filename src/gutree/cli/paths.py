@@ -1,12 +1,15 @@
 """Checks of the paths a command reads and writes, made before any work starts.
 
 Each failure is one ``ConfigError`` naming the flag (or argument) and the path, so a run
-never computes a result it then cannot write. The checks do not create anything.
+never computes a result it then cannot write. The checks create nothing that stays: a
+directory's writability is tried by creating and removing a probe file in it (the
+permission bits alone do not tell: root passes them on a read-only file system).
 """
 
 from __future__ import annotations
 
 import os
+import tempfile
 from pathlib import Path
 
 from gutree.errors import ConfigError
@@ -21,7 +24,15 @@ def _existing_ancestor(path: Path) -> Path:
 
 
 def _writable(path: Path) -> bool:
-    return os.access(path, os.W_OK | os.X_OK)
+    """True if a file can be created in the directory ``path`` (tried, then removed)."""
+    if not os.access(path, os.W_OK | os.X_OK):
+        return False
+    try:
+        with tempfile.NamedTemporaryFile(dir=path, prefix=".gutree-probe-"):
+            pass
+    except OSError:
+        return False
+    return True
 
 
 def check_out_dir(flag: str, path: Path) -> Path:

@@ -1,22 +1,33 @@
 """Replays of one trial: the simulator's trace (same trial as the record) drawn by
-``gutree.render``; and the replay of a trial stored in a run directory, checked against
-its stored record (``gutree replay``)."""
+``gutree.render`` as a GIF / MP4 or as an interactive page; and the replay of a trial
+stored in a run directory, checked against its stored record (``gutree replay``).
+
+A traced trial (:func:`traced_trial`) plays exactly the trial :func:`run_trial_record`
+plays (same config, policies and Generator; a trace only watches), so its record is the
+record, and one traced run gives the record, the GIF, the page and the trace file.
+"""
 
 from __future__ import annotations
 
+import dataclasses
 import difflib
-from collections.abc import Mapping
+import time
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from gutree.domain.explore import trace_trial
+from gutree.domain.explore import ExploreConfig, ExplorerPolicy, Simulator, Trace
 from gutree.errors import BackendUnavailableError, ConfigError, GutreeError
 from gutree.experiments.runinfo import read_run_json
 from gutree.experiments.seeds import trial_rng
 from gutree.experiments.spec import TrialSpec, freeze_overrides
 from gutree.experiments.store import LOG_NAME, read_log, record_key
-from gutree.experiments.trial import Record, make_record, trial_parts
+from gutree.experiments.trial import WATCH_TICKS, Record, make_record, trial_parts
+from gutree.policies.base import PolicyBase
 from gutree.render import render_replay as render_trace
+from gutree.render.explain import Explainer
+from gutree.render.page import PageTrial, check_trace, write_page
 from gutree.render.replay import require_ffmpeg
 
 REPLAY_SUFFIXES = (".gif", ".mp4")
@@ -24,6 +35,15 @@ REPLAY_SUFFIXES = (".gif", ".mp4")
 SPEC_FIELDS = ("explorers", "aliens", "policy", "alien_policy", "info", "mountains")
 #: Spec fields with a default (older run.json files lack them).
 SPEC_DEFAULTS = {"decision_model": "paper"}
+#: Agents per tick of frame a page trace records: one frame a tick up to 200 agents, then
+#: one every ``ceil(agents / 200)`` ticks (1,000 v 1,000: every 10 ticks, about 1,000
+#: frames), which the page interpolates.
+AGENTS_PER_FRAME_TICK = 200
+#: The ticks between two frames of a GIF's trace (the GIF keeps 300 frames at most).
+GIF_TRACE_EVERY = 20
+#: What a trace file's meta data holds (``gutree simulate --trace``).
+TRACE_KIND = "gutree-trial-trace/1"
+Progress = Callable[[Simulator, float], None]
 
 
 class ReplayMismatch(GutreeError):
@@ -41,28 +61,136 @@ def check_replay_path(path: Path) -> None:
             raise ConfigError(f"--render: {exc}") from None
 
 
-def replay_trial(
-    spec: TrialSpec, path: Path, trace_every: int = 20, fps: float = 12.0, max_frames: int = 300
-) -> tuple[Path, Record]:
-    """Play the spec's trial (the same one :func:`run_trial_record` plays: same config,
-    policies and Generator) with a trace every ``trace_every`` ticks, write its replay
-    with ``gutree.render.render_replay``; return the path and the traced trial's record."""
-    check_replay_path(path)
+def page_every(config: ExploreConfig) -> int:
+    """Ticks between two frames of a page's trace (:data:`AGENTS_PER_FRAME_TICK`)."""
+    return max(1, -(-config.n_agents // AGENTS_PER_FRAME_TICK))
+
+
+@dataclass(frozen=True)
+class Traced:
+    """A trial played with a trace: its spec, world, record and trace."""
+
+    spec: TrialSpec
+    config: ExploreConfig
+    record: Record
+    trace: Trace
+    explainer: Explainer | None
+
+    @property
+    def caption(self) -> str:
+        """One line: the policies, the information model, the seed and the outcome."""
+        s, r = self.spec, self.record
+        outcome = "won" if r["won"] else "lost"
+        return (f"{s.policy} vs {s.alien_policy} aliens ({s.info}), {s.explorers}v{s.aliens}, "
+                f"seed {s.seed}: {outcome} at tick {r['steps']}")  # fmt: skip
+
+
+def _explainer(spec: TrialSpec, policy: ExplorerPolicy, trace: Trace) -> Explainer | None:
+    """How the policy decided, when its trace holds what its deciders knew (a GUT
+    policy); None for a policy that decides on no knowledge summary."""
+    if trace.details is None or not trace.details.has_knowledge or not isinstance(
+        policy, PolicyBase
+    ):
+        return None
+    return Explainer(spec.info, policy.rule, spec.decision_model, policy.needs_config)
+
+
+def traced_trial(
+    spec: TrialSpec,
+    trace_every: int | None = None,
+    on_progress: Progress | None = None,
+    progress_every: float = 10.0,
+) -> Traced:
+    """Play the spec's trial with a trace every ``trace_every`` ticks (None: a page's,
+    :func:`page_every`), calling ``on_progress(sim, elapsed)`` every ``progress_every``
+    seconds of a long trial."""
     config, explorer_policy, alien_policy = trial_parts(spec)
-    result, trace = trace_trial(
-        config, explorer_policy, alien_policy, trial_rng(spec.seed), trace_every=trace_every
-    )
-    outcome = "won" if result.won else "lost"
-    caption = (
-        f"{spec.policy} vs {spec.alien_policy} aliens ({spec.info}), seed {spec.seed}: {outcome}"
-    )
-    written = render_trace(trace, path, fps=fps, max_frames=max_frames, caption=caption)
-    return Path(written), make_record(spec, result.to_record())
+    every = page_every(config) if trace_every is None else trace_every
+    sim = Simulator(config, explorer_policy, alien_policy, trial_rng(spec.seed), every)
+    start = last = time.perf_counter()
+    while not sim.done:
+        sim.step(WATCH_TICKS)
+        now = time.perf_counter()
+        if on_progress is not None and now - last >= progress_every and not sim.done:
+            on_progress(sim, now - start)
+            last = now
+    trace = sim.trace()
+    assert trace is not None
+    record = make_record(spec, sim.result().to_record())
+    return Traced(spec, config, record, trace, _explainer(spec, explorer_policy, trace))
+
+
+def page_trial(traced: Traced) -> PageTrial:
+    """The page's view of a traced trial (its record row as the facts)."""
+    return PageTrial(traced.trace, traced.config, traced.caption, traced.record,
+                     traced.explainer)  # fmt: skip
+
+
+def write_html(traced: Sequence[Traced], path: Path) -> Path:
+    """Write the page of one traced trial, or of two side by side."""
+    return write_page([page_trial(t) for t in traced], path)
+
+
+def write_gif(traced: Traced, path: Path, fps: float = 12.0, max_frames: int = 300) -> Path:
+    """Write the traced trial's GIF (or MP4) replay."""
+    return Path(render_trace(traced.trace, path, fps=fps, max_frames=max_frames,
+                             caption=traced.caption))  # fmt: skip
+
+
+def spec_dict(spec: TrialSpec) -> dict[str, Any]:
+    """A spec as JSON-ready data (:func:`spec_from_dict` reads it back)."""
+    out = dataclasses.asdict(spec)
+    out["overrides"] = [list(pair) for pair in spec.overrides]
+    return out
+
+
+def spec_from_dict(data: Mapping[str, Any]) -> TrialSpec:
+    """Inverse of :func:`spec_dict`."""
+    values = dict(data)
+    values["overrides"] = freeze_overrides(dict(values.get("overrides") or []))
+    return TrialSpec(**values)
+
+
+def save_trace(traced: Traced, path: Path) -> Path:
+    """Write the trace with its spec and record (``gutree replay TRACE.npz --html``)."""
+    meta = {"kind": TRACE_KIND, "spec": spec_dict(traced.spec), "record": traced.record}
+    traced.trace.save(path, meta)
+    return path
+
+
+def load_traced(path: Path, name: str = "TRACE") -> Traced:
+    """A trace file written by :func:`save_trace`, with its world and policy rebuilt from
+    its spec; one-line errors for a file that is not one or has no decision data."""
+    try:
+        meta = Trace.load_meta(path)
+        trace = Trace.load(path)
+    except (OSError, ValueError, KeyError) as exc:
+        raise ConfigError(f"{name}: {path} is not a gutree trace file ({exc})") from None
+    if not meta or meta.get("kind") != TRACE_KIND:
+        raise ConfigError(f"{name}: {path} holds no trial spec (not written by gutree "
+                          "simulate --trace)")  # fmt: skip
+    check_trace(trace, f"{name}: {path}")
+    spec = spec_from_dict(meta["spec"])
+    config, explorer_policy, _ = trial_parts(spec)
+    explainer = _explainer(spec, explorer_policy, trace)
+    return Traced(spec, config, dict(meta["record"]), trace, explainer)
+
+
+def replay_trial(
+    spec: TrialSpec, path: Path, trace_every: int = GIF_TRACE_EVERY, fps: float = 12.0,
+    max_frames: int = 300,
+) -> tuple[Path, Record]:  # fmt: skip
+    """Play the spec's trial with a trace every ``trace_every`` ticks and write its GIF /
+    MP4 replay; return the path and the traced trial's record."""
+    check_replay_path(path)
+    traced = traced_trial(spec, trace_every)
+    return write_gif(traced, path, fps, max_frames), traced.record
 
 
 def render_replay(
-    spec: TrialSpec, path: Path, trace_every: int = 20, fps: float = 12.0, max_frames: int = 300
-) -> Path:
+    spec: TrialSpec, path: Path, trace_every: int = GIF_TRACE_EVERY, fps: float = 12.0,
+    max_frames: int = 300,
+) -> Path:  # fmt: skip
     """:func:`replay_trial`, returning the path only."""
     return replay_trial(spec, path, trace_every, fps, max_frames)[0]
 

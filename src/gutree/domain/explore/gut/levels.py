@@ -24,6 +24,7 @@ from __future__ import annotations
 import functools
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -222,6 +223,21 @@ def decide_explore(
         d if d is not None else patrol_decision(items[i], cfg, levels[i], model)
         for i, d in enumerate(out)
     ]
+
+
+def decide_document(
+    summaries: Sequence[KnowledgeSummary],
+    config: NeedsConfig | None = None,
+    rule: str = "map",
+    rng: np.random.Generator | None = None,
+    decision_model: str = "paper",
+) -> dict[str, Any]:
+    """What ``gutree decide --json`` prints for ``summaries`` (as data):
+    ``{"decisions": [ExploreDecision.to_dict(), ...]}`` of :func:`decide_explore`. The
+    replay page explains a recorded decision with it, so both give the same numbers."""
+    decisions = decide_explore(summaries, config, rule=rule, rng=rng,
+                               decision_model=decision_model)  # fmt: skip
+    return {"decisions": [d.to_dict() for d in decisions]}
 
 
 @dataclass(frozen=True, eq=False)
