@@ -7,14 +7,24 @@ complete line is a finished trial. Rerunning on the same directory skips the tri
 ``(cell, trial)`` is already in the log, and the store never appends a key twice. The
 final ``trials.parquet`` and ``trials.csv`` (sorted by ``(cell, trial)``) are written to a
 temporary name and renamed into place, so they are either absent, old or complete.
+
+One writer per run directory (:class:`RunLock`): a run holds an exclusive ``fcntl.flock``
+on ``.gutree.lock`` in its directory, with its process id written in the file; a second
+run on the same directory is refused with one line naming that process. The kernel
+drops the lock when the holding process ends, however it ends (a SIGKILL too), so a
+killed run never leaves the directory locked; the file itself stays, and says nothing
+once unlocked.
 """
 
 from __future__ import annotations
 
 import csv
+import datetime as _dt
+import fcntl
 import json
 import os
 import shutil
+import sys
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Any
@@ -29,10 +39,67 @@ CSV_NAME = "trials.csv"
 #: What a run writes into its directory; ``--force`` deletes these before another run.
 RUN_OUTPUTS = (
     LOG_NAME, MANIFEST_NAME, PARQUET_NAME, CSV_NAME, "tables", "figures", "report.md",
-    "report.html",
+    "report.html", "replays",
 )  # fmt: skip
 
 Key = tuple[str, int]
+#: The lock file of a run directory (:class:`RunLock`); not a run output.
+LOCK_NAME = ".gutree.lock"
+
+
+class RunLock:
+    """The exclusive lock of a run directory, for a ``with`` block (module docstring).
+
+    ``flag`` names the directory's option in the refusal (``--out``). The directory is
+    created if it does not exist.
+    """
+
+    def __init__(self, out_dir: Path | str, flag: str = "--out") -> None:
+        self.out_dir = Path(out_dir)
+        self.path = self.out_dir / LOCK_NAME
+        self.flag = flag
+        self._fd: int | None = None
+
+    def __enter__(self) -> RunLock:
+        self.out_dir.mkdir(parents=True, exist_ok=True)
+        fd = os.open(self.path, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o644)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            holder = _holder(fd)
+            os.close(fd)
+            raise ConfigError(
+                f"{self.flag}: {self.out_dir} is being written by {holder}; wait for it to "
+                f"end, or use another {self.flag}"
+            ) from None
+        stamp = _dt.datetime.now(_dt.UTC).strftime("%Y-%m-%dT%H:%M:%SZ")
+        note = {"pid": os.getpid(), "command": " ".join(sys.argv[:2]), "since": stamp}
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, (json.dumps(note) + "\n").encode("utf-8"), 0)
+        os.fsync(fd)
+        self._fd = fd
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        fd, self._fd = self._fd, None
+        if fd is None:
+            return
+        try:
+            os.ftruncate(fd, 0)  # unlocked: the file names nobody
+        finally:
+            fcntl.flock(fd, fcntl.LOCK_UN)
+            os.close(fd)
+
+
+def _holder(fd: int) -> str:
+    """Who holds a run lock, from its file: ``process 123 (gutree sweep, since ...)``."""
+    try:
+        note = json.loads(os.pread(fd, 4096, 0).decode("utf-8") or "{}")
+    except (OSError, ValueError):
+        note = {}
+    if not isinstance(note, dict) or "pid" not in note:
+        return "another process (it has not written its id yet)"
+    return f"process {note['pid']} ({note.get('command') or 'gutree'}, since {note.get('since')})"
 
 
 def record_key(record: Record) -> Key:

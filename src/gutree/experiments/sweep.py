@@ -16,8 +16,14 @@ from gutree.experiments.backends import Backend, LocalBackend
 from gutree.experiments.runner import RunStats, run_specs
 from gutree.experiments.seeds import check_root_seed
 from gutree.experiments.spec import Cell, expand_specs, make_spec
-from gutree.experiments.store import CSV_NAME, LOG_NAME, MANIFEST_NAME, PARQUET_NAME
-from gutree.experiments.trial import TrialFn, outgrown_note, spec_config
+from gutree.experiments.store import CSV_NAME, LOG_NAME, MANIFEST_NAME, PARQUET_NAME, RunLock
+from gutree.experiments.trial import (
+    TrialFn,
+    default_trial_fn,
+    outgrown_note,
+    run_trial_record,
+    spec_config,
+)
 
 
 @dataclass(frozen=True)
@@ -61,7 +67,8 @@ def sweep(
     ``kind`` is ``"sweep"`` (the cell table) or ``"reproduce"`` (also the paper's tables,
     figures and claims: :func:`gutree.experiments.reproduce.reproduce`). Every cell's
     simulator config is validated before any trial runs. ``out_dir`` holding another run
-    is an error unless ``force`` (:meth:`gutree.experiments.store.TrialStore.open`).
+    is an error unless ``force`` (:meth:`gutree.experiments.store.TrialStore.open`); a
+    directory another run is writing is refused (:class:`~gutree.experiments.store.RunLock`).
     """
     start = time.perf_counter()
     check_root_seed(seed)
@@ -83,11 +90,13 @@ def sweep(
         "cells": [c.cell_id for c in cells],
         "worlds": world_fingerprint(worlds),
     }
-    records, stats = run_specs(
-        specs, out_dir, backend or LocalBackend(), manifest, trial_fn, progress, force
-    )
-    files = [out_dir / name for name in (MANIFEST_NAME, LOG_NAME, PARQUET_NAME, CSV_NAME)]
-    files += analyse(records, out_dir, seed, kind=kind, stats=stats)
+    with RunLock(out_dir):  # one writer per run directory
+        records, stats = run_specs(
+            specs, out_dir, backend or LocalBackend(), manifest, trial_fn, progress, force
+        )
+        files = [out_dir / name for name in (MANIFEST_NAME, LOG_NAME, PARQUET_NAME, CSV_NAME)]
+        real = (trial_fn or default_trial_fn()) is run_trial_record  # replays: of real trials
+        files += analyse(records, out_dir, seed, kind=kind, stats=stats, replays=real)
     ids = tuple(c.cell_id for c in cells)
     seconds = time.perf_counter() - start
     return RunResult(out_dir, stats, tuple(files), kind, ids, trials, seconds)
