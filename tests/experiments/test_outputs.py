@@ -87,10 +87,19 @@ def test_reports(run_dir: Path) -> None:
     assert base64.b64decode(payload)[:4] == b"\x89PNG"
 
 
-def test_the_report_opens_with_the_agreement_table(run_dir: Path) -> None:
+def test_the_report_opens_with_the_agreement_picture_and_the_table_follows(run_dir: Path) -> None:
     md = (run_dir / "report.md").read_text()
-    assert md.index("## Where this run agrees with the paper") < md.index("## Tables")
-    assert "| 20v30 GUT (FC) | win rate | 70% |" in md
+    opening = md.index("## Where this run agrees with the paper")
+    picture = md.index("![agreement](figures/agreement.png)")
+    assert (
+        opening < picture < md.index("## Tables") < md.index("| 20v30 GUT (FC) | win rate | 70% |")
+    )
+    png = run_dir / "figures" / "agreement.png"
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
+    html_text = (run_dir / "report.html").read_text()
+    top = html_text.split("<h2>Where this run agrees with the paper</h2>", 1)[1].split("<h2>", 1)[0]
+    assert 'alt="agreement" src="data:image/png;base64,' in top and "<table>" not in top
+    assert "Replays" not in md  # a fake trial function: no replay of real trials
     assert "Claims (" in md and "supported" in md.split("## Tables")[0]
     rows = list(csv.DictReader((run_dir / "tables" / "agreement.csv").open()))
     assert len(rows) == 66 and {r["status"] for r in rows} <= set(agr.STATUSES)
@@ -184,3 +193,16 @@ def test_sweep_with_a_never_winning_cell_reports_na(tmp_path: Path) -> None:
     )
     assert ",,," in csv_row  # n/a is an empty field, never 0 or inf
     assert (tmp_path / "figures" / "sweep_avg_hp.png").is_file()
+    for report in ("report.md", "report.html"):  # no empty section of what a sweep has not
+        assert "Decision landscape" not in (tmp_path / report).read_text()
+
+
+def test_sweep_figures_label_boxes_by_what_differs_and_name_the_quantity() -> None:
+    from gutree.experiments.figures import QUANTITIES, shared_parts, short_labels
+
+    cells = ["sweep/5v30/gut-fc/self/complete/m0", "sweep/20v30/gut-nc/self/complete/m0"]
+    assert short_labels(cells) == ["5v30 gut-fc", "20v30 gut-nc"]
+    assert shared_parts(cells) == "self complete m0"
+    assert short_labels(cells[:1]) == ["sweep/5v30/gut-fc/self/complete/m0"]  # nothing differs
+    assert QUANTITIES["lost_per_kill"][0] == "Explorers lost per alien killed"
+    assert QUANTITIES["hp_per_kill"][0] == "HP cost per alien killed"

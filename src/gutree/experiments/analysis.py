@@ -9,8 +9,14 @@ from typing import Any
 from gutree.experiments import agreement as agr
 from gutree.experiments.authors import authors_share_values, authors_table, compare
 from gutree.experiments.claims import Claim, all_claims
-from gutree.experiments.figures import all_figures, attack_share_figure, sweep_figures
+from gutree.experiments.figures import (
+    agreement_figure,
+    all_figures,
+    attack_share_figure,
+    sweep_figures,
+)
 from gutree.experiments.landscape import landscape_section
+from gutree.experiments.replay import cell_replays
 from gutree.experiments.report import Report, write_report
 from gutree.experiments.runinfo import footer_lines, read_run_json
 from gutree.experiments.runner import RunStats
@@ -30,7 +36,8 @@ AGREEMENT_NOTE = (
 def write_agreement(
     summaries: Sequence[CellSummary], claims: Sequence[Claim], out_dir: Path
 ) -> tuple[Table, list[str], list[Path]]:
-    """The agreement table, its count lines, and ``agreement.{md,csv}``, ``claims.csv``."""
+    """The agreement table, its count lines, and ``agreement.{md,csv}``, ``claims.csv``,
+    and the agreement figure (``figures/agreement.{png,svg}``, the last two paths)."""
     rows = agr.agreements(summaries)
     table = Table(
         "agreement",
@@ -50,7 +57,8 @@ def write_agreement(
     md.write_text(table.markdown() + "\n" + "\n\n".join(notes) + "\n", encoding="utf-8")
     csv_path.write_text(agr.agreement_csv(rows), encoding="utf-8")
     claims_path.write_text(agr.claims_csv(claims), encoding="utf-8")
-    return table, notes, [md, csv_path, claims_path]
+    figure = agreement_figure(rows, out_dir / "figures")
+    return table, notes, [md, csv_path, claims_path, *figure]
 
 
 def write_authors(records: Sequence[Record], out_dir: Path) -> tuple[Table, list[str], list[Path]]:
@@ -82,8 +90,12 @@ def analyse(
     seed: int,
     kind: str = "reproduce",
     stats: RunStats | None = None,
+    replays: bool = False,
 ) -> list[Path]:
-    """Write ``tables/``, ``figures/``, ``report.md`` and ``report.html``; return the paths."""
+    """Write ``tables/``, ``figures/``, ``report.md`` and ``report.html``; return the paths.
+
+    ``replays``: also a replay page of one trial of each interaction cell (``replays/``,
+    linked from the report; a reproduce run of the real simulator asks for them)."""
     summaries = list(summarize(records, seed).values())
     tables = paper_tables(summaries) if kind == "reproduce" else [cells_table(summaries)]
     files: list[Path] = []
@@ -111,11 +123,13 @@ def analyse(
             summaries, report.claims, out_dir
         )
         files += written
+        report.agreement_figures = [p for p in written if p.parent.name == "figures"]
+        if replays:
+            report.replays, report.replay_notes = cell_replays(records, out_dir)
+            files += [page for _, page in report.replays]
         report.authors, report.authors_notes, written = write_authors(records, out_dir)
         report.authors_figures = attack_share_figure(records, authors_share_values(), fig_dir)
         files += written + report.authors_figures
         report.landscape, report.landscape_figures = landscape_section(out_dir)
-    else:
-        report.landscape = ["(not part of a sweep report)"]
     files += write_report(report, out_dir)
     return files

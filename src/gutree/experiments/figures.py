@@ -11,7 +11,9 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
+from typing import Any
 
+from gutree.experiments import agreement as agr
 from gutree.experiments import metrics as m
 from gutree.experiments import paper
 from gutree.experiments.calibration.objective import attack_share
@@ -29,8 +31,8 @@ MOUNTAIN_KEY = (
 
 QUANTITIES: dict[str, tuple[str, PerTrial]] = {
     "avg_hp": ("Explorer average HP cost", lambda r: m.per_explorer(r, m.HP)),
-    "lost_per_kill": ("Kill per alien - explorers lost", lambda r: m.per_kill(r, m.LOST)),
-    "hp_per_kill": ("Kill per alien - HP cost", lambda r: m.per_kill(r, m.HP)),
+    "lost_per_kill": ("Explorers lost per alien killed", lambda r: m.per_kill(r, m.LOST)),
+    "hp_per_kill": ("HP cost per alien killed", lambda r: m.per_kill(r, m.HP)),
 }
 PER_WIN: dict[str, tuple[str, PerTrial]] = {
     "hp_per_win": ("Explorer average HP cost winning a round", lambda r: m.per_explorer(r, m.HP)),
@@ -70,10 +72,13 @@ def _order(labels: Sequence[str], name: str) -> tuple[int, str]:
 
 
 def _save(fig: object, out_dir: Path, name: str) -> list[Path]:
+    """PNG and SVG, cut to what is drawn (``bbox_inches="tight"``: no label is clipped,
+    however long)."""
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = [out_dir / f"{name}.png", out_dir / f"{name}.svg"]
-    fig.savefig(paths[0], dpi=110, metadata={"Software": None})  # type: ignore[attr-defined]
-    fig.savefig(paths[1], metadata={"Date": None})  # type: ignore[attr-defined]
+    tight = {"bbox_inches": "tight", "pad_inches": 0.1}
+    fig.savefig(paths[0], dpi=110, metadata={"Software": None}, **tight)  # type: ignore[attr-defined]
+    fig.savefig(paths[1], metadata={"Date": None}, **tight)  # type: ignore[attr-defined]
     return paths
 
 
@@ -112,7 +117,8 @@ def box_panels(
                 box.set(facecolor=AUTHORS_COLOUR, hatch="//")
             if not vals:
                 ax.text(i, 0.5, "n/a", transform=ax.get_xaxis_transform(), ha="center")
-        ax.set_title(panel_title, fontsize=10)
+        if panel_title:
+            ax.set_title(panel_title, fontsize=10)
         if ylim is not None:
             ax.set_ylim(*ylim)
         ax.tick_params(axis="x", labelrotation=45, labelsize=8)
@@ -120,7 +126,8 @@ def box_panels(
     fig.suptitle(title, fontsize=11)
     if footnote:
         fig.text(0.5, 0.01, footnote, ha="center", va="bottom", fontsize=7)
-    # Fixed margins instead of tight_layout: one draw pass less per figure.
+    # Fixed margins instead of tight_layout (one draw pass less); the saved figure is cut
+    # to its drawn extent, so long labels are not clipped (_save).
     fig.subplots_adjust(left=0.6 / width + 0.02, right=0.98, bottom=0.31, top=0.86, wspace=0.4)
     paths = _save(fig, out_dir, name)
     plt.close(fig)  # type: ignore[attr-defined]
@@ -199,13 +206,38 @@ def mountain_figures(records: Sequence[Record], out_dir: Path) -> list[Path]:
     return paths
 
 
+def short_labels(cell_ids: Sequence[str]) -> list[str]:
+    """The parts of each cell id that differ between the cells (``20v25 gut-fc``), in
+    order; the parts all share are said once in the figure's title."""
+    parts = [c.split("/") for c in cell_ids]
+    width = max((len(p) for p in parts), default=0)
+    padded = [p + [""] * (width - len(p)) for p in parts]
+    vary = [i for i in range(width) if len({p[i] for p in padded}) > 1]
+    return [" ".join(p[i] for i in vary if p[i]) or "/".join(p) for p in padded]
+
+
+def shared_parts(cell_ids: Sequence[str]) -> str:
+    """The cell-id parts every cell shares after the experiment, e.g. ``self complete m0``."""
+    parts = [c.split("/") for c in cell_ids]
+    if not parts:
+        return ""
+    width = min(len(p) for p in parts)
+    return " ".join(parts[0][i] for i in range(1, width) if len({p[i] for p in parts}) == 1)
+
+
 def sweep_figures(records: Sequence[Record], out_dir: Path) -> list[Path]:
-    """For a sweep: the three per-trial quantities, one box a cell, one panel in all."""
+    """For a sweep: the three per-trial quantities, one box a cell, one panel in all; a box
+    is labelled by what differs between the cells, the title says what they share."""
     cells = group_by_cell(records)
+    labels = short_labels(list(cells))
+    shared = shared_parts(list(cells))
+    title = f"sweep ({shared})" if shared else "sweep"
     paths: list[Path] = []
     for qname, (ylabel, fn) in QUANTITIES.items():
-        groups = [(c.split("/", 1)[1], _vals(rows, fn)) for c, rows in cells.items()]
-        paths += box_panels([("sweep", groups)], ylabel, "sweep", out_dir, f"sweep_{qname}")
+        groups = [
+            (label, _vals(rows, fn)) for label, rows in zip(labels, cells.values(), strict=True)
+        ]
+        paths += box_panels([("", groups)], ylabel, title, out_dir, f"sweep_{qname}")
     return paths
 
 
@@ -280,3 +312,68 @@ def attack_share_figure(
         panels, "Attack share of the orders", "interaction experiment: attack share",
         out_dir, ATTACK_SHARE, marked=marked, ylim=(-0.05, 1.05),
     )  # fmt: skip
+
+
+#: The agreement figure's file stem (``figures/agreement.png``).
+AGREEMENT = "agreement"
+#: Marker colour of the paper's value by status: inside our interval, outside, no test.
+STATUS_COLOURS = {"yes": "#1a9850", "no": "#d73027"}
+NO_TEST_COLOUR = "#999999"
+
+
+def _agreement_panel(ax: Any, rows: Sequence[agr.Agreement], percent: bool, title: str) -> None:
+    """One statistic: a row a paper cell, ours as a dot with its 95% interval (a bar),
+    the paper's value as a diamond coloured by whether it lies inside."""
+    from matplotlib.ticker import MaxNLocator  # matplotlib loads lazily (_pyplot)
+
+    scale = 100.0 if percent else 1.0
+    ys = list(range(len(rows)))[::-1]
+    for y, r in zip(ys, rows, strict=True):
+        ours = r.ours
+        if ours is not None and ours.estimate is not None:
+            if ours.low is not None and ours.high is not None and not ours.note:
+                ax.plot([ours.low * scale, ours.high * scale], [y, y], color="#333", lw=1.6)
+            ax.plot(ours.estimate * scale, y, "o", color="#333", ms=4)
+        colour = STATUS_COLOURS.get(r.status, NO_TEST_COLOUR)
+        ax.plot(r.paper * scale, y, "D", color=colour, ms=5, mec="black", mew=0.4)
+    ax.set_yticks(ys)
+    ax.set_yticklabels([r.cell for r in rows], fontsize=7)
+    ax.set_ylim(-0.7, len(rows) - 0.3)
+    ax.tick_params(axis="x", labelsize=8)
+    ax.xaxis.set_major_locator(MaxNLocator(5))
+    ax.grid(axis="x", color="#ddd", lw=0.6)
+    ax.set_title(title, fontsize=9)
+
+
+def agreement_figure(rows: Sequence[agr.Agreement], out_dir: Path) -> list[Path]:
+    """The paper's values against ours, cell by cell (what the report opens with): win
+    rates on the left, energy and HP per win on the right; ours a dot with its 95%
+    interval, the paper's a diamond, green inside our interval, red outside, grey where
+    there is nothing to test (too few wins, no win, not run)."""
+    plt = _pyplot()
+    by_stat = {s: [r for r in rows if r.statistic == s]
+               for s in (agr.WIN_RATE, agr.ENERGY_PER_WIN, agr.HP_PER_WIN)}  # fmt: skip
+    n_win = max(1, len(by_stat[agr.WIN_RATE]))
+    fig = plt.figure(figsize=(10.5, max(4.0, 0.2 * n_win + 1.2)))  # type: ignore[attr-defined]
+    grid = fig.add_gridspec(2, 2, width_ratios=(1, 1), hspace=0.35, wspace=0.55)
+    panels = (
+        (grid[:, 0], agr.WIN_RATE, True, "win rate (%)"),
+        (grid[0, 1], agr.ENERGY_PER_WIN, False, "energy spent per win (C_se/w)"),
+        (grid[1, 1], agr.HP_PER_WIN, False, "HP spent per win (C_shp/w)"),
+    )
+    for where, stat, percent, title in panels:
+        if by_stat[stat]:
+            _agreement_panel(fig.add_subplot(where), by_stat[stat], percent, title)
+    handles = [
+        plt.Line2D([], [], color="#333", marker="o", ms=4, lw=1.6, label="ours, 95% interval"),  # type: ignore[attr-defined]
+        *[plt.Line2D([], [], color=c, marker="D", lw=0, mec="black", mew=0.4, label=t)  # type: ignore[attr-defined]
+          for c, t in ((STATUS_COLOURS["yes"], "paper, inside ours"),
+                       (STATUS_COLOURS["no"], "paper, outside ours"),
+                       (NO_TEST_COLOUR, "paper, nothing to test"))],
+    ]  # fmt: skip
+    fig.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.05), ncol=4,
+               fontsize=8, frameon=False)  # fmt: skip
+    fig.suptitle("The paper's values against ours, cell by cell", fontsize=11, y=0.95)
+    paths = _save(fig, out_dir, AGREEMENT)
+    plt.close(fig)  # type: ignore[attr-defined]
+    return paths

@@ -16,7 +16,7 @@ from gutree.errors import ConfigError
 from gutree.experiments.analysis import analyse
 from gutree.experiments.runinfo import read_run_json
 from gutree.experiments.store import LOG_NAME, read_log, record_key, sort_records, write_tables
-from gutree.experiments.trial import Record
+from gutree.experiments.trial import Record, default_trial_fn, run_trial_record
 
 KINDS = ("reproduce", "sweep")
 
@@ -61,6 +61,7 @@ def rebuild_report(out_dir: Path | str) -> tuple[list[Path], int, int]:
     if not isinstance(seed, int):
         raise ConfigError(f"DIR: {out_dir}/run.json has no integer root_seed")
     files = list(write_tables(out_dir, records))
-    files += analyse(records, out_dir, seed, kind=str(kind))
+    real = default_trial_fn() is run_trial_record  # replays are of the real simulator's trials
+    files += analyse(records, out_dir, seed, kind=str(kind), replays=real)
     expected = len(run.get("cells") or []) * int(run.get("trials") or 0)
     return files, len(records), expected

@@ -41,6 +41,8 @@ SPEC_DEFAULTS = {"decision_model": "paper"}
 AGENTS_PER_FRAME_TICK = 200
 #: The ticks between two frames of a GIF's trace (the GIF keeps 300 frames at most).
 GIF_TRACE_EVERY = 20
+#: The folder of a run directory that holds the report's replay pages.
+REPLAYS_DIR = "replays"
 #: What a trace file's meta data holds (``gutree simulate --trace``).
 TRACE_KIND = "gutree-trial-trace/1"
 Progress = Callable[[Simulator, float], None]
@@ -88,8 +90,10 @@ class Traced:
 def _explainer(spec: TrialSpec, policy: ExplorerPolicy, trace: Trace) -> Explainer | None:
     """How the policy decided, when its trace holds what its deciders knew (a GUT
     policy); None for a policy that decides on no knowledge summary."""
-    if trace.details is None or not trace.details.has_knowledge or not isinstance(
-        policy, PolicyBase
+    if (
+        trace.details is None
+        or not trace.details.has_knowledge
+        or not isinstance(policy, PolicyBase)
     ):
         return None
     return Explainer(spec.info, policy.rule, spec.decision_model, policy.needs_config)
@@ -257,3 +261,35 @@ def check_same(stored: Record, new: Record, what: str) -> None:
     ]
     if diffs:
         raise ReplayMismatch(f"{what} differs from the stored record in: {'; '.join(diffs)}")
+
+
+def replay_page_name(cell: str) -> str:
+    """The file name of a cell's replay page in ``replays/`` (the cell id, ``/`` as ``_``)."""
+    return cell.replace("/", "_").replace("=", "-").replace(",", "+") + ".html"
+
+
+def cell_replays(
+    records: Sequence[Record], out_dir: Path, experiment: str = "interaction"
+) -> tuple[list[tuple[str, Path]], list[str]]:
+    """A replay page of the first stored trial of each cell of ``experiment`` in
+    ``out_dir/replays/`` (the trial played again and checked against its record): the
+    (cell, page) pairs written and a note for each cell whose trial came out otherwise."""
+    first: dict[str, int] = {}
+    for r in records:
+        cell, trial = record_key(r)
+        if cell.split("/", 1)[0] == experiment:
+            first[cell] = min(trial, first.get(cell, trial))
+    pages: list[tuple[str, Path]] = []
+    notes: list[str] = []
+    for cell in sorted(first):
+        spec, stored = stored_trial(out_dir, cell, first[cell])
+        traced = traced_trial(spec)
+        try:
+            check_same(stored, traced.record, f"trial {spec.trial} of {cell}")
+        except ReplayMismatch as exc:
+            notes.append(f"No replay: {exc}")
+            continue
+        path = out_dir / REPLAYS_DIR / replay_page_name(cell)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        pages.append((cell, write_html([traced], path)))
+    return pages, notes

@@ -1,9 +1,11 @@
 """``report.md`` and a self-contained ``report.html`` (figures embedded as base64).
 
 It opens with where the run agrees with the paper (:mod:`gutree.experiments.agreement`):
-every paper value beside ours with its interval, and the counts of the claims' verdicts;
-then the reference cell against the authors' per-trial records
-(:mod:`gutree.experiments.authors`) with the attack-share figure.
+a picture of every paper value beside ours with its interval, cell by cell, and the counts
+of the claims' verdicts (the table of the same values opens the tables below); then a
+replay page of one trial of each interaction cell (``replays/``); then the reference
+cell against the authors' per-trial records (:mod:`gutree.experiments.authors`) with the
+attack-share figure.
 Every table is shown with the paper's numbers beside ours; every figure beside the paper's
 original (the authors' figures shipped in ``paper_figures/``, copied into
 ``figures/paper/``), with a note on what its labels mean; every claim with its difference,
@@ -57,6 +59,9 @@ class Report:
     landscape_figures: list[Path] = field(default_factory=list)
     agreement: Table | None = None
     agreement_notes: list[str] = field(default_factory=list)
+    agreement_figures: list[Path] = field(default_factory=list)
+    replays: list[tuple[str, Path]] = field(default_factory=list)
+    replay_notes: list[str] = field(default_factory=list)
     authors: Table | None = None
     authors_notes: list[str] = field(default_factory=list)
     authors_figures: list[Path] = field(default_factory=list)
@@ -66,12 +71,55 @@ class Report:
 AGREEMENT_HEADING = "Where this run agrees with the paper"
 
 
-def _agreement_md(report: Report) -> list[str]:
+AGREEMENT_CAPTION = (
+    "One row a paper value: ours a dot with its 95% interval (Wilson for win rates, "
+    "bootstrap for costs per win), the paper's a diamond, green when it lies inside our "
+    "interval, red outside, grey when there is nothing to test (too few wins, no win, not "
+    "run). The same values as a table open the tables below."
+)
+REPLAYS_HEADING = "Replays: one trial of each interaction cell"
+REPLAYS_NOTE = (
+    "Each page plays trial 0 of its cell again (the same record) and explains every "
+    "decision; it opens from disk with no network (docs/render.md)."
+)
+
+
+def _agreement_md(report: Report, out_dir: Path) -> list[str]:
     if report.agreement is None:
         return []
-    lines = [f"## {AGREEMENT_HEADING}", "", report.agreement.markdown()]
+    lines = [f"## {AGREEMENT_HEADING}", ""]
+    for png in _pngs(report.agreement_figures):
+        lines += [
+            f"![{png.stem}]({png.relative_to(out_dir).as_posix()})",
+            "",
+            AGREEMENT_CAPTION,
+            "",
+        ]
     lines += [*report.agreement_notes, "", "(CSV: `tables/agreement.csv`, `tables/claims.csv`)", ""]
     return lines
+
+
+def _replays_md(report: Report, out_dir: Path) -> list[str]:
+    if not report.replays and not report.replay_notes:
+        return []
+    lines = [f"## {REPLAYS_HEADING}", "", REPLAYS_NOTE, ""]
+    lines += [
+        f"- [{cell}]({page.relative_to(out_dir).as_posix()})" for cell, page in report.replays
+    ]
+    return [*lines, *report.replay_notes, ""]
+
+
+def _replays_html(report: Report, out_dir: Path) -> list[str]:
+    if not report.replays and not report.replay_notes:
+        return []
+    items = "".join(
+        f'<li><a href="{html.escape(page.relative_to(out_dir).as_posix())}">'
+        f"{html.escape(cell)}</a></li>"
+        for cell, page in report.replays
+    )
+    parts = [f"<h2>{html.escape(REPLAYS_HEADING)}</h2>", f"<p>{html.escape(REPLAYS_NOTE)}</p>"]
+    parts += [f"<ul>{items}</ul>"] if items else []
+    return parts + [f"<p>{html.escape(n)}</p>" for n in report.replay_notes]
 
 
 def _section_html(heading: str, table: Table, notes: list[str]) -> list[str]:
@@ -83,7 +131,11 @@ def _section_html(heading: str, table: Table, notes: list[str]) -> list[str]:
 def _agreement_html(report: Report) -> list[str]:
     if report.agreement is None:
         return []
-    return _section_html(AGREEMENT_HEADING, report.agreement, report.agreement_notes)
+    parts = [f"<h2>{html.escape(AGREEMENT_HEADING)}</h2>"]
+    for png in _pngs(report.agreement_figures):
+        parts.append(f"<div>{_img(png, png.stem, '100%')}</div>")
+        parts.append(f"<p><small>{html.escape(AGREEMENT_CAPTION)}</small></p>")
+    return parts + [f"<p><b>{html.escape(p)}</b></p>" for p in report.agreement_notes]
 
 
 AUTHORS_HEADING = "Against the authors' records"
@@ -183,9 +235,12 @@ def _pngs(paths: Sequence[Path]) -> list[Path]:
 def render_markdown(report: Report, out_dir: Path) -> str:
     """The report as markdown with relative image links."""
     lines = [f"# {report.title}", "", *report.intro, ""]
-    lines += _agreement_md(report)
+    lines += _agreement_md(report, out_dir)
+    lines += _replays_md(report, out_dir)
     lines += _authors_md(report, out_dir)
     lines += ["## Tables", ""]
+    if report.agreement is not None:
+        lines += [report.agreement.markdown(), "(CSV: `tables/agreement.csv`)", ""]
     for table in report.tables:
         lines += [table.markdown(), f"(CSV: `tables/{table.name}.csv`)", ""]
     lines += ["## Figures", ""]
@@ -203,7 +258,8 @@ def render_markdown(report: Report, out_dir: Path) -> str:
         lines.append("")
     if report.claims:
         lines += ["## The paper's claims", "", RULE, "", *_claims_md(report.claims), ""]
-    lines += ["## Decision landscape", "", *report.landscape, ""]
+    if report.landscape:
+        lines += ["## Decision landscape", "", *report.landscape, ""]
     for png in _pngs(report.landscape_figures):
         lines += [f"![{png.stem}]({png.relative_to(out_dir).as_posix()})", ""]
     if report.footer:
@@ -211,10 +267,11 @@ def render_markdown(report: Report, out_dir: Path) -> str:
     return "\n".join(lines)
 
 
-def _img(path: Path, alt: str) -> str:
+def _img(path: Path, alt: str, width: str = "48%") -> str:
     data = base64.b64encode(path.read_bytes()).decode("ascii")
     return (
-        f'<img alt="{html.escape(alt)}" src="data:image/png;base64,{data}" style="max-width:48%">'
+        f'<img alt="{html.escape(alt)}" src="data:image/png;base64,{data}" '
+        f'style="max-width:{width}">'
     )
 
 
@@ -244,8 +301,11 @@ def render_html(report: Report, out_dir: Path) -> str:
     ]
     parts += [f"<p>{html.escape(p)}</p>" for p in report.intro if p]
     parts += _agreement_html(report)
+    parts += _replays_html(report, out_dir)
     parts += _authors_html(report)
     parts.append("<h2>Tables</h2>")
+    if report.agreement is not None:
+        parts.append(_table_html(report.agreement))
     parts += [_table_html(t) for t in report.tables]
     parts.append("<h2>Figures</h2>")
     for png in _pngs(report.figures):
@@ -273,8 +333,9 @@ def render_html(report: Report, out_dir: Path) -> str:
                 + "</tr>"
             )
         parts.append("</table>")
-    parts.append("<h2>Decision landscape</h2>")
-    parts.append(markdown_to_html(report.landscape))
+    if report.landscape:
+        parts.append("<h2>Decision landscape</h2>")
+        parts.append(markdown_to_html(report.landscape))
     parts += [_img(p, p.stem) for p in _pngs(report.landscape_figures)]
     if report.footer:
         items = "".join(f"<li>{html.escape(x)}</li>" for x in report.footer)
