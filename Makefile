@@ -8,6 +8,12 @@ RUN_ARGS ?=
 
 .PHONY: run test lint bench clean
 
+# The replay page's tests drive Debian's Chromium headless (Playwright, pointed at this
+# binary; no browser is downloaded). Installed with apt where it is missing (as root, or
+# through sudo); a machine without apt has to provide /usr/bin/chromium itself.
+CHROMIUM := /usr/bin/chromium
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
@@ -27,7 +33,12 @@ $(VENV)/.installed-test: pyproject.toml | $(BIN)/python
 run: $(VENV)/.installed-run
 	$(BIN)/gutree reproduce $(RUN_ARGS)
 
-test: $(VENV)/.installed-test
+$(CHROMIUM):
+	@command -v apt-get >/dev/null || { echo "make: $(CHROMIUM) is missing and apt-get is not here: install Chromium for the browser tests" >&2; exit 1; }
+	$(SUDO) apt-get update -qq
+	$(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium
+
+test: $(VENV)/.installed-test $(CHROMIUM)
 	$(BIN)/python -m pytest -n 2 --durations=15
 
 lint: $(VENV)/.installed-test
@@ -35,7 +46,7 @@ lint: $(VENV)/.installed-test
 	$(BIN)/ruff format --check src tests benchmarks examples
 	$(BIN)/mypy
 
-bench: $(VENV)/.installed-test
+bench: $(VENV)/.installed-test $(CHROMIUM)
 	for b in benchmarks/bench_*.py; do $(BIN)/python $$b || exit 1; done
 
 clean:

@@ -791,13 +791,12 @@
     return s;
   }
 
-  function download(name, text, label) {
-    const a = el("a", { download: name, text: label, href: "#" });
-    a.addEventListener("click", () => {
-      a.href = URL.createObjectURL(new Blob([text], { type: "application/json" }));
-    });
-    a.dataset.json = "1";
-    return a;
+  const blobs = []; // the object URLs of the links shown (revoked when replaced)
+
+  function download(id, name, text, label) {
+    const url = URL.createObjectURL(new Blob([text], { type: "application/json" }));
+    blobs.push(url);
+    return el("a", { id, download: name, text: label, href: url });
   }
 
   const INFO_TEXT = {
@@ -810,6 +809,7 @@
   function renderDecision() {
     const box = $("decision-detail");
     box.textContent = "";
+    while (blobs.length) URL.revokeObjectURL(blobs.pop());
     if (!S.selected) return;
     const { trial: ti, decision: d } = S.selected;
     const t = S.trials[ti], ev = t.decisions[d];
@@ -879,7 +879,7 @@
       jp.append("joint probability ", num(dec.tree.joint_probability, 6));
       if (dec.tree.map_probability !== null) jp.append("; MAP probability ", num(dec.tree.map_probability, 6));
       box.append(jp);
-      const path = dec.tree.steps.map((s) => `${s.row_labels[s.row]} / ${s.col_labels[s.col]}`).join("  \u2192  ");
+      const path = dec.tree.steps.map((s) => `${s.row_labels[s.row]} / ${s.col_labels[s.col]}`).join(" \u2192 ");
       box.append(el("p", { class: "path", id: "map-path", text: `${dec.tree.rule.toUpperCase()} path: ${path}` }));
     }
     const choice = dec.formation === "patrol" ? "patrol, 1 group (no alien known)"
@@ -892,9 +892,9 @@
     const dl = el("p", { class: "downloads" });
     const stem = `${t.label}-decision-${d + 1}`;
     const payload = doc.summaries.length === 1 ? doc.summaries[0] : doc.summaries;
-    dl.append(download(`${stem}-summary.json`, JSON.stringify(payload, null, 2) + "\n", "knowledge summary (JSON)"));
-    dl.append(download(`${stem}-decide.json`, JSON.stringify(doc.decide, null, 2) + "\n", "gutree decide --json"));
-    if (!ex.needs_default) dl.append(download(`${stem}-needs.json`, JSON.stringify(ex.needs, null, 2) + "\n", "needs config (--config)"));
+    dl.append(download("download-summary", `${stem}-summary.json`, JSON.stringify(payload, null, 2) + "\n", "knowledge summary (JSON)"));
+    dl.append(download("download-decide", `${stem}-decide.json`, JSON.stringify(doc.decide, null, 2) + "\n", "gutree decide --json"));
+    if (!ex.needs_default) dl.append(download("download-needs", `${stem}-needs.json`, JSON.stringify(ex.needs, null, 2) + "\n", "needs config (--config)"));
     box.append(dl);
     const cmd = `gutree decide ${stem}-summary.json --json` + (ex.needs_default ? "" : ` --config ${stem}-needs.json`);
     box.append(el("p", { class: "hint", text: `The same numbers: ${cmd}` + (ex.decision_model === "paper" ? "" : " (gutree decide decides with the paper's model)") }));
@@ -1158,13 +1158,15 @@
 
   // What the scene shows of trial `ti` now (for tests): one entry an agent.
   function agentsAt(ti) {
-    const t = S.trials[ti], k = t.positionsAt(S.tick);
+    const t = S.trials[ti], k = t.positionsAt(S.tick), scene = S.scenes[ti];
+    scene.transform();
     const out = [];
     for (let i = 0; i < t.n; i++) {
       const j = k * t.n + i;
       out.push({
         side: i < t.ne ? "explorer" : "alien", index: i < t.ne ? i : i - t.ne,
-        x: t.xs[i], y: t.ys[i], hp: t.hp[j] * t.kHp, energy: t.energy[j] * t.kEnergy,
+        x: t.xs[i], y: t.ys[i], sx: scene.sx(t.xs[i]), sy: scene.sy(t.ys[i]),
+        hp: t.hp[j] * t.kHp, energy: t.energy[j] * t.kEnergy,
         alive: !!t.alive[j], state: STATES[t.state(k, i)], group: t.group[j],
         unit: i < t.ne ? t.unit[k * t.ne + i] : -1, target: t.target[j],
       });
