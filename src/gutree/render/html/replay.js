@@ -701,7 +701,7 @@
     moveCursor(tick) {
       const left = Math.round(this.x(Math.min(tick, S.lastTick)));
       if (this.cursorLeft !== left) {
-        this.cursor.style.left = `${left}px`;
+        this.cursor.style.transform = `translateX(${left}px)`;
         this.cursorLeft = left;
       }
     }
@@ -937,6 +937,16 @@
     }
   }
 
+  // Layers on or off, e.g. {sensing: true} (the benchmark draws them all).
+  function setLayers(layers) {
+    for (const [name, on] of Object.entries(layers)) {
+      if (!(name in S.show)) throw new Error(`unknown layer ${name}`);
+      S.show[name] = !!on;
+      $(`show-${name}`).checked = S.show[name];
+    }
+    S.dirty = true;
+  }
+
   function toggle(name) {
     S.show[name] = !S.show[name];
     $(`show-${name}`).checked = S.show[name];
@@ -1110,8 +1120,13 @@
   function loop(now) {
     if (S.playing) {
       if (S.last !== undefined) {
-        S.tick += ((now - S.last) / 1000) * TICKS_PER_SECOND * S.speed;
-        if (S.tick >= S.lastTick) { S.tick = S.lastTick; play(false); }
+        const step = ((now - S.last) / 1000) * TICKS_PER_SECOND * S.speed;
+        S.tick += step;
+        if (S.bench) S.bench.ticks += step;
+        if (S.tick >= S.lastTick) {
+          if (S.bench) S.tick = S.bench.start; // the benchmark plays on: from its start again
+          else { S.tick = S.lastTick; play(false); }
+        }
       }
       S.last = now;
       S.dirty = true;
@@ -1123,35 +1138,36 @@
   }
 
   // ------------------------------------------------------------------ the benchmark
-  // Plays from tick 0 at `speed` for `seconds` and reports the frame times measured
-  // from requestAnimationFrame (benchmarks/bench_render.py reads the result).
-  function bench(seconds = 5, speed = 8) {
+  // Plays from tick `start` at `speed` for `seconds` and reports the frame times
+  // measured from requestAnimationFrame (benchmarks/bench_render.py reads the result).
+  function bench(seconds = 5, speed = 8, start = 0) {
     return new Promise((resolve) => {
       const times = [];
       play(false);
-      seek(0);
+      seek(start);
       setSpeed(speed);
       play(true);
-      const start = performance.now();
-      S.bench = {
-        frame(now) {
-          times.push(now);
-          if (now - start >= seconds * 1000) {
-            S.bench = null;
-            play(false);
-            const gaps = times.slice(1).map((t, i) => t - times[i]).sort((a, b) => a - b);
-            const pct = (q) => gaps[Math.min(gaps.length - 1, Math.floor(q * gaps.length))];
-            const elapsed = (times[times.length - 1] - times[0]) / 1000;
-            const result = {
-              frames: gaps.length, seconds: elapsed, fps: gaps.length / elapsed,
-              median_ms: pct(0.5), p95_ms: pct(0.95), max_ms: gaps[gaps.length - 1],
-              ticks_played: Math.floor(S.tick), speed, agents: S.trials.map((t) => t.n),
-            };
-            $("bench-result").textContent = JSON.stringify(result);
-            resolve(result);
-          }
-        },
+      const began = performance.now();
+      const run = { start, ticks: 0 };
+      run.frame = (now) => {
+        times.push(now);
+        S.dirty = true; // every frame is drawn
+        if (now - began < seconds * 1000) return;
+        S.bench = null;
+        play(false);
+        const gaps = times.slice(1).map((t, i) => t - times[i]).sort((x, y) => x - y);
+        const pct = (q) => gaps[Math.min(gaps.length - 1, Math.floor(q * gaps.length))];
+        const elapsed = (times[times.length - 1] - times[0]) / 1000;
+        const result = {
+          frames: gaps.length, seconds: elapsed, fps: gaps.length / elapsed,
+          median_ms: pct(0.5), p95_ms: pct(0.95), max_ms: gaps[gaps.length - 1],
+          start, ticks_played: Math.floor(run.ticks), speed,
+          agents: S.trials.map((t) => t.n), layers: { ...S.show },
+        };
+        $("bench-result").textContent = JSON.stringify(result);
+        resolve(result);
       };
+      S.bench = run;
       S.dirty = true;
     });
   }
@@ -1209,7 +1225,7 @@
     resize();
     const benchSeconds = readHash();
     window.gutree = {
-      ready: true, bench, seek, play, agentsAt, selectDecision, selectExplorer: (ti, i) => selectExplorer(S.trials[ti], i),
+      ready: true, bench, seek, play, agentsAt, selectDecision, setLayers, selectExplorer: (ti, i) => selectExplorer(S.trials[ti], i),
       get tick() { return S.tick; }, get lastTick() { return S.lastTick; },
       get playing() { return S.playing; }, get speed() { return S.speed; },
       trials: S.trials.map((t) => ({ title: t.h.title, decisions: t.decisions.length, frames: t.F, lastTick: t.lastTick })),
