@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 from gutree.domain.explore.contract import DecisionKnowledge
@@ -38,7 +38,7 @@ class Explainer:
     info: str
     rule: str = "map"
     decision_model: str = "paper"
-    needs: NeedsConfig = NeedsConfig()
+    needs: NeedsConfig = field(default_factory=NeedsConfig)
 
 
 def knowledge_rows(knowledge: DecisionKnowledge | None) -> int:

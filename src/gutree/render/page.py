@@ -25,6 +25,7 @@ import numpy as np
 from gutree.domain.explore.config import ExploreConfig
 from gutree.domain.explore.sim.trace import Trace
 from gutree.errors import ConfigError
+from gutree.needs.config import NeedsConfig
 from gutree.render.explain import EXPLAIN_BUDGET, Explainer, explain_all
 from gutree.render.frame import describe_orders
 from gutree.render.pack import delta_u16, encode, pack
@@ -145,7 +146,16 @@ def _decisions(trial: PageTrial, budget: int) -> tuple[list[dict[str, Any]], lis
     return events, docs
 
 
-def _trial(trial: PageTrial, prefix: str, budget: int) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
+def _explainer(e: Explainer) -> dict[str, Any]:
+    """What the page says of how the decisions were made (and the needs config, for
+    ``gutree decide --config`` when it is not the default)."""
+    return {"info": e.info, "rule": e.rule, "decision_model": e.decision_model,
+            "needs": e.needs.to_dict(), "needs_default": e.needs == NeedsConfig()}  # fmt: skip
+
+
+def _trial(
+    trial: PageTrial, prefix: str, budget: int
+) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
     trace = trial.trace
     check_trace(trace)
     details = trace.details
@@ -184,10 +194,7 @@ def _trial(trial: PageTrial, prefix: str, budget: int) -> tuple[dict[str, Any], 
         "prefix": prefix,
         "decisions": events,
         "docs": docs,
-        "explainer": None
-        if e is None
-        else {"info": e.info, "rule": e.rule, "decision_model": e.decision_model,
-              "needs": e.needs.to_dict(), "needs_default": e.needs == type(e.needs)()},  # fmt: skip
+        "explainer": None if e is None else _explainer(e),
         "events": {
             "kills": _first_false(trace.alive[:, n_e:], trace.ticks),
             "deaths": _first_false(trace.alive[:, :n_e], trace.ticks),
