@@ -206,3 +206,32 @@ def test_sweep_figures_label_boxes_by_what_differs_and_name_the_quantity() -> No
     assert short_labels(cells[:1]) == ["sweep/5v30/gut-fc/self/complete/m0"]  # nothing differs
     assert QUANTITIES["lost_per_kill"][0] == "Explorers lost per alien killed"
     assert QUANTITIES["hp_per_kill"][0] == "HP cost per alien killed"
+
+
+def test_a_reproduce_run_of_real_trials_links_a_replay_page_per_interaction_cell(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from gutree.experiments.replay import REPLAYS_DIR
+    from gutree.experiments.spec import Cell
+    from gutree.render.pack import decode, unpack
+
+    monkeypatch.delenv("GUTREE_TRIAL_FN", raising=False)  # the real simulator
+    cells = [Cell("interaction", 5, 4, p, "self", "complete", 0) for p in ("gut-fc", "rush")]
+    cells.append(Cell("information", 5, 4, "gut-fc", "self", "linear", 0))
+    sweep(cells, tmp_path, trials=2, seed=3, backend=LocalBackend(workers=1), progress=False,
+          kind="reproduce")  # fmt: skip
+    pages = sorted((tmp_path / REPLAYS_DIR).iterdir())
+    assert [p.name for p in pages] == [
+        "interaction_5v4_gut-fc_self_complete_m0.html",
+        "interaction_5v4_rush_self_complete_m0.html",
+    ]  # the interaction cells only
+    md = (tmp_path / "report.md").read_text()
+    section = md.split("## Replays: one trial of each interaction cell", 1)[1].split("\n## ", 1)[0]
+    for page in pages:
+        assert f"]({REPLAYS_DIR}/{page.name})" in section
+        text = page.read_text()
+        header, _ = unpack(decode(text.split('id="gutree-data">', 1)[1].split("<", 1)[0]))
+        (t,) = header["trials"]
+        assert t["facts"]["trial"] == 0 and t["facts"]["cell"] == page.stem.replace("_", "/")
+    html_text = (tmp_path / "report.html").read_text()
+    assert f'<a href="{REPLAYS_DIR}/{pages[0].name}">' in html_text
