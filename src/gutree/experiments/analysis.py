@@ -8,6 +8,7 @@ from typing import Any
 
 from gutree.experiments import agreement as agr
 from gutree.experiments.authors import authors_share_values, authors_table, compare
+from gutree.experiments.backends import Backend
 from gutree.experiments.claims import Claim, all_claims
 from gutree.experiments.figures import (
     agreement_figure,
@@ -91,11 +92,13 @@ def analyse(
     kind: str = "reproduce",
     stats: RunStats | None = None,
     replays: bool = False,
+    backend: Backend | None = None,
 ) -> list[Path]:
     """Write ``tables/``, ``figures/``, ``report.md`` and ``report.html``; return the paths.
 
     ``replays``: also a replay page of one trial of each interaction cell (``replays/``,
-    linked from the report; a reproduce run of the real simulator asks for them)."""
+    linked from the report; a reproduce run of the real simulator asks for them), played
+    on ``backend`` (default one local process)."""
     summaries = list(summarize(records, seed).values())
     tables = paper_tables(summaries) if kind == "reproduce" else [cells_table(summaries)]
     files: list[Path] = []
@@ -125,7 +128,7 @@ def analyse(
         files += written
         report.agreement_figures = [p for p in written if p.parent.name == "figures"]
         if replays:
-            report.replays, report.replay_notes = cell_replays(records, out_dir)
+            report.replays, report.replay_notes = cell_replays(records, out_dir, backend=backend)
             files += [page for _, page in report.replays]
         report.authors, report.authors_notes, written = write_authors(records, out_dir)
         report.authors_figures = attack_share_figure(records, authors_share_values(), fig_dir)

@@ -19,6 +19,7 @@ from typing import Any
 
 from gutree.domain.explore import ExploreConfig, ExplorerPolicy, Simulator, Trace
 from gutree.errors import BackendUnavailableError, ConfigError, GutreeError
+from gutree.experiments.backends import Backend, LocalBackend
 from gutree.experiments.runinfo import read_run_json
 from gutree.experiments.seeds import trial_rng
 from gutree.experiments.spec import TrialSpec, freeze_overrides
@@ -268,28 +269,49 @@ def replay_page_name(cell: str) -> str:
     return cell.replace("/", "_").replace("=", "-").replace(",", "+") + ".html"
 
 
+@dataclass(frozen=True)
+class CellReplay:
+    """A trial function for a backend (picklable): play a stored trial again with a trace,
+    check it against ``stored[(cell, trial)]`` and write its page into ``out_dir``'s
+    ``replays/``; return ``{"cell", "trial", "page", "note"}`` (``page`` empty and
+    ``note`` why when the record came out otherwise)."""
+
+    out_dir: str
+    stored: Mapping[tuple[str, int], Record]
+
+    def __call__(self, spec: TrialSpec) -> Record:
+        traced = traced_trial(spec)
+        out: Record = {"cell": spec.cell, "trial": spec.trial, "page": "", "note": ""}
+        try:
+            check_same(self.stored[spec.key], traced.record, f"trial {spec.trial} of {spec.cell}")
+        except ReplayMismatch as exc:
+            out["note"] = f"No replay: {exc}"
+            return out
+        path = Path(self.out_dir) / REPLAYS_DIR / replay_page_name(spec.cell)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        out["page"] = str(write_html([traced], path))
+        return out
+
+
 def cell_replays(
-    records: Sequence[Record], out_dir: Path, experiment: str = "interaction"
+    records: Sequence[Record],
+    out_dir: Path,
+    experiment: str = "interaction",
+    backend: Backend | None = None,
 ) -> tuple[list[tuple[str, Path]], list[str]]:
     """A replay page of the first stored trial of each cell of ``experiment`` in
-    ``out_dir/replays/`` (the trial played again and checked against its record): the
-    (cell, page) pairs written and a note for each cell whose trial came out otherwise."""
+    ``out_dir/replays/`` (:class:`CellReplay`, on ``backend``: default one local process):
+    the (cell, page) pairs written, by cell, and a note for each cell whose trial came out
+    otherwise than its record."""
     first: dict[str, int] = {}
     for r in records:
         cell, trial = record_key(r)
         if cell.split("/", 1)[0] == experiment:
             first[cell] = min(trial, first.get(cell, trial))
-    pages: list[tuple[str, Path]] = []
-    notes: list[str] = []
-    for cell in sorted(first):
-        spec, stored = stored_trial(out_dir, cell, first[cell])
-        traced = traced_trial(spec)
-        try:
-            check_same(stored, traced.record, f"trial {spec.trial} of {cell}")
-        except ReplayMismatch as exc:
-            notes.append(f"No replay: {exc}")
-            continue
-        path = out_dir / REPLAYS_DIR / replay_page_name(cell)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        pages.append((cell, write_html([traced], path)))
-    return pages, notes
+    found = [stored_trial(out_dir, cell, first[cell]) for cell in sorted(first)]
+    replay = CellReplay(str(out_dir), {spec.key: stored for spec, stored in found})
+    runner = backend or LocalBackend(workers=1)
+    done = sorted((r for chunk in runner.run([s for s, _ in found], replay) for r in chunk),
+                  key=lambda r: str(r["cell"]))  # fmt: skip
+    pages = [(str(r["cell"]), Path(r["page"])) for r in done if r["page"]]
+    return pages, [str(r["note"]) for r in done if r["note"]]

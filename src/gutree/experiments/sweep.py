@@ -90,13 +90,13 @@ def sweep(
         "cells": [c.cell_id for c in cells],
         "worlds": world_fingerprint(worlds),
     }
+    runner = backend or LocalBackend()
     with RunLock(out_dir):  # one writer per run directory
-        records, stats = run_specs(
-            specs, out_dir, backend or LocalBackend(), manifest, trial_fn, progress, force
-        )
+        records, stats = run_specs(specs, out_dir, runner, manifest, trial_fn, progress, force)
         files = [out_dir / name for name in (MANIFEST_NAME, LOG_NAME, PARQUET_NAME, CSV_NAME)]
         real = (trial_fn or default_trial_fn()) is run_trial_record  # replays: of real trials
-        files += analyse(records, out_dir, seed, kind=kind, stats=stats, replays=real)
+        pages = runner if isinstance(runner, LocalBackend) else None  # files written here
+        files += analyse(records, out_dir, seed, kind, stats, replays=real, backend=pages)
     ids = tuple(c.cell_id for c in cells)
     seconds = time.perf_counter() - start
     return RunResult(out_dir, stats, tuple(files), kind, ids, trials, seconds)
