@@ -14,6 +14,7 @@ from typing import Any
 
 from gutree.errors import ConfigError
 from gutree.experiments.analysis import analyse
+from gutree.experiments.backends import LocalBackend
 from gutree.experiments.runinfo import read_run_json
 from gutree.experiments.store import LOG_NAME, read_log, record_key, sort_records, write_tables
 from gutree.experiments.trial import Record, default_trial_fn, run_trial_record
@@ -62,6 +63,6 @@ def rebuild_report(out_dir: Path | str) -> tuple[list[Path], int, int]:
         raise ConfigError(f"DIR: {out_dir}/run.json has no integer root_seed")
     files = list(write_tables(out_dir, records))
     real = default_trial_fn() is run_trial_record  # replays are of the real simulator's trials
-    files += analyse(records, out_dir, seed, kind=str(kind), replays=real)
+    files += analyse(records, out_dir, seed, str(kind), replays=real, backend=LocalBackend())
     expected = len(run.get("cells") or []) * int(run.get("trials") or 0)
     return files, len(records), expected
