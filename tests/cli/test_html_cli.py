@@ -13,7 +13,7 @@ import pytest
 from PIL import Image
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "experiments"))
-from cli_harness import assert_one_line_error, fake_trials, run_cli  # noqa: F401
+from cli_harness import assert_one_line_error, fake_trials, real_run, run_cli  # noqa: F401
 
 from gutree.cli.simulate import simulate_spec
 from gutree.experiments.trial import run_trial_record
@@ -185,9 +185,7 @@ def test_replay_writes_the_page_of_two_stored_trials(
 ) -> None:
     monkeypatch.delenv("GUTREE_TRIAL_FN", raising=False)  # the real simulator
     out = tmp_path / "real"
-    grid = ["--explorers", "5", "--aliens", "4", "--policies", "gut-nc,gut-fc"]
-    args = ["sweep", *grid, "--trials", "2", "--seed", "8", "--workers", "1", "--out", str(out)]
-    assert run_cli([*args, "--quiet"], capsys)[0] == 0
+    real_run(out, "gut-nc,gut-fc", capsys)
     page = tmp_path / "pair.html"
     cells = ["sweep/5v4/gut-nc/self/complete/m0", "sweep/5v4/gut-fc/self/complete/m0"]
     code, stdout, err = run_cli(

@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "experiments"))
-from cli_harness import assert_one_line_error, fake_trials, run_cli  # noqa: F401
+from cli_harness import assert_one_line_error, fake_trials, real_run, run_cli  # noqa: F401
 
 from gutree.experiments.store import LOG_NAME, read_log
 
@@ -158,9 +158,7 @@ def test_replay_renders_a_real_trial_that_equals_its_record(
 ) -> None:
     monkeypatch.delenv("GUTREE_TRIAL_FN", raising=False)  # the real simulator
     out = tmp_path / "real"
-    grid = ["--explorers", "5", "--aliens", "4", "--policies", "gut-nc"]
-    args = ["sweep", *grid, "--trials", "2", "--seed", "8", "--workers", "1", "--out", str(out)]
-    assert run_cli(args, capsys)[0] == 0
+    real_run(out, "gut-nc", capsys)
     gif = tmp_path / "replay.gif"
     cell = "sweep/5v4/gut-nc/self/complete/m0"
     code, stdout, err = run_cli(

@@ -33,3 +33,12 @@ def assert_one_line_error(code: int, err: str, *needles: str) -> None:
     assert "Traceback" not in err
     for needle in needles:
         assert needle in lines[0], (needle, lines[0])
+
+
+def real_run(out: Path, policies: str, capsys: pytest.CaptureFixture[str]) -> None:
+    """A sweep of the real simulator into ``out``: 5 v 4, ``policies``, 2 trials, seed 8
+    (the caller removes ``GUTREE_TRIAL_FN``)."""
+    grid = ["--explorers", "5", "--aliens", "4", "--policies", policies]
+    args = ["sweep", *grid, "--trials", "2", "--seed", "8", "--workers", "1", "--out", str(out)]
+    code, _, err = run_cli([*args, "--quiet"], capsys)
+    assert code == 0, err

@@ -20,6 +20,17 @@ from gutree.experiments.trial import make_record
 
 FAKE_PATH = "experiments_fake_trial:fake_trial_record"
 
+
+def fake_env(delay: str) -> dict[str, str]:
+    """The environment of a subprocess that runs the fake trials, each sleeping ``delay`` s."""
+    env = dict(os.environ)
+    env["GUTREE_TRIAL_FN"] = FAKE_PATH
+    env["GUTREE_FAKE_DELAY"] = delay
+    here = os.path.dirname(os.path.abspath(__file__))
+    env["PYTHONPATH"] = os.pathsep.join([here, env.get("PYTHONPATH", "")])
+    return env
+
+
 # Win probability per policy in the fake world (FC strong, NC weak) and info model.
 _POLICY_EDGE = {"gut-nc": -0.3, "qmix-greedy": -0.1, "gut-pc": 0.0, "gut-fc": 0.3}
 _INFO_EDGE = {"complete": 0.2, "linear": 0.1, "poly": -0.2, "learned": 0.0}

@@ -14,11 +14,10 @@ import time
 from pathlib import Path
 
 import pytest
-from experiments_fake_trial import FAKE_PATH
+from experiments_fake_trial import fake_env as _env
 
 from gutree.experiments.store import LOG_NAME, read_log
 
-HERE = Path(__file__).resolve().parent
 #: A shell started in the background ignores SIGINT, and a child inherits that; a terminal
 #: user's gutree does not, so the subprocess restores Python's default handler first.
 ENTRY = (
@@ -26,14 +25,6 @@ ENTRY = (
     "from gutree.cli.main import main; sys.exit(main(sys.argv[1:]))"
 )
 TOTAL = 2 * 2 * 12
-
-
-def _env(delay: str) -> dict[str, str]:
-    env = dict(os.environ)
-    env["GUTREE_TRIAL_FN"] = FAKE_PATH
-    env["GUTREE_FAKE_DELAY"] = delay
-    env["PYTHONPATH"] = os.pathsep.join([str(HERE), env.get("PYTHONPATH", "")])
-    return env
 
 
 def _cmd(out: Path) -> list[str]:

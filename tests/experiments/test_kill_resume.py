@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import os
 import signal
 import subprocess
 import sys
@@ -10,20 +9,12 @@ import time
 from pathlib import Path
 
 import pytest
-from experiments_fake_trial import FAKE_PATH
+from experiments_fake_trial import fake_env as _env
 from kill_run_script import CELLS, TRIALS
 
 from gutree.experiments.store import LOG_NAME, load_records, read_log
 
 HERE = Path(__file__).resolve().parent
-
-
-def _env(delay: str) -> dict[str, str]:
-    env = dict(os.environ)
-    env["GUTREE_TRIAL_FN"] = FAKE_PATH
-    env["GUTREE_FAKE_DELAY"] = delay
-    env["PYTHONPATH"] = os.pathsep.join([str(HERE), env.get("PYTHONPATH", "")])
-    return env
 
 
 def _children(pid: int) -> list[int]:

@@ -13,23 +13,14 @@ import time
 from pathlib import Path
 
 import pytest
-from experiments_fake_trial import FAKE_PATH
+from experiments_fake_trial import fake_env as _env
 
 from gutree.errors import ConfigError
 from gutree.experiments.store import LOCK_NAME, LOG_NAME, RunLock, read_log
 
-HERE = Path(__file__).resolve().parent
 GUTREE = [sys.executable, "-c", "import sys; from gutree.cli.main import main; sys.exit(main())"]
 SWEEP = ["sweep", "--explorers", "5,6", "--aliens", "5", "--policies", "gut-fc,gut-nc",
          "--trials", "20", "--workers", "1", "--quiet", "--seed", "4"]  # fmt: skip
-
-
-def _env(delay: str) -> dict[str, str]:
-    env = dict(os.environ)
-    env["GUTREE_TRIAL_FN"] = FAKE_PATH
-    env["GUTREE_FAKE_DELAY"] = delay
-    env["PYTHONPATH"] = os.pathsep.join([str(HERE), env.get("PYTHONPATH", "")])
-    return env
 
 
 def _wait_for_trials(out: Path, n: int, proc: subprocess.Popen[str]) -> None:
