@@ -19,7 +19,7 @@ second, so 60 fps means every frame was ready in time.
 
 Pages are kept in ``--pages`` (default ``results/render/``, ignored by git) and reused
 when present (the 1,000 v 1,000 GUT (FC) trial takes about 5 minutes to play on 2 shared
-cores); ``--quick`` measures 10v10 and 100v100 pages for 1 s each (a smoke run, what the
+cores); ``--quick`` measures 10v10 and 50v50 pages for 1 s each (a smoke run, what the
 test of this script runs). Results: ``benchmarks/results/render.json`` (``--quick``:
 ``render.json`` beside the pages).
 """
@@ -93,9 +93,9 @@ def main() -> None:
     ap.add_argument("--sizes", default="25,1000", help="agents a side, one page each")
     ap.add_argument("--large-policy", default="gut-fc", help="explorer policy above 25 a side")
     ap.add_argument("--pages", type=Path, default=PAGES, help="where pages are kept")
-    ap.add_argument("--quick", action="store_true", help="10v10 and 100v100, 1 s a run")
+    ap.add_argument("--quick", action="store_true", help="10v10 and 50v50, 1 s a run")
     args = ap.parse_args()
-    sizes = [10, 100] if args.quick else [int(s) for s in args.sizes.split(",")]
+    sizes = [10, 50] if args.quick else [int(s) for s in args.sizes.split(",")]
     seconds = 1.0 if args.quick else args.seconds
     args.pages.mkdir(parents=True, exist_ok=True)
     results = []
