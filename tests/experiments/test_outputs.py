@@ -87,10 +87,19 @@ def test_reports(run_dir: Path) -> None:
     assert base64.b64decode(payload)[:4] == b"\x89PNG"
 
 
-def test_the_report_opens_with_the_agreement_table(run_dir: Path) -> None:
+def test_the_report_opens_with_the_agreement_picture_and_the_table_follows(run_dir: Path) -> None:
     md = (run_dir / "report.md").read_text()
-    assert md.index("## Where this run agrees with the paper") < md.index("## Tables")
-    assert "| 20v30 GUT (FC) | win rate | 70% |" in md
+    opening = md.index("## Where this run agrees with the paper")
+    picture = md.index("![agreement](figures/agreement.png)")
+    assert (
+        opening < picture < md.index("## Tables") < md.index("| 20v30 GUT (FC) | win rate | 70% |")
+    )
+    png = run_dir / "figures" / "agreement.png"
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
+    html_text = (run_dir / "report.html").read_text()
+    top = html_text.split("<h2>Where this run agrees with the paper</h2>", 1)[1].split("<h2>", 1)[0]
+    assert 'alt="agreement" src="data:image/png;base64,' in top and "<table>" not in top
+    assert "Replays" not in md  # a fake trial function: no replay of real trials
     assert "Claims (" in md and "supported" in md.split("## Tables")[0]
     rows = list(csv.DictReader((run_dir / "tables" / "agreement.csv").open()))
     assert len(rows) == 66 and {r["status"] for r in rows} <= set(agr.STATUSES)
@@ -184,3 +193,45 @@ def test_sweep_with_a_never_winning_cell_reports_na(tmp_path: Path) -> None:
     )
     assert ",,," in csv_row  # n/a is an empty field, never 0 or inf
     assert (tmp_path / "figures" / "sweep_avg_hp.png").is_file()
+    for report in ("report.md", "report.html"):  # no empty section of what a sweep has not
+        assert "Decision landscape" not in (tmp_path / report).read_text()
+
+
+def test_sweep_figures_label_boxes_by_what_differs_and_name_the_quantity() -> None:
+    from gutree.experiments.figures import QUANTITIES, shared_parts, short_labels
+
+    cells = ["sweep/5v30/gut-fc/self/complete/m0", "sweep/20v30/gut-nc/self/complete/m0"]
+    assert short_labels(cells) == ["5v30 gut-fc", "20v30 gut-nc"]
+    assert shared_parts(cells) == "self complete m0"
+    assert short_labels(cells[:1]) == ["sweep/5v30/gut-fc/self/complete/m0"]  # nothing differs
+    assert QUANTITIES["lost_per_kill"][0] == "Explorers lost per alien killed"
+    assert QUANTITIES["hp_per_kill"][0] == "HP cost per alien killed"
+
+
+def test_a_reproduce_run_of_real_trials_links_a_replay_page_per_interaction_cell(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from gutree.experiments.replay import REPLAYS_DIR
+    from gutree.experiments.spec import Cell
+    from gutree.render.pack import decode, unpack
+
+    monkeypatch.delenv("GUTREE_TRIAL_FN", raising=False)  # the real simulator
+    cells = [Cell("interaction", 5, 4, p, "self", "complete", 0) for p in ("gut-fc", "rush")]
+    cells.append(Cell("information", 5, 4, "gut-fc", "self", "linear", 0))
+    sweep(cells, tmp_path, trials=2, seed=3, backend=LocalBackend(workers=1), progress=False,
+          kind="reproduce")  # fmt: skip
+    pages = sorted((tmp_path / REPLAYS_DIR).iterdir())
+    assert [p.name for p in pages] == [
+        "interaction_5v4_gut-fc_self_complete_m0.html",
+        "interaction_5v4_rush_self_complete_m0.html",
+    ]  # the interaction cells only
+    md = (tmp_path / "report.md").read_text()
+    section = md.split("## Replays: one trial of each interaction cell", 1)[1].split("\n## ", 1)[0]
+    for page in pages:
+        assert f"]({REPLAYS_DIR}/{page.name})" in section
+        text = page.read_text()
+        header, _ = unpack(decode(text.split('id="gutree-data">', 1)[1].split("<", 1)[0]))
+        (t,) = header["trials"]
+        assert t["facts"]["trial"] == 0 and t["facts"]["cell"] == page.stem.replace("_", "/")
+    html_text = (tmp_path / "report.html").read_text()
+    assert f'<a href="{REPLAYS_DIR}/{pages[0].name}">' in html_text

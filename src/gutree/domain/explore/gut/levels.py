@@ -24,6 +24,7 @@ from __future__ import annotations
 import functools
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -36,7 +37,12 @@ from gutree.domain.explore.gut.models import (
     decide_pure,
     pure_paths,
 )
-from gutree.domain.explore.gut.summary import BatchedSummary, KnowledgeSummary, stack
+from gutree.domain.explore.gut.summary import (
+    DECISIONS_FORMAT,
+    BatchedSummary,
+    KnowledgeSummary,
+    stack,
+)
 from gutree.needs.config import NeedsConfig
 from gutree.needs.energy import energy_cost
 from gutree.needs.hierarchy import needs_levels
@@ -222,6 +228,27 @@ def decide_explore(
         d if d is not None else patrol_decision(items[i], cfg, levels[i], model)
         for i, d in enumerate(out)
     ]
+
+
+def decide_document(
+    summaries: Sequence[KnowledgeSummary],
+    config: NeedsConfig | None = None,
+    rule: str = "map",
+    rng: np.random.Generator | None = None,
+    decision_model: str = "paper",
+) -> dict[str, Any]:
+    """What ``gutree decide --json`` prints for ``summaries`` (as data): a
+    ``gutree-decisions/1`` document, ``{"format": DECISIONS_FORMAT, "summaries": [...],
+    "decisions": [ExploreDecision.to_dict(), ...]}`` of :func:`decide_explore`, which
+    ``gutree decide`` reads back (the summaries beside the decisions). The replay page
+    explains a recorded decision with it, so both give the same numbers."""
+    decisions = decide_explore(summaries, config, rule=rule, rng=rng,
+                               decision_model=decision_model)  # fmt: skip
+    return {
+        "format": DECISIONS_FORMAT,
+        "summaries": [s.to_dict() for s in summaries],
+        "decisions": [d.to_dict() for d in decisions],
+    }
 
 
 @dataclass(frozen=True, eq=False)
