@@ -1,6 +1,6 @@
 """Alien policies: ``self`` and ``qmix-greedy``.
 
-- ``self``: :class:`~gutree.domain.explore.policy.SelfInterestedAliens` (the simulator's
+- ``self``: :class:`~gutree.domain.explore.baselines.SelfInterestedAliens` (the simulator's
   default, reused, not duplicated): each alien on its own, its mode drawn from the trial's
   Generator (Dependent: follow the neighbours' most common target; Independent: its own
   nearest explorer). The paper's aliens "act based on their self-interests" with a random

@@ -9,7 +9,7 @@ any of them perceives; level 1 is the team's group utility over its members, see
 ``gutree.needs.winning.level1_matrix``) and act as one team: one formation, the chosen
 number g of groups, group i engaging the i-th target of the level-2 rule's ranking
 (cycling if fewer aliens), members split by
-:func:`~gutree.domain.explore.formations.assign_groups` (balanced sizes; each group takes
+:func:`~gutree.domain.explore.groups.assign_groups` (balanced sizes; each group takes
 the unassigned explorers nearest its target). No alien: Patrol, one group.
 
 Extension (``graph="range"``): the communication graph is the range-limited one of the

@@ -10,7 +10,7 @@ cost, as every policy does. All these trees are solved in one batched
 :func:`~gutree.domain.explore.gut.decide_explore` call. Each explorer
 takes its own decision's formation and its own role in it: with one group it engages the
 first-ranked target of its level-2 rule; with g groups it splits the explorers it knows
-by :func:`~gutree.domain.explore.formations.assign_groups` and engages its own group's
+by :func:`~gutree.domain.explore.groups.assign_groups` and engages its own group's
 target. Nothing is agreed, so neighbours may engage different aliens. No communication
 round is spent. Explorers that perceive no alien Patrol (Algorithm 1).
 """

@@ -25,8 +25,8 @@ import numpy.typing as npt
 from gutree._jit import compiled
 from gutree.domain.explore.codes import ADVANCE, ATTACK, DEFEND, PATROL, RETREAT
 from gutree.domain.explore.contract import ExplorerOrders, ExplorerView
+from gutree.domain.explore.groups import assign_groups
 from gutree.domain.explore.gut.levels import BatchChoices
-from gutree.domain.explore.sim.rules.formations import assign_groups
 from gutree.needs.config import NeedsConfig
 from gutree.needs.hierarchy import BASIC_UNMET, SAFETY_UNMET, needs_levels
 from gutree.policies.communication import Lists
@@ -58,7 +58,7 @@ def choice_targets(choices: BatchChoices, alien_ids: IntArray) -> IntArray:
 
 def member_groups(view: ExplorerView, members: IntArray, target_ids: IntArray) -> IntArray:
     """Groups (0..g-1) of ``members`` for the ``g`` ranked targets (group i engages target
-    i), by :func:`~gutree.domain.explore.formations.assign_groups` (balanced sizes, each
+    i), by :func:`~gutree.domain.explore.groups.assign_groups` (balanced sizes, each
     group the unassigned members nearest to its target)."""
     if target_ids.size <= 1:
         return np.zeros(members.size, dtype=np.int64)

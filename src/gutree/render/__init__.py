@@ -1,7 +1,7 @@
 """Frames and replays of the Explore domain (``docs/render.md``).
 
 :func:`draw_frame` / :func:`render_state` rasterise one moment to a uint8 RGB array;
-:func:`render_replay` animates a :class:`~gutree.domain.explore.trace.Trace` as a GIF (or
+:func:`render_replay` animates a :class:`~gutree.domain.explore.sim.trace.Trace` as a GIF (or
 an MP4 with ``imageio-ffmpeg``). ``gutree simulate --render`` plays an experiment
 trial with a trace through ``gutree.experiments.replay``.
 """

@@ -1,4 +1,4 @@
-"""Replays: a :class:`~gutree.domain.explore.trace.Trace` animated as a GIF or an MP4.
+"""Replays: a :class:`~gutree.domain.explore.sim.trace.Trace` animated as a GIF or an MP4.
 
 GIF through Pillow (``save_all=True``); MP4 through ``imageio`` with the
 ``imageio-ffmpeg`` plugin when both are installed, else

@@ -6,7 +6,7 @@ decides every state under each rule in one batched call per rule and returns fla
 (settings + per level: chosen labels, pure or mixed, the deciding side's equilibrium);
 :func:`sensitivity` says which levels respond to which factors; :func:`to_csv`,
 :func:`to_markdown` and :func:`plot_landscape` write the table and the figure.
-The Explore grid lives in :mod:`gutree.domain.explore.landscape` (docs/landscape.md).
+The Explore grid lives in :mod:`gutree.domain.explore.gut.landscape` (docs/landscape.md).
 """
 
 from __future__ import annotations

@@ -18,7 +18,8 @@ from gutree.domain.explore import (
     SelfInterestedAliens,
     Simulator,
 )
-from gutree.domain.explore.sim.rules.formations import assign_groups, formation_offsets
+from gutree.domain.explore.groups import assign_groups
+from gutree.domain.explore.sim.rules.formations import formation_offsets
 
 
 def test_default_policies_satisfy_the_protocols() -> None:

@@ -16,7 +16,7 @@ import numpy as np
 from gutree._jit import compiled
 from gutree.domain.explore.codes import ADVANCE, ATTACK, DEPENDENT, INDEPENDENT, PATROL
 from gutree.domain.explore.contract import AlienOrders, AlienView, ExplorerOrders, ExplorerView
-from gutree.domain.explore.sim.rules.formations import assign_groups
+from gutree.domain.explore.groups import assign_groups
 from gutree.domain.explore.targeting import RULES, rank_targets_single
 
 if TYPE_CHECKING:
@@ -40,7 +40,7 @@ class NearestExplorers(_Stateless):
     living alien is perceived (Algorithm 1's ``beta == 0`` branch).
 
     With ``n_groups`` = 2 or 3 the ``n_groups`` first-ranked perceived aliens are engaged, one
-    a group, members assigned by :func:`gutree.domain.explore.formations.assign_groups`.
+    a group, members assigned by :func:`gutree.domain.explore.groups.assign_groups`.
     Every living explorer spends ``comm_rounds`` communication rounds a decision (one
     round of full communication shares every perception, as GUT (FC) assumes).
 

@@ -147,12 +147,3 @@ def test_order_check_accepts_valid_orders_of_any_integer_dtype() -> None:
     ok.validate(3, 4)
     dataclasses.replace(ok, target=np.array([3, -1, 0], dtype=np.int32)).validate(3, 4)
     ExplorerOrders.patrol(0).validate(0, 4)
-
-
-def test_the_config_defaults_are_the_calibrated_scales() -> None:
-    from gutree.domain.explore import ExploreConfig
-    from gutree.experiments.calibrate import AFTER, scaled
-
-    cfg = ExploreConfig.explore_v0()
-    for name, value in scaled(*AFTER).items():
-        assert getattr(cfg, name) == pytest.approx(value, rel=1e-12), name

@@ -122,8 +122,8 @@ class EnvConfig:
     ----------
     learnable
         Which side the agents are: ``"explorers"`` (default; aliens play
-        :class:`~gutree.domain.explore.policy.SelfInterestedAliens`), ``"aliens"``
-        (explorers play :class:`~gutree.domain.explore.policy.NearestExplorers`) or
+        :class:`~gutree.domain.explore.baselines.SelfInterestedAliens`), ``"aliens"``
+        (explorers play :class:`~gutree.domain.explore.baselines.NearestExplorers`) or
         ``"both"``.
     k_allies, k_enemies
         Nearest allies / enemies in an observation (padded with zeros).

@@ -1,5 +1,0 @@
-"""Deprecated path (gutree 0.2): moved to gut.decision."""
-
-from gutree.domain.explore._moved import moved
-
-moved(__name__, "gutree.domain.explore.gut.decision")
