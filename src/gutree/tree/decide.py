@@ -9,7 +9,7 @@ ones, at most B; exactly one when B = 1) and only each state's own unit is solve
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 import numpy.typing as npt
@@ -23,10 +23,19 @@ from gutree.tree.rules import first_max, first_max_list, map_backup, sample_flat
 from gutree.tree.structure import child_index
 
 if TYPE_CHECKING:
-    from gutree.tree.gut import GUT
     from gutree.tree.level import Level
 
 __all__ = ["decide_map", "decide_path", "map_paths", "rule_paths"]
+
+
+class GUT(Protocol):
+    """What the rules read of a :class:`~gutree.tree.gut.GUT` (which calls them: this
+    module does not import it)."""
+
+    @property
+    def levels(self) -> tuple[Level, ...]: ...
+    def paths(self, level: int) -> npt.NDArray[np.int64]: ...
+    def solve_all(self, states: object, batch_size: int = 1) -> list[LevelSolution]: ...
 
 
 def decide_map(gut: GUT, states: object, batch_size: int) -> list[Decision]:

@@ -15,6 +15,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import numpy.typing as npt
 
+from gutree.tree.explain import explain_decision
+
 if TYPE_CHECKING:
     from gutree.tree.level import Level
 
@@ -270,6 +272,4 @@ class Decision:
 
     def explain(self) -> str:
         """Readable multi-line account: each level's matrix, equilibrium and probabilities."""
-        from gutree.tree.explain import explain_decision
-
         return explain_decision(self)

@@ -1,16 +1,68 @@
-"""Plain-text rendering of a :class:`~gutree.tree.decision.Decision`."""
+"""Plain-text rendering of a :class:`~gutree.tree.decision.Decision`.
+
+The text reads a decision through the two small protocols below (what it prints, nothing
+more), so this module imports nothing of the tree: ``Decision.explain`` calls it, and no
+import runs the other way.
+"""
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from collections.abc import Sequence
+from typing import Protocol
 
 import numpy as np
 import numpy.typing as npt
 
-if TYPE_CHECKING:
-    from gutree.tree.decision import Decision, LevelStep
-
 __all__ = ["explain_decision", "format_matrix"]
+
+Floats = npt.NDArray[np.float64]
+
+
+class LevelStep(Protocol):
+    """What the text reads of a :class:`~gutree.tree.decision.LevelStep`."""
+
+    @property
+    def level(self) -> str: ...
+    @property
+    def unit(self) -> int: ...
+    @property
+    def row_labels(self) -> tuple[str, ...]: ...
+    @property
+    def col_labels(self) -> tuple[str, ...]: ...
+    @property
+    def payoff(self) -> Floats: ...
+    @property
+    def row_strategy(self) -> Floats: ...
+    @property
+    def col_strategy(self) -> Floats: ...
+    @property
+    def value(self) -> float: ...
+    @property
+    def is_pure(self) -> bool: ...
+    @property
+    def situation_probs(self) -> Floats: ...
+    @property
+    def max_marginals(self) -> Floats | None: ...
+    @property
+    def row_label(self) -> str: ...
+    @property
+    def col_label(self) -> str: ...
+    @property
+    def probability(self) -> float: ...
+
+
+class Decision(Protocol):
+    """What the text reads of a :class:`~gutree.tree.decision.Decision`."""
+
+    @property
+    def steps(self) -> Sequence[LevelStep]: ...
+    @property
+    def rule(self) -> str: ...
+    @property
+    def joint_probability(self) -> float: ...
+    @property
+    def map_probability(self) -> float | None: ...
+
 
 _RULE_TEXT = {
     "map": "MAP: the most probable joint assignment (max-product variable elimination)",

@@ -7,6 +7,7 @@ from collections.abc import Sequence
 import numpy as np
 import numpy.typing as npt
 
+from gutree.tree.decide import decide_map, decide_path, map_paths, rule_paths
 from gutree.tree.decision import Decision
 from gutree.tree.evaluate import LevelSolution, compute_payoffs, solve_units
 from gutree.tree.level import Level
@@ -94,8 +95,6 @@ class GUT:
         list of Decision
             One per state, in batch order.
         """
-        from gutree.tree.decide import decide_map, decide_path
-
         _check_call(batch_size, rule, rng)
         if rule == "map":
             return decide_map(self, states, batch_size)
@@ -111,8 +110,6 @@ class GUT:
         """The chosen ``(row, col)`` of each state at each level, ``(B, L, 2)``: the
         paths of :meth:`decide` (same choices, same random draws), without building
         one :class:`~gutree.tree.Decision` a state (for large batches)."""
-        from gutree.tree.decide import map_paths, rule_paths
-
         _check_call(batch_size, rule, rng)
         if rule == "map":
             return map_paths(self, states, batch_size)
