@@ -6,7 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 RUN_ARGS ?=
 
-.PHONY: run test lint bench clean
+.PHONY: run test lint bench generate golden clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -34,6 +34,16 @@ lint: $(VENV)/.installed-test
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check src tests benchmarks examples
 	$(BIN)/mypy
+
+# Rewrite what is made from the parameter registry as text: the type stub of its fields and
+# the parameter tables of docs/ (a test fails while they are stale; docs/extending.md).
+generate: $(VENV)/.installed-test
+	$(BIN)/python -m gutree.domain.explore.registry.generate
+
+# Rewrite the golden records (only in a commit that changes a rule or a value on purpose;
+# `golden ARGS=--add` writes only the cases missing from them).
+golden: $(VENV)/.installed-test
+	PYTHONPATH=tests $(BIN)/python -m helpers.golden $(ARGS)
 
 bench: $(VENV)/.installed-test
 	for b in benchmarks/bench_*.py; do $(BIN)/python $$b || exit 1; done

@@ -86,11 +86,10 @@ def _gutree_world(
         SelfInterestedAliens,
         Simulator,
     )
-    from gutree.domain.explore.config import V0
     from gutree.experiments.spec import TrialSpec
     from gutree.experiments.trial import trial_parts
 
-    config = ExploreConfig.for_teams(n, n, **(V0 if world == "explore_v0" else {}))
+    config = ExploreConfig.for_teams(n, n, world=world)
     if engine == "gutree-raw":
         sim = Simulator(config, NearestExplorers(), SelfInterestedAliens(), seed, trace_every=0)
     else:

@@ -82,7 +82,7 @@ def _states(sim: Simulator) -> tuple[list[str], np.ndarray, np.ndarray]:
     """Each explorer's state at the start of a tick, and who is engaged / hitting."""
     s, cfg = sim.state, sim.config
     n_e = cfg.n_explorers
-    reach = attack_reaches(cfg)["explorer_attack_range"]
+    reach = attack_reaches(cfg)["explorer_reach"]
     target = s.target[:n_e]
     has = (target >= 0) & s.alive[n_e + np.maximum(target, 0)]
     gap = np.hypot(*(s.pos[:n_e] - s.pos[n_e + np.maximum(target, 0)]).T)
@@ -105,7 +105,7 @@ def _states(sim: Simulator) -> tuple[list[str], np.ndarray, np.ndarray]:
 def _aliens_hitting(sim: Simulator) -> int:
     s, cfg = sim.state, sim.config
     n_e = cfg.n_explorers
-    reach = attack_reaches(cfg)["alien_attack_range"]
+    reach = attack_reaches(cfg)["alien_reach"]
     t = s.target[n_e:]
     ok = s.alive[n_e:] & (t >= 0)
     ok &= s.alive[np.maximum(t, 0)]

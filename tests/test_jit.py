@@ -26,6 +26,19 @@ def test_an_edit_to_any_compiled_module_changes_the_digest(tmp_path: Path) -> No
     assert _jit.digest_of(tmp_path) != before
 
 
+def test_an_edit_to_a_module_whose_values_kernels_fold_in_changes_the_digest(
+    tmp_path: Path,
+) -> None:
+    _tree(tmp_path)
+    (tmp_path / "pkg" / "slots.py").write_text("# jit-folded\nSLOTS = ('a', 'b')\n")
+    before = _jit.digest_of(tmp_path)
+    (tmp_path / "pkg" / "slots.py").write_text("# jit-folded\nSLOTS = ('a', 'new', 'b')\n")
+    assert _jit.digest_of(tmp_path) != before
+    registry = _jit.PACKAGE_DIR / "domain" / "explore" / "registry"
+    for name in ("parameters.py", "registry.py", "build.py"):  # the kernels' vector slots
+        assert b"jit-folded" in (registry / name).read_bytes(), name
+
+
 def test_gutree_kernels_are_stamped_with_the_digest_of_all_compiled_sources() -> None:
     impl = getattr(caching, "CacheImpl", None) or caching._CacheImpl  # type: ignore[attr-defined]
     ours = [c for c in impl._locator_classes if c.__name__.startswith("Gutree")]

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from gutree.domain.explore.gut import features_kernel
 from gutree.domain.explore.sim import loop
-from gutree.domain.explore.sim.rules import formations
+from gutree.domain.explore.sim.rules import units
 from gutree.games import small
 from gutree.warmup import warm_up
 
@@ -14,7 +14,7 @@ def test_warm_up_compiles_the_trial_kernels() -> None:
     for dispatcher in (
         loop.run_ticks,
         features_kernel.features_kernel,
-        formations.formation_units,
+        units.formation_units,
         small.solve_small_batch,
         small.solve_small,
     ):

@@ -5,8 +5,10 @@ edit to a module it *calls* (a rule of the tick loop, say), the cache keeps runn
 old code until ``__pycache__/*.nb[ic]`` is deleted by hand. Functions decorated with
 :func:`compiled` are cached the same way and in the same places (``__pycache__`` beside
 the source, or ``NUMBA_CACHE_DIR``), but their index is stamped with a digest of the
-sources of *every* gutree module that compiles code (:func:`sources_digest`), so an
-edit to any of them invalidates every entry at the next load. ``python -m
+sources of *every* gutree module that compiles code or holds values that compiled code
+folds in as constants (the parameter registry's vector slots, the codes, the counters:
+such a module says ``jit-folded``) (:func:`sources_digest`), so an edit to any of them
+invalidates every entry at the next load. ``python -m
 gutree.warmup`` still compiles and stores the kernels once, at install.
 
 The stamp is added by cache locators (numba's ``_CacheLocator`` interface, the one it
@@ -26,17 +28,18 @@ import numba
 from numba.core import caching
 
 PACKAGE_DIR = Path(__file__).resolve().parent
-#: Marker of a module that compiles code (the decorator's name, as used).
-_MARKER = b"@compiled"
+#: Markers of a module whose source the cache is keyed on: one that compiles code (the
+#: decorator's name, as used), or one whose values compiled code folds in (say so in it).
+_MARKERS = (b"@compiled", b"jit-folded")
 
 
 def digest_of(root: Path) -> str:
     """sha256 over the path and bytes of every ``*.py`` under ``root`` that uses
-    :func:`compiled` (other modules do not change compiled code)."""
+    :func:`compiled` or says ``jit-folded`` (other modules do not change compiled code)."""
     h = hashlib.sha256()
     for path in sorted(root.rglob("*.py")):
         data = path.read_bytes()
-        if _MARKER in data:
+        if any(marker in data for marker in _MARKERS):
             h.update(str(path.relative_to(root)).encode())
             h.update(data)
     return h.hexdigest()

@@ -11,16 +11,13 @@ a finished run in ``o/``.
 
 from __future__ import annotations
 
-import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "experiments"))
-from cli_harness import fake_trials, run_cli  # noqa: F401
-
 from gutree.experiments.spec import TrialSpec
+from helpers.cli import fake_trials, run_cli  # noqa: F401
 
 SUMMARY = Path(__file__).resolve().parents[2] / "examples" / "summary.json"
 SWEEP = ["sweep", "--aliens", "5", "--policies", "gut-fc", "--trials", "1", "--workers", "1"]

@@ -6,15 +6,12 @@ from __future__ import annotations
 import csv
 import json
 import math
-import sys
 from pathlib import Path
 
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "experiments"))
-from cli_harness import fake_trials, run_cli  # noqa: F401
-
 from gutree.experiments.spec import TrialSpec
+from helpers.cli import fake_trials, run_cli  # noqa: F401
 
 TINY = ["calibrate", "--trials", "2", "--workers", "1", "--quiet", "--world", "explore_v0"]
 MAX_SEED = 2**63 - 1

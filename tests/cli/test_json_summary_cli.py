@@ -4,15 +4,12 @@ wall time, every path written); progress, if any, stays on stderr."""
 from __future__ import annotations
 
 import json
-import sys
 from pathlib import Path
 
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "experiments"))
-from cli_harness import fake_trials, run_cli  # noqa: F401
-
 from gutree.experiments.grids import paper_cells
+from helpers.cli import fake_trials, run_cli  # noqa: F401
 
 pytestmark = pytest.mark.usefixtures("fake_trials")
 

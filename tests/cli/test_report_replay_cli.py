@@ -7,15 +7,12 @@ renders a trial of the real simulator.
 from __future__ import annotations
 
 import json
-import sys
 from pathlib import Path
 
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "experiments"))
-from cli_harness import assert_one_line_error, fake_trials, run_cli  # noqa: F401
-
 from gutree.experiments.store import LOG_NAME, read_log
+from helpers.cli import assert_one_line_error, fake_trials, run_cli  # noqa: F401
 
 pytestmark = pytest.mark.usefixtures("fake_trials")
 

@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 import pyarrow.parquet as pq
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "experiments"))
-from cli_harness import assert_one_line_error, fake_trials, run_cli  # noqa: F401
+from helpers.cli import assert_one_line_error, fake_trials, run_cli  # noqa: F401
 
 pytestmark = pytest.mark.usefixtures("fake_trials")
 

@@ -7,13 +7,13 @@ import sys
 from pathlib import Path
 
 import pytest
-from experiments_fake_trial import fake_trial_record
 
 from gutree.errors import BackendUnavailableError, ConfigError
 from gutree.experiments.backends import LocalBackend, auto_chunk_size, chunked, make_backend
 from gutree.experiments.grids import sweep_cells
 from gutree.experiments.runner import run_specs
 from gutree.experiments.spec import expand_specs
+from helpers.fake_trial import fake_trial_record
 
 SPECS = expand_specs(sweep_cells([20, 25], [25, 30], ["gut-fc", "gut-nc"]), 5, root_seed=11)
 

@@ -2,15 +2,10 @@
 
 from __future__ import annotations
 
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from experiments_fake_trial import fake_trial_record
-
 from gutree.experiments.calibration.evaluate import POLICIES, candidate_specs
 from gutree.experiments.calibration.fit import evaluate_scales, fit_scales
 from gutree.experiments.calibration.scales import default_scales
+from helpers.fake_trial import fake_trial_record
 
 TODAY = default_scales()
 OTHER = {"step_length": 0.1, "attack_period": 4, "disengage_fraction": 0.3}

@@ -14,11 +14,11 @@ import time
 from pathlib import Path
 
 import pytest
-from experiments_fake_trial import FAKE_PATH
 
 from gutree.experiments.store import LOG_NAME, read_log
+from helpers import TESTS
+from helpers.fake_trial import FAKE_PATH
 
-HERE = Path(__file__).resolve().parent
 #: A shell started in the background ignores SIGINT, and a child inherits that; a terminal
 #: user's gutree does not, so the subprocess restores Python's default handler first.
 ENTRY = (
@@ -32,7 +32,7 @@ def _env(delay: str) -> dict[str, str]:
     env = dict(os.environ)
     env["GUTREE_TRIAL_FN"] = FAKE_PATH
     env["GUTREE_FAKE_DELAY"] = delay
-    env["PYTHONPATH"] = os.pathsep.join([str(HERE), env.get("PYTHONPATH", "")])
+    env["PYTHONPATH"] = os.pathsep.join([str(TESTS), env.get("PYTHONPATH", "")])
     return env
 
 

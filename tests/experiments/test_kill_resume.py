@@ -10,19 +10,18 @@ import time
 from pathlib import Path
 
 import pytest
-from experiments_fake_trial import FAKE_PATH
-from kill_run_script import CELLS, TRIALS
 
 from gutree.experiments.store import LOG_NAME, load_records, read_log
-
-HERE = Path(__file__).resolve().parent
+from helpers import TESTS
+from helpers.fake_trial import FAKE_PATH
+from helpers.kill_run import CELLS, TRIALS
 
 
 def _env(delay: str) -> dict[str, str]:
     env = dict(os.environ)
     env["GUTREE_TRIAL_FN"] = FAKE_PATH
     env["GUTREE_FAKE_DELAY"] = delay
-    env["PYTHONPATH"] = os.pathsep.join([str(HERE), env.get("PYTHONPATH", "")])
+    env["PYTHONPATH"] = os.pathsep.join([str(TESTS), env.get("PYTHONPATH", "")])
     return env
 
 
@@ -48,7 +47,7 @@ def _alive(pid: int) -> bool:
 
 
 def _cmd(out: Path, workers: int) -> list[str]:
-    return [sys.executable, str(HERE / "kill_run_script.py"), str(out), str(workers)]
+    return [sys.executable, str(TESTS / "helpers" / "kill_run.py"), str(out), str(workers)]
 
 
 @pytest.mark.slow

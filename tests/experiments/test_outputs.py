@@ -7,7 +7,6 @@ import csv
 from pathlib import Path
 
 import pytest
-from experiments_fake_trial import fake_trial_record
 
 from gutree.experiments import agreement as agr
 from gutree.experiments import paper
@@ -17,6 +16,7 @@ from gutree.experiments.reproduce import reproduce
 from gutree.experiments.store import load_records
 from gutree.experiments.sweep import sweep
 from gutree.policies import registry
+from helpers.fake_trial import fake_trial_record
 
 pytestmark = pytest.mark.slow
 

@@ -12,7 +12,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from experiments_fake_trial import fake_trial_record
 
 import gutree
 from gutree.cli.main import main
@@ -29,6 +28,7 @@ from gutree.experiments.provenance import (
 )
 from gutree.experiments.sweep import sweep
 from gutree.needs.config import NeedsConfig
+from helpers.fake_trial import fake_trial_record
 
 CELLS = sweep_cells([20, 25], [25], ["gut-fc", "qmix-greedy"])
 
@@ -97,6 +97,8 @@ def test_run_json_records_configs_times_and_wall_time_per_trial(tmp_path: Path) 
         config = run["configs"][cell.cell_id]
         world = ExploreConfig.from_dict(config["explore"])
         assert (world.n_explorers, world.n_aliens) == (cell.explorers, cell.aliens)
+        assert config["explore"]["world"] == world.world == "explore_v1"  # the default world
+        assert config["explore_differences"] == world.differences()
         assert NeedsConfig.from_dict(config["needs"]) == NeedsConfig()
         assert config["explorer_policy"]["name"] == cell.policy
         assert config["explorer_policy"]["needs_config"] == SAME_NEEDS

@@ -6,7 +6,6 @@ import dataclasses
 from pathlib import Path
 
 import pytest
-from experiments_sim_fixture import sim_default_trial_record
 
 from gutree.domain.explore import TrialResult
 from gutree.experiments.backends import LocalBackend
@@ -14,6 +13,7 @@ from gutree.experiments.grids import sweep_cells
 from gutree.experiments.runner import run_specs
 from gutree.experiments.spec import expand_specs
 from gutree.experiments.summary import summarize
+from helpers.sim_trial import sim_default_trial_record
 
 pytestmark = pytest.mark.slow
 

@@ -7,12 +7,12 @@ from pathlib import Path
 
 import pyarrow.parquet as pq
 import pytest
-from experiments_fake_trial import fake_trial_record
 
 from gutree.errors import ConfigError
 from gutree.experiments.grids import sweep_cells
 from gutree.experiments.spec import expand_specs
 from gutree.experiments.store import TrialStore, load_records, read_log, write_tables
+from helpers.fake_trial import fake_trial_record
 
 MANIFEST = {"kind": "test", "root_seed": 3}
 

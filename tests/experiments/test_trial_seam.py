@@ -42,7 +42,7 @@ def test_missing_won_is_an_error() -> None:
 def test_trial_fn_override(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.delenv(TRIAL_FN_ENV, raising=False)
     assert default_trial_fn() is run_trial_record
-    monkeypatch.setenv(TRIAL_FN_ENV, "experiments_fake_trial:fake_trial_record")
+    monkeypatch.setenv(TRIAL_FN_ENV, "helpers.fake_trial:fake_trial_record")
     assert default_trial_fn()(SPEC) == default_trial_fn()(SPEC)
     for bad in ("nocolon", "no_such_module_xyz:f", "experiments_fake_trial:FAKE_PATH"):
         with pytest.raises(ConfigError, match=TRIAL_FN_ENV):

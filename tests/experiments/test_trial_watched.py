@@ -30,9 +30,8 @@ def test_a_watched_trial_gives_the_same_record_and_reports_its_progress() -> Non
 def test_simulate_prints_progress_lines_for_a_long_trial(
     monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    from cli_harness import run_cli
-
     from gutree.cli import simulate
+    from helpers.cli import run_cli
 
     monkeypatch.delenv("GUTREE_TRIAL_FN", raising=False)
     monkeypatch.setattr(simulate, "PROGRESS_EVERY", 0.0)  # every chunk counts as long

@@ -1,32 +1,43 @@
-"""Golden records: whole trials, a trace and 50 env steps, pinned bit for bit.
+"""Golden records: whole trials, a trace and an env rollout per world, pinned bit for bit.
 
 A refactor never changes these. A commit that changes a rule or a fitted value on purpose
-regenerates ``golden.json`` (``python tests/golden/golden_cases.py``) and says why.
+regenerates them (``make golden``: ``tests/helpers/golden.py``) and says why. Each case is
+its own test, so one can be run alone (``pytest tests/golden -k explore_v1``).
 """
 
 from __future__ import annotations
 
 import json
 
-import golden_cases as gc
 import pytest
 
+import helpers.golden as gc
+
 EXPECTED = json.loads(gc.GOLDEN.read_text())
-
-
-CASES = [(c, "explore_v0") for c in gc.TRIAL_CASES] + [(c, "explore_v1") for c in gc.V1_CASES]
+ROLLOUTS = json.loads(gc.ENV_GOLDEN.read_text())
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize(("case", "world"), CASES, ids=lambda c: "/".join(map(str, c)))
-def test_trial_records_are_unchanged(case: tuple[str, str, int, int], world: str) -> None:
+@pytest.mark.parametrize(("case", "world"), gc.CASES, ids=lambda c: "/".join(map(str, c)))
+def test_trial_records_are_unchanged(case: gc.Case, world: str) -> None:
     assert gc.trial_record(case, world) == EXPECTED["trials"][gc.trial_key(case, world)]
 
 
-def test_trace_is_unchanged() -> None:
-    assert gc.trace_record() == EXPECTED["trace"]
+@pytest.mark.parametrize("world", sorted(gc.TRACE_CASES))
+def test_trace_is_unchanged(world: str) -> None:
+    assert gc.trace_record(world) == EXPECTED[gc.trace_key(world)]
 
 
-def test_env_rollout_is_unchanged() -> None:
-    got = json.loads(json.dumps(gc.env_record()))
-    assert got == EXPECTED["env"]
+@pytest.mark.parametrize("world", sorted(gc.ENV_CASES))
+def test_env_rollout_is_unchanged(world: str) -> None:
+    got, want = gc.env_rollout(world), ROLLOUTS[world]
+    first = next((k for k, (a, b) in enumerate(zip(got, want, strict=False)) if a != b), None)
+    assert first is None, f"{world}: the rollout differs from step {first} on"
+    assert len(got) == len(want)
+
+
+def test_every_case_has_its_record() -> None:
+    keys = {gc.trial_key(c, w) for c, w in gc.CASES}
+    assert keys == set(EXPECTED["trials"])
+    assert {gc.trace_key(w) for w in gc.TRACE_CASES} | {"trials"} == set(EXPECTED)
+    assert set(ROLLOUTS) == set(gc.ENV_CASES)

@@ -4,10 +4,8 @@ must pick it up without any list being edited."""
 
 from __future__ import annotations
 
-import sys
 from collections.abc import Callable
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -16,12 +14,6 @@ import pytest
 from gutree.domain.explore import ExploreConfig, ExplorerView, NearestExplorers
 from gutree.domain.explore.sim.perception import graph, within
 from gutree.policies import EXPLORER_POLICIES, register_explorer_policy
-
-#: Makes ``reference_dense`` (the decision path's old dense version) importable by the
-#: tests of this folder (pytest runs in importlib mode).
-HERE = str(Path(__file__).resolve().parent)
-if HERE not in sys.path:
-    sys.path.insert(0, HERE)
 
 CFG = ExploreConfig()
 #: The name of the policy this conftest registers (a test of the registration API).

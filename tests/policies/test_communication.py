@@ -5,7 +5,6 @@ from __future__ import annotations
 import numpy as np
 from hypothesis import given
 from hypothesis import strategies as st
-from reference_dense import closed_neighbourhood, complete_graph
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import connected_components, shortest_path
 
@@ -15,6 +14,7 @@ from gutree.policies.communication import (
     components,
     flooding,
 )
+from helpers.reference_dense import closed_neighbourhood, complete_graph
 
 
 def _path(n: int) -> np.ndarray:

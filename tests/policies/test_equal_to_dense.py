@@ -12,8 +12,8 @@ from typing import Any
 
 import numpy as np
 import pytest
-import reference_dense as ref
 
+import helpers.reference_dense as ref
 from gutree.domain.explore import ExploreConfig, ExplorerView
 from gutree.domain.explore.gut.features import explore_features
 from gutree.domain.explore.gut.levels import build_explore_gut, decide_batch, decide_explore

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from reference_dense import closed_neighbourhood
 
 from gutree.domain.explore import ATTACK, DEFEND, PATROL, RETREAT, ExplorerOrders
 from gutree.experiments.paper import POLICY_LABELS
@@ -19,6 +18,7 @@ from gutree.policies import (
 from gutree.policies.base import PolicyBase
 from gutree.policies.knowledge import local_aliens
 from gutree.policies.qmix_greedy import local_win_probability
+from helpers.reference_dense import closed_neighbourhood
 
 #: Registered policies built on PolicyBase: they apply the needs hierarchy (docs/needs.md).
 NEEDS_GATED = [n for n in EXPLORER_POLICIES if isinstance(make_explorer_policy(n), PolicyBase)]

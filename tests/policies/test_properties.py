@@ -5,11 +5,11 @@ from __future__ import annotations
 import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from reference_dense import closed_neighbourhood
 
 from gutree.policies import EXPLORER_POLICIES, make_explorer_policy
 from gutree.policies.communication import flooding
 from gutree.policies.knowledge import local_aliens
+from helpers.reference_dense import closed_neighbourhood
 
 
 def _random_view(make_view, seed: int):

@@ -12,12 +12,12 @@ import dataclasses
 
 import numpy as np
 import pytest
-from crafted_sim import crafted_retreat
 
 from gutree.domain.explore import ADVANCE, DEFEND, RETREAT, Simulator
 from gutree.experiments.spec import TrialSpec
 from gutree.experiments.trial import trial_parts
 from gutree.policies import make_explorer_policy
+from helpers.crafted_retreat import crafted_retreat
 
 PAPER_POLICIES = ("gut-nc", "gut-pc", "gut-fc", "qmix-greedy")
 

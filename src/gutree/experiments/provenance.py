@@ -4,8 +4,10 @@
 commit (with a dirty flag; ``None`` when gutree is not imported from a git checkout, found
 without the network), the versions of the packages that shape results, Python and the
 platform. :func:`cell_configs` is the full configuration of every cell: the spec fields
-(to replay a trial), the world (``ExploreConfig``), and the explorer and alien policies
-with every option, their information model and ``NeedsConfig`` included.
+(to replay a trial), the world (``ExploreConfig``: its ``world`` names the declared world
+it was made from, and ``explore_differences`` lists every value that differs from that
+world), and the explorer and alien policies with every option, their information model
+and ``NeedsConfig`` included.
 """
 
 from __future__ import annotations
@@ -156,7 +158,9 @@ def cell_config(spec: TrialSpec) -> dict[str, Any]:
 
     out: dict[str, Any] = {"spec": spec_fields(spec)}
     try:
-        out["explore"] = describe(spec_config(spec))
+        config = spec_config(spec)
+        out["explore"] = describe(config)
+        out["explore_differences"] = describe(config.differences())
     except (ValueError, GutreeError) as exc:
         out["explore"] = {"error": str(exc)}
     try:

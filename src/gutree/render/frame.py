@@ -20,6 +20,7 @@ from numpy.typing import NDArray
 from PIL import Image, ImageDraw, ImageFont
 
 from gutree.domain.explore.config import ExploreConfig
+from gutree.domain.explore.registry.parameters import PARAMETER
 from gutree.domain.explore.sim.mountains import mountain_polygons
 from gutree.domain.explore.sim.state import ExploreState
 
@@ -49,9 +50,9 @@ class Scene:
     circling_radius: float
     mountains: NDArray[np.float64]
     n_explorers: int
-    explorer_radius: float = 3.0
-    alien_radius: float = 5.0
-    initial_hp: float = 100.0
+    explorer_radius: float = float(PARAMETER["explorer_body_radius"].default)
+    alien_radius: float = float(PARAMETER["alien_body_radius"].default)
+    initial_hp: float = float(PARAMETER["initial_hp"].default)
 
 
 @dataclass(frozen=True)

@@ -23,7 +23,7 @@ REPLAY_SUFFIXES = (".gif", ".mp4")
 
 def scene_from_trace(trace: Trace) -> Scene:
     """The static scene a trace records (body radii and initial HP: config defaults)."""
-    hp0 = float(trace.hp[0].max()) if trace.n_frames else 100.0
+    hp0 = float(trace.hp[0].max()) if trace.n_frames else Scene.initial_hp
     return Scene(
         map_size=np.asarray(trace.map_size, dtype=np.float64),
         start=np.asarray(trace.start, dtype=np.float64),
@@ -31,7 +31,7 @@ def scene_from_trace(trace: Trace) -> Scene:
         circling_radius=float(trace.circling_radius),
         mountains=np.asarray(trace.mountains, dtype=np.float64),
         n_explorers=trace.n_explorers,
-        initial_hp=hp0 if hp0 > 0 else 100.0,
+        initial_hp=hp0 if hp0 > 0 else Scene.initial_hp,
     )
 
 

@@ -11,7 +11,8 @@ from hypothesis import strategies as st
 from scipy.spatial import cKDTree
 
 from gutree.domain.explore import ExploreConfig, NearestExplorers, SelfInterestedAliens, Simulator
-from gutree.domain.explore.sim.world import initial_state, layout_problem, start_positions
+from gutree.domain.explore.layout import layout_problem, start_positions
+from gutree.domain.explore.sim.world import initial_state
 from gutree.errors import ConfigError
 from gutree.limits import MAX_ALIENS, MAX_EXPLORERS
 

@@ -5,6 +5,7 @@ Each code is defined here once; the simulator, the GUT, the env, the policies an
 renderer import it. ``*_NAMES[code]`` is a code's name in records and messages.
 """
 
+# jit-folded: compiled code folds these values in (gutree._jit keys its cache on this file)
 from __future__ import annotations
 
 import numpy as np

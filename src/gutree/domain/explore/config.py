@@ -1,10 +1,14 @@
-"""`ExploreConfig`: every constant of the Explore domain simulator, in one frozen record.
+"""`ExploreConfig`: every parameter of one Explore-domain trial, in one frozen record.
 
-Defaults come from the paper (Experiments section, appendix "Experiment Setting" and
-"The Definitions in Experiments") and from ``docs/reference.md`` (the
-authors' code and Unity prototype). Every field, its source and every choice made where
-the paper is silent are listed in ``docs/explore-domain.md``; the free time scales
-(``step_length``, ``attack_period``) are set by ``docs/calibration.md``.
+The fields are made from the parameter registry (``registry/parameters.py``: one record
+per parameter, with its type, bounds, unit and source) and a config is made from a world
+declared over it (``registry/worlds.py``): ``ExploreConfig()`` is the default world
+(explore_v1), ``ExploreConfig.from_world("explore_v0", ...)`` or ``from_dict({"world":
+"explore_v0", ...})`` another. A field not given takes its world's value; the config
+knows its world by name (:attr:`ExploreConfig.world`) and lists what differs from it
+(:meth:`ExploreConfig.differences`). Every field, its source and every choice made where
+the paper is silent are in ``docs/explore-domain.md`` (its tables are generated from the
+registry).
 """
 
 from __future__ import annotations
@@ -14,191 +18,46 @@ import dataclasses
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
+from gutree.domain.explore.layout import layout_problem
+from gutree.domain.explore.registry.build import FROM_WORLD
+from gutree.domain.explore.registry.fields import ConfigFields
+from gutree.domain.explore.registry.parameters import DISENGAGE, LAYOUT_FIELDS, REACH, UNITY_LAYOUT
+from gutree.domain.explore.registry.registry import REGISTRY, Registry
 from gutree.errors import ConfigError, check_known_keys
-from gutree.limits import ALIENS, EXPLORERS
 
-#: Team sizes and their limits (``gutree.limits``, shared with config files and flags).
-_TEAMS = (("n_explorers", EXPLORERS), ("n_aliens", ALIENS))
-#: The disengagement rules (rules/disengage.py): ``never`` - explore_v0's fight to the end;
-#: ``survivors`` - once the living explorers are no more than the aliens holding a target;
-#: ``fraction`` - once they are no more than ``disengage_fraction`` of the team.
-DISENGAGE = ("never", "survivors", "fraction")
-#: How an attack range is measured (rules/combat.py): ``centre`` - between the two bodies'
-#: centres (explore_v0); ``surface`` - between their surfaces, so the centre distance may
-#: reach range + both body radii (explore_v1: a range beyond a collider's surface).
-REACH = ("centre", "surface")
-#: The world versions: explore_v0 (every explore_v1 rule off) and explore_v1.
-WORLDS = ("explore_v0", "explore_v1")
-#: The Unity prototype's layout at scale 1 (docs/reference.md: start about 200 units from
-#: the treasure, map 240 x 160); explore_v0's map is it scaled by 0.7 (docs/calibration.md).
-UNITY_LAYOUT: dict[str, float] = {
-    "map_width": 240.0,
-    "map_height": 160.0,
-    "start_x": 20.0,
-    "start_y": 80.0,
-    "treasure_x": 220.0,
-    "treasure_y": 80.0,
-    "alien_zone_x_min": 60.0,
-    "alien_zone_x_max": 190.0,
-    "alien_zone_margin": 15.0,
-}
-#: explore_v1, the default world: the Unity layout at scale 1 (one scale for the map and
-#: the ranges), formation neighbours two body radii and a margin apart, its rules on, and
-#: the free scales frozen by ``gutree calibrate`` (docs/calibration.md, "Frozen fit").
-V1: dict[str, Any] = {
-    **UNITY_LAYOUT,
-    "formation_spacing": 7.0,
-    "bodies": True,
-    "disengage": "fraction",
-    "needs_events": True,
-    "patrol_arm": 3,
-    "reach": "surface",
-    "step_length": 0.2964,
-    "attack_period": 2,
-    "disengage_fraction": 0.072,
-}
-#: explore_v0, the first world (gutree 0.1): the Unity layout scaled by 0.7 and the free
-#: scales calibrated then, every explore_v1 rule off (:meth:`ExploreConfig.explore_v0`).
-V0: dict[str, Any] = {
-    **{name: round(value * 0.7, 6) for name, value in UNITY_LAYOUT.items()},
-    "formation_spacing": 4.0,
-    "bodies": False,
-    "disengage": "never",
-    "needs_events": False,
-    "patrol_arm": 0,
-    "reach": "centre",
-    "step_length": 0.075,
-    "attack_period": 8,
-    "disengage_fraction": 0.2,
-}
-#: The rules whose values make a world explore_v1 (any one differing from explore_v0).
-V1_RULES = ("bodies", "disengage", "needs_events", "reach")
-#: The layout's lengths, scaled together by :meth:`ExploreConfig.for_teams`.
-LAYOUT_FIELDS = tuple(UNITY_LAYOUT)
+#: The declared worlds' names, in order of versions.
+WORLDS: tuple[str, ...] = tuple(w.name for w in REGISTRY.worlds)
 #: Times :meth:`ExploreConfig.for_teams` may grow its scale by 5% when the arrows of
 #: explorers still reach the alien zone (a team much larger than the aliens).
 _MAX_GROWTH = 40
 #: The team size of the paper's reference cell: for_teams keeps its density of aliens.
 REFERENCE_TEAM = 25
-
-#: Fields that must be integers >= 1.
-_POSITIVE_INT = ("attack_period", "step_limit", "mountain_sides")
-#: Fields that must be integers >= 0.
-_NONNEGATIVE_INT = ("n_mountains", "redecision_period", "trace_every", "edge_tie_wait")
-#: Fields that must be finite floats > 0.
-_POSITIVE = (
-    "map_width",
-    "map_height",
-    "initial_hp",
-    "initial_energy",
-    "step_length",
-    "explorer_sensing_range",
-    "alien_sensing_range",
-    "communication_range",
-    "explorer_attack_range",
-    "alien_attack_range",
-    "explorer_body_radius",
-    "alien_body_radius",
-    "explorer_gamma",
-    "explorer_delta",
-    "alien_gamma",
-    "alien_delta",
-    "strong_modifier",
-    "weak_modifier",
-    "formation_spacing",
-    "circling_radius",
-    "mountain_radius",
-)
-#: Fields that must be finite floats >= 0.
-_NONNEGATIVE = (
-    "explorer_move_cost",
-    "alien_move_cost",
-    "communication_cost",
-    "explorer_attack_cost",
-    "alien_attack_cost",
-    "explorer_hp_per_hit",
-    "alien_hp_per_hit",
-    "mountain_gap",
-    "disengage_fraction",
-)
+#: The Unity prototype's map width: :attr:`ExploreConfig.map_scale` is 1 at it.
+_UNITY_MAP_WIDTH = UNITY_LAYOUT["map_width"]
 
 
 @dataclass(frozen=True)
-class ExploreConfig:
-    """Constants of one Explore-domain trial (frozen; build with :meth:`from_dict`).
+class ExploreConfig(ConfigFields):
+    """Parameters of one Explore-domain trial (frozen; build with :meth:`from_dict`).
 
     Lengths are map units, durations are ticks (one tick = one world step), HP and
-    energy are percentages starting at ``initial_hp`` / ``initial_energy``. Every field
+    energy are percentages starting at ``initial_hp`` / ``initial_energy``. The field
+    ``world`` names the world the other fields come from (module docstring); every field
     is documented, with its source, in ``docs/explore-domain.md``.
     """
 
-    # teams
-    n_explorers: int = 25
-    n_aliens: int = 25
-    # map and layout
-    map_width: float = 240.0
-    map_height: float = 160.0
-    start_x: float = 20.0
-    start_y: float = 80.0
-    treasure_x: float = 220.0
-    treasure_y: float = 80.0
-    alien_zone_x_min: float = 60.0
-    alien_zone_x_max: float = 190.0
-    alien_zone_margin: float = 15.0
-    # agents
-    initial_hp: float = 100.0
-    initial_energy: float = 100.0
-    step_length: float = 0.2964
-    explorer_sensing_range: float = 15.0
-    alien_sensing_range: float = 30.0
-    communication_range: float = 40.0
-    explorer_attack_range: float = 12.0
-    alien_attack_range: float = 10.0
-    explorer_body_radius: float = 3.0
-    alien_body_radius: float = 5.0
-    # costs (paper, Experiments section)
-    explorer_move_cost: float = 0.015
-    alien_move_cost: float = 0.015
-    communication_cost: float = 0.006
-    explorer_attack_cost: float = 0.01
-    alien_attack_cost: float = 0.03
-    explorer_hp_per_hit: float = 0.15
-    alien_hp_per_hit: float = 0.05
-    # abilities t = gamma * e, r = delta * e (authors' code)
-    explorer_gamma: float = 0.0111
-    explorer_delta: float = 0.0222
-    alien_gamma: float = 0.0107
-    alien_delta: float = 0.0143
-    min_defence_fraction: float = 0.1
-    # combat and formations
-    attack_period: int = 2
-    strong_modifier: float = 4.0 / 3.0
-    weak_modifier: float = 2.0 / 3.0
-    formation_spacing: float = 7.0
-    circling_radius: float = 18.0
-    # mountains (convex regular polygons)
-    n_mountains: int = 0
-    mountain_radius: float = 22.0
-    mountain_sides: int = 6
-    mountain_gap: float = 24.0
-    mountain_position: float = 0.5
-    edge_tie_wait: int = 20
-    # the rules of explore_v1, off in explore_v0 (docs/explore-domain.md, "World versions")
-    bodies: bool = True
-    disengage: str = "fraction"
-    disengage_fraction: float = 0.072
-    needs_events: bool = True
-    patrol_arm: int = 3
-    reach: str = "surface"
-    # timing
-    step_limit: int = 60_000
-    redecision_period: int = 0
-    trace_every: int = 0
+    #: The parameters and worlds this class is made from.
+    registry: ClassVar[Registry] = REGISTRY
 
     def __post_init__(self) -> None:
-        _validate(self)
+        values = self.registry.values(self.world)  # a bad world name fails here
+        for p in self.registry.parameters:
+            if getattr(self, p.name) is FROM_WORLD:
+                object.__setattr__(self, p.name, values[p.name])
+        self.registry.check({p.name: getattr(self, p.name) for p in self.registry.parameters})
+        _validate_layout(self)
 
     @classmethod
     def from_dict(cls, mapping: Mapping[str, Any]) -> ExploreConfig:
@@ -207,7 +66,8 @@ class ExploreConfig:
         Parameters
         ----------
         mapping
-            Field names to values; missing fields keep their defaults.
+            Field names to values; ``world`` names the world (default: explore_v1) whose
+            values the missing fields take.
 
         Raises
         ------
@@ -218,44 +78,61 @@ class ExploreConfig:
         check_known_keys("ExploreConfig", mapping, (f.name for f in dataclasses.fields(cls)))
         return cls(**dict(mapping))
 
-    def to_dict(self) -> dict[str, Any]:
-        """Return the fields as a plain dict (round-trips through :meth:`from_dict`)."""
-        return dataclasses.asdict(self)
-
-    def replace(self, **changes: Any) -> ExploreConfig:
-        """Return a copy with ``changes`` applied (validated like :meth:`from_dict`)."""
-        return ExploreConfig.from_dict({**self.to_dict(), **changes})
+    @classmethod
+    def from_world(cls, world: str, **changes: Any) -> ExploreConfig:
+        """The world called ``world`` (a declared name), with ``changes`` applied."""
+        return cls.from_dict({**changes, "world": world})
 
     @classmethod
     def explore_v1(cls, **changes: Any) -> ExploreConfig:
-        """The explore_v1 world (the defaults, :data:`V1`), with ``changes`` applied."""
-        return cls.from_dict({**V1, **changes})
+        """The explore_v1 world (the default), with ``changes`` applied."""
+        return cls.from_world("explore_v1", **changes)
 
     @classmethod
     def explore_v0(cls, **changes: Any) -> ExploreConfig:
-        """The explore_v0 world (:data:`V0` over the defaults), with ``changes`` applied."""
-        return cls.from_dict({**V0, **changes})
+        """The explore_v0 world (the first), with ``changes`` applied."""
+        return cls.from_world("explore_v0", **changes)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The fields as a plain dict, ``world`` first (round-trips through
+        :meth:`from_dict`)."""
+        return dataclasses.asdict(self)
+
+    def replace(self, **changes: Any) -> ExploreConfig:
+        """A copy with ``changes`` applied (validated like :meth:`from_dict`; the world's
+        name stays unless ``changes`` gives another, and the other values stay)."""
+        return type(self).from_dict({**self.to_dict(), **changes})
+
+    def differences(self) -> dict[str, Any]:
+        """Every field whose value differs from its world's (empty for the world itself)."""
+        values = self.registry.values(self.world)
+        return {
+            p.name: getattr(self, p.name)
+            for p in self.registry.parameters
+            if getattr(self, p.name) != values[p.name]
+        }
 
     @classmethod
     def for_teams(cls, n_explorers: int, n_aliens: int, **changes: Any) -> ExploreConfig:
-        """A sensible world for any team sizes (issue "start layouts that make sense").
+        """A sensible world for any team sizes.
 
-        The default layout when it holds the teams (every paper cell keeps today's map);
+        The world's layout when it holds the teams (every paper cell keeps today's map);
         otherwise the layout's lengths (:data:`LAYOUT_FIELDS`) scaled by ``s = sqrt(max(n_e,
         n_a) / 25)``, so that the alien zone holds the aliens at the density of the 25v25
         cell, and the explorers in Patrol arrows of ten (``patrol_arm = 3``: bounded
         arms, more arrows and rows for larger teams); if the arrows still reach the alien
         zone (many explorers against few aliens), the scale grows by 5% until they do not.
-        ``changes`` apply on top (before scaling, a changed layout field is scaled too).
+        ``changes`` apply on top (before scaling, a changed layout field is scaled too;
+        ``world`` picks the world, default explore_v1).
         """
         base = {**changes, "n_explorers": n_explorers, "n_aliens": n_aliens}
         with contextlib.suppress(LayoutError):  # the teams outgrow it; other errors stand
             return cls.from_dict(base)
+        world = cls.registry.values(base.get("world", cls.registry.default_world))
         scale = max(1.0, math.sqrt(max(n_explorers, n_aliens) / REFERENCE_TEAM))
-        defaults = cls.__dataclass_fields__
         arm = base.get("patrol_arm") or 3
         for _ in range(_MAX_GROWTH):  # deep arrows (wide spacing, few aliens): grow by 5%
-            lengths = {f: float(base.get(f, defaults[f].default)) * scale for f in LAYOUT_FIELDS}
+            lengths = {f: float(base.get(f, world[f])) * scale for f in LAYOUT_FIELDS}
             try:
                 return cls.from_dict({**base, **lengths, "patrol_arm": arm})
             except LayoutError:
@@ -264,15 +141,8 @@ class ExploreConfig:
 
     @property
     def map_scale(self) -> float:
-        """The map's width against the default map's (1 for the default layout)."""
-        return self.map_width / _DEFAULT_MAP_WIDTH
-
-    @property
-    def world(self) -> str:
-        """``explore_v0`` if every rule of :data:`V1_RULES` has its explore_v0 value, else
-        ``explore_v1``."""
-        v1 = any(getattr(self, f) != V0[f] for f in V1_RULES)
-        return WORLDS[1] if v1 else WORLDS[0]
+        """The map's width against the Unity prototype's (1 for explore_v1's layout)."""
+        return self.map_width / _UNITY_MAP_WIDTH
 
     @property
     def n_agents(self) -> int:
@@ -280,117 +150,28 @@ class ExploreConfig:
         return self.n_explorers + self.n_aliens
 
 
-_DEFAULT_MAP_WIDTH = ExploreConfig.map_width
+def config_class(registry: Registry) -> type[ExploreConfig]:
+    """An :class:`ExploreConfig` made from another registry: the same methods and checks,
+    plus a field for each parameter of ``registry`` that gutree's lacks (a parameter or a
+    world in the making, before ``python -m gutree.domain.explore.registry.generate``
+    writes it into the generated files; ``docs/extending.md``)."""
+    known = {f.name for f in dataclasses.fields(ExploreConfig)}
+    new = [(p.name, p.kind, dataclasses.field(default=FROM_WORLD))
+           for p in registry.parameters if p.name not in known]  # fmt: skip
+    cls = dataclasses.make_dataclass("ExploreConfig", new, bases=(ExploreConfig,), frozen=True,
+                                     namespace={"registry": registry})  # fmt: skip
+    return cls
 
 
 class LayoutError(ConfigError):
-    """The start layout makes no sense for the teams (``sim.world.layout_problem``)."""
-
-
-def _fail(name: str, rule: str, value: object) -> ConfigError:
-    return ConfigError(f"ExploreConfig.{name}: must be {rule}, got {value!r}")
-
-
-def _validate(cfg: ExploreConfig) -> None:
-    for name, limit in _TEAMS:
-        limit.check(f"ExploreConfig.{name}", getattr(cfg, name))
-    for name in _POSITIVE_INT + _NONNEGATIVE_INT:
-        value = getattr(cfg, name)
-        low = 1 if name in _POSITIVE_INT else 0
-        if isinstance(value, bool) or not isinstance(value, int):
-            raise _fail(name, f"an integer >= {low}", value)
-        if value < low:
-            raise _fail(name, f">= {low}", value)
-    floats = _POSITIVE + _NONNEGATIVE + (
-        "start_x", "start_y", "treasure_x", "treasure_y",
-        "alien_zone_x_min", "alien_zone_x_max", "alien_zone_margin", "min_defence_fraction",
-    )  # fmt: skip
-    for name in floats:
-        value = getattr(cfg, name)
-        if isinstance(value, bool) or not isinstance(value, int | float):
-            raise _fail(name, "a finite number", value)
-        if not math.isfinite(value):
-            raise _fail(name, "finite", value)
-        if name in _POSITIVE and value <= 0:
-            raise _fail(name, "> 0", value)
-        if name in _NONNEGATIVE and value < 0:
-            raise _fail(name, ">= 0", value)
-    _validate_relations(cfg)
-
-
-def _validate_relations(cfg: ExploreConfig) -> None:
-    if cfg.communication_range <= cfg.explorer_sensing_range:
-        raise _fail(
-            "communication_range",
-            f"> explorer_sensing_range = {cfg.explorer_sensing_range} (paper, appendix A)",
-            cfg.communication_range,
-        )
-    for name, upper in (
-        ("start_x", cfg.map_width),
-        ("treasure_x", cfg.map_width),
-        ("alien_zone_x_min", cfg.map_width),
-        ("alien_zone_x_max", cfg.map_width),
-    ):
-        value = getattr(cfg, name)
-        if not 0 <= value <= upper:
-            raise _fail(name, f"in [0, map_width = {upper}]", value)
-    for name in ("start_y", "treasure_y"):
-        value = getattr(cfg, name)
-        if not 0 <= value <= cfg.map_height:
-            raise _fail(name, f"in [0, map_height = {cfg.map_height}]", value)
-    if cfg.alien_zone_x_max < cfg.alien_zone_x_min:
-        raise _fail(
-            "alien_zone_x_max", f">= alien_zone_x_min = {cfg.alien_zone_x_min}",
-            cfg.alien_zone_x_max,
-        )  # fmt: skip
-    if not 0 <= cfg.alien_zone_margin < cfg.map_height / 2:
-        raise _fail("alien_zone_margin", f"in [0, map_height / 2 = {cfg.map_height / 2})",
-                    cfg.alien_zone_margin)  # fmt: skip
-    if not 0 < cfg.min_defence_fraction <= 1:
-        raise _fail("min_defence_fraction", "in (0, 1]", cfg.min_defence_fraction)
-    if cfg.weak_modifier > cfg.strong_modifier:
-        raise _fail("weak_modifier", f"<= strong_modifier = {cfg.strong_modifier}",
-                    cfg.weak_modifier)  # fmt: skip
-    if cfg.bodies and cfg.formation_spacing < 2 * cfg.explorer_body_radius:
-        raise _fail("formation_spacing", f">= 2 * explorer_body_radius = "
-                    f"{2 * cfg.explorer_body_radius} with bodies (neighbours must not overlap)",
-                    cfg.formation_spacing)  # fmt: skip
-    for name in ("bodies", "needs_events"):
-        if not isinstance(getattr(cfg, name), bool):
-            raise _fail(name, "true or false", getattr(cfg, name))
-    if (
-        isinstance(cfg.patrol_arm, bool)
-        or not isinstance(cfg.patrol_arm, int)
-        or not (0 <= cfg.patrol_arm <= 10)
-    ):
-        raise _fail("patrol_arm", "an integer in [0, 10] (0: one arrow, arms of a third of "
-                    "the team)", cfg.patrol_arm)  # fmt: skip
-    if not 0 <= cfg.disengage_fraction < 1:
-        raise _fail("disengage_fraction", "in [0, 1)", cfg.disengage_fraction)
-    if cfg.reach not in REACH:
-        raise _fail("reach", f"one of {', '.join(REACH)}", cfg.reach)
-    if cfg.disengage not in DISENGAGE:
-        raise _fail("disengage", f"one of {', '.join(DISENGAGE)}", cfg.disengage)
-    if cfg.mountain_sides < 3:
-        raise _fail("mountain_sides", ">= 3", cfg.mountain_sides)
-    if cfg.n_mountains > 2:
-        raise _fail("n_mountains", "0, 1 or 2 (the paper's scenarios)", cfg.n_mountains)
-    if not (isinstance(cfg.mountain_position, float | int) and 0 < cfg.mountain_position < 1):
-        raise _fail("mountain_position", "in (0, 1) (a fraction of the start-to-treasure line)",
-                    cfg.mountain_position)  # fmt: skip
-    _validate_layout(cfg)
+    """The start layout makes no sense for the teams (:func:`.layout.layout_problem`)."""
 
 
 def _validate_layout(cfg: ExploreConfig) -> None:
-    from gutree.domain.explore.sim.world import layout_problem  # the layout lives there
-
-    dist = math.hypot(cfg.treasure_x - cfg.start_x, cfg.treasure_y - cfg.start_y)
-    if dist <= cfg.circling_radius:
-        raise _fail(
-            "circling_radius",
-            f"< start-to-treasure distance = {dist:.6g} (else the trial is won at tick 0)",
-            cfg.circling_radius,
-        )
     problem = layout_problem(cfg)
     if problem is not None:
         raise LayoutError(problem)
+
+
+__all__ = ["DISENGAGE", "LAYOUT_FIELDS", "REACH", "REFERENCE_TEAM", "UNITY_LAYOUT", "WORLDS",
+           "ExploreConfig", "LayoutError", "config_class"]  # fmt: skip

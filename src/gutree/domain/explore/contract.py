@@ -298,7 +298,7 @@ class ExplorerOrders:
     group : (n_e,) int
         Group 0, 1 or 2. Formations are laid out per formation unit: living ADVANCE
         explorers with the same group and target, connected in the observation graph
-        (:func:`gutree.domain.explore.sim.rules.formations.formation_units`).
+        (:func:`gutree.domain.explore.sim.rules.units.formation_units`).
     comm_rounds : (n_e,) int
         Communication rounds this explorer spends on this decision (energy charged
         ``communication_cost`` each).

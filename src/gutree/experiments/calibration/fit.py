@@ -95,8 +95,8 @@ def fit_scales(
     world: FittedWorld = DEFAULT_WORLD,
 ) -> CalibrationResult:
     """Fit the free scales jointly for the three policies (``docs/calibration.md``); the
-    GUT policies read their tree with ``decision_model`` (the issue asks to fit the world
-    under ``authors-code``, the model that produced the records), in ``world``."""
+    GUT policies read their tree with ``decision_model`` (the world is fitted under
+    ``authors-code``, the model that produced the records), in ``world``."""
     check_run(trials, seed, workers)
     scales = world.scales if scales is None else scales
     if budget < 1:

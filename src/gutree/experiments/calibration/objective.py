@@ -7,12 +7,12 @@ authors') are summarised by the mean of a per-trial value, its sample standard d
     se = max(sd, floor) / sqrt(n)        (n = that side's trials with a value)
 
 with ``floor`` = 0.2 for the win rate, 0.1 for the attack share, 1 for the counts
-(explorers lost, aliens killed) and 50 for the energy and the HP spent (issue 12,
-acceptance 1). The floor is applied to each side separately; it keeps a side whose trials
-all agree (GUT (FC) and QMIX won 10 of 10: sd 0) from making every difference infinitely
-significant. The standardized difference is ``z = (mean_ours - mean_authors) /
-sqrt(se_ours**2 + se_authors**2)`` and the objective is the sum of ``z**2`` over every
-(policy, statistic) pair where both sides have a value.
+(explorers lost, aliens killed) and 50 for the energy and the HP spent (the
+calibration's target, docs/calibration.md). The floor is applied to each side
+separately; it keeps a side whose trials all agree (GUT (FC) and QMIX won 10 of 10: sd
+0) from making every difference infinitely significant. The standardized difference is
+``z = (mean_ours - mean_authors) / sqrt(se_ours**2 + se_authors**2)`` and the objective
+is the sum of ``z**2`` over every (policy, statistic) pair where both sides have a value.
 
 The attack share of a trial is ``attack_orders / (attack_orders + defend_orders)``; a
 trial without those keys, or with no order at all, has no value, and a side with no trial

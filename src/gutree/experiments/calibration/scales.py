@@ -1,13 +1,15 @@
-"""The world's free scales: a declared table, one line a scale.
+"""The worlds' free scales, made from the registry: one :class:`FreeScale` each.
 
 A :class:`FreeScale` names the value the calibration varies, the ``ExploreConfig`` fields
-it sets, its bounds and its default (today's ``ExploreConfig`` value). A scale sets each
-of its fields to ``value * unit`` (``per_unit``; a scale named after one field with unit 1
-sets that field to its value). An integer scale (``integer=True``) takes only integer
-values; the optimiser tries the values of its ``grid`` (an outer loop) and never
-interpolates it. Adding a scale is one line in :data:`FREE_SCALES`, e.g.
-``FreeScale("disengage_survivors", 0, 5, 2, integer=True, grid=(1, 2, 3))`` once
-``ExploreConfig`` has that field.
+it sets, its bounds and its default (the world's value). A scale sets each of its fields
+to ``value * unit`` (``per_unit``; a scale named after one field with unit 1 sets that
+field to its value). An integer scale (``integer=True``) takes only integer values; the
+optimiser tries the values of its ``grid`` (an outer loop) and never interpolates it.
+
+The scales are not written here: a world's declaration lists its free scales
+(``domain/explore/registry/worlds.py``) and each parameter's record holds its box
+(``registry/parameters.py``, ``free=Box(...)``); :func:`world_scales` makes them. A new
+free scale is its box in its parameter's record and ``Free("name")`` in a world.
 """
 
 from __future__ import annotations
@@ -16,13 +18,14 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 
-from gutree.domain.explore.config import UNITY_LAYOUT, V0, V1, WORLDS, ExploreConfig
+from gutree.domain.explore.config import ExploreConfig
+from gutree.domain.explore.registry.parameters import UNITY_LAYOUT
+from gutree.domain.explore.registry.registry import REGISTRY, Registry
+from gutree.domain.explore.registry.world import FIELD_DECIMALS, Free, World
 from gutree.errors import ConfigError
 
-#: The Unity prototype's layout at scale 1 (defined with the config).
+#: The Unity prototype's layout at scale 1 (the registry's layout defaults).
 LAYOUT: dict[str, float] = UNITY_LAYOUT
-#: Decimals of a field set by a scale (so that 0.7 x 240 is exactly 168.0).
-FIELD_DECIMALS = 6
 
 Value = float | int
 
@@ -93,31 +96,13 @@ class FreeScale:
         return {name: round(value * unit, FIELD_DECIMALS) for name, unit in self.per_unit}
 
 
-#: The free scales of explore_v0 (docs/calibration.md, "explore_v0").
-V0_SCALES: tuple[FreeScale, ...] = (
-    FreeScale("map_scale", 0.5, 1.5, 0.7, per_unit=tuple(LAYOUT.items()), digits=3),
-    FreeScale("step_length", 0.03, 0.2, V0["step_length"]),
-    FreeScale("attack_period", 2, 24, V0["attack_period"], integer=True, grid=(4, 6, 8, 12, 16)),
-)
-
-#: The free scales of explore_v1: the layout and the ranges at the Unity prototype's one
-#: scale (no map scale), the time scales, and the disengagement threshold
-#: (docs/calibration.md, "Free scales").
-V1_SCALES: tuple[FreeScale, ...] = (
-    FreeScale("step_length", 0.03, 0.4, V1["step_length"]),
-    FreeScale("attack_period", 2, 24, V1["attack_period"], integer=True, grid=(2, 4, 8)),
-    FreeScale("disengage_fraction", 0.0, 0.6, V1["disengage_fraction"], digits=3),
-)
-#: The free scales of the default world (explore_v1).
-FREE_SCALES = V1_SCALES
-
 Scales = dict[str, Value]
 
 
 @dataclass(frozen=True)
 class FittedWorld:
-    """A world the calibration fits: its fixed fields over ``ExploreConfig()`` and the
-    free scales on top of them."""
+    """A world the calibration fits: its fixed fields (its name: ``{"world": name}``) and
+    the free scales on top of them."""
 
     name: str
     fields: Mapping[str, object]
@@ -128,11 +113,40 @@ class FittedWorld:
         return ExploreConfig.from_dict(dict(self.fields))
 
 
-#: The worlds ``gutree calibrate --world`` knows, by version name.
+def free_scale(scale: Free, world: World, registry: Registry = REGISTRY) -> FreeScale:
+    """The :class:`FreeScale` of one of ``world``'s free scales: its box from the world or
+    the parameter's record, its default the world's value."""
+    box = registry.box(scale)
+    if box is None:
+        raise ConfigError(f"free scale {scale.name}: no box")
+    values = world.resolved(registry.parameters)
+    if scale.per_unit:
+        first, unit = scale.per_unit[0]
+        default = round(float(values[first]) / unit, box.digits)
+        return FreeScale(scale.name, box.low, box.high, default, per_unit=scale.per_unit,
+                         digits=box.digits)  # fmt: skip
+    integer = registry.by_name[scale.name].kind is int
+    value = values[scale.name]
+    assert isinstance(value, int | float)  # the registry holds a box for numbers only
+    return FreeScale(scale.name, box.low, box.high, value, integer=integer, grid=box.grid,
+                     digits=box.digits)  # fmt: skip
+
+
+def world_scales(world: World, registry: Registry = REGISTRY) -> tuple[FreeScale, ...]:
+    """Every free scale of ``world``, in its declaration's order."""
+    return tuple(free_scale(s, world, registry) for s in world.free_scales())
+
+
+#: The worlds ``gutree calibrate --world`` knows, by version name: every declared world.
 FITTED_WORLDS: dict[str, FittedWorld] = {
-    WORLDS[0]: FittedWorld(WORLDS[0], dict(V0), V0_SCALES),
-    WORLDS[1]: FittedWorld(WORLDS[1], dict(V1), V1_SCALES),
+    w.name: FittedWorld(w.name, {"world": w.name}, world_scales(w)) for w in REGISTRY.worlds
 }
+#: The free scales of explore_v0 (docs/calibration.md, "explore_v0").
+V0_SCALES: tuple[FreeScale, ...] = FITTED_WORLDS["explore_v0"].scales
+#: The free scales of explore_v1: the time scales and the disengagement threshold.
+V1_SCALES: tuple[FreeScale, ...] = FITTED_WORLDS["explore_v1"].scales
+#: The free scales of the default world.
+FREE_SCALES: tuple[FreeScale, ...] = FITTED_WORLDS[REGISTRY.default_world].scales
 
 
 def fitted_world(name: str, flag: str = "--world") -> FittedWorld:

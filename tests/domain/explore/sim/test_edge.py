@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import numpy as np
-from crafted import make_crafted, order
 
 from gutree.domain.explore import ADVANCE, ExploreConfig, Simulator
 from gutree.domain.explore.sim.mountains import mountain_polygons
 from gutree.domain.explore.sim.rules.edge import edge_side, inside, ray_hit
+from helpers.crafted import make_crafted, order
 
 
 def no_collision(sim: Simulator) -> bool:

@@ -14,10 +14,9 @@ from typing import Any
 
 import numpy as np
 import pytest
-import reference_allpairs as ref
 
+import helpers.reference_allpairs as ref
 from gutree.domain.explore import ExploreConfig, Simulator
-from gutree.domain.explore.config import V1
 from gutree.domain.explore.contract import Adjacency
 from gutree.domain.explore.env import observations as env
 from gutree.domain.explore.env.spaces import N_ALIEN_ACTIONS, N_ALLY, N_ENEMY, N_EXPLORER_ACTIONS
@@ -26,7 +25,7 @@ from gutree.domain.explore.sim import perception, simulator
 from gutree.domain.explore.sim.mountains import regular_polygon
 from gutree.domain.explore.sim.params import INDEX, pack_params
 from gutree.domain.explore.sim.rules.bodies import separate
-from gutree.domain.explore.sim.rules.formations import formation_units
+from gutree.domain.explore.sim.rules.units import formation_units
 from gutree.policies import make_alien_policy, make_explorer_policy
 
 WORLDS = 240
@@ -262,10 +261,14 @@ def _graph_all_pairs(pos: Any, alive: Any, radius: float) -> Adjacency:
     return Adjacency.from_dense(ref.graph_dense(pos, alive, radius))
 
 
+#: The 60v60 trial to its end and the 200v200 one are the heaviest (slow; make test runs them).
 TRIALS = [
-    (ExploreConfig.for_teams(60, 60, n_mountains=2), "gut-fc", "self", None),
-    (ExploreConfig.for_teams(40, 40, **{**V1, "n_mountains": 2}), "gut-pc", "qmix-greedy", 800),
-    (ExploreConfig.for_teams(200, 200, **{**V1, "n_mountains": 2}), "gut-nc", "self", 300),
+    pytest.param(ExploreConfig.for_teams(60, 60, n_mountains=2), "gut-fc", "self", None,
+                 marks=pytest.mark.slow),
+    (ExploreConfig.for_teams(40, 40, world="explore_v1", n_mountains=2), "gut-pc", "qmix-greedy",
+     800),
+    pytest.param(ExploreConfig.for_teams(200, 200, world="explore_v1", n_mountains=2), "gut-nc",
+                 "self", 300, marks=pytest.mark.slow),
 ]  # fmt: skip
 
 

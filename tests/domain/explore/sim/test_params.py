@@ -1,48 +1,27 @@
-"""Every simulator parameter is named once and reaches the kernels by name."""
+"""Every simulator parameter is named once (the registry) and reaches the kernels by name."""
 
 from __future__ import annotations
 
-import dataclasses
 import re
 from pathlib import Path
 
 import numpy as np
 
 from gutree.domain.explore import ExploreConfig
+from gutree.domain.explore.registry import REGISTRY
 from gutree.domain.explore.sim import params
-from gutree.domain.explore.sim.params import DERIVED, INDEX, Params, pack_params
+from gutree.domain.explore.sim.params import INDEX, Params, derived_slots, pack_params
 
-#: ExploreConfig fields the tick kernels do not read, and who reads them instead.
-NOT_IN_KERNELS = {
-    "n_explorers": "array sizes",
-    "n_aliens": "array sizes",
-    "alien_zone_x_min": "world.initial_state",
-    "alien_zone_x_max": "world.initial_state",
-    "alien_zone_margin": "world.initial_state",
-    "initial_hp": "world.initial_state, the views",
-    "communication_range": "the views' communication graph",
-    "communication_cost": "Simulator.apply_explorer_orders",
-    "explorer_gamma": "the views' abilities",
-    "explorer_delta": "the views' abilities",
-    "alien_gamma": "the views' abilities",
-    "alien_delta": "the views' abilities",
-    "n_mountains": "mountains.mountain_polygons",
-    "mountain_radius": "mountains.mountain_polygons",
-    "mountain_sides": "mountains.mountain_polygons",
-    "mountain_gap": "mountains.mountain_polygons",
-    "mountain_position": "mountains.mountain_polygons",
-    "trace_every": "Simulator (the trace recorder)",
-    "disengage": "pack_params, as its code disengage_rule",
-    "needs_events": "Simulator (sets watch_hp / watch_energy from the policy)",
-    "reach": "pack_params, added to the attack ranges (attack_reaches)",
-}
 RULES = Path(params.__file__).parent
+DERIVED = tuple(name for name, _ in REGISTRY.sim_derived)
 
 
-def test_every_other_config_field_reaches_the_kernels() -> None:
-    fields = {f.name for f in dataclasses.fields(ExploreConfig)}
-    assert fields - set(Params._fields) == set(NOT_IN_KERNELS)
-    assert set(Params._fields) - fields == set(DERIVED)
+def test_the_vector_is_the_registry_sim_slots_then_the_derived_ones() -> None:
+    held = [p.name for p in REGISTRY.parameters if "sim" in p.vectors]
+    assert list(Params._fields) == [*held, *DERIVED]
+    assert set(derived_slots(ExploreConfig())) == set(DERIVED)
+    for p in REGISTRY.parameters:  # a parameter no kernel reads says who reads it
+        assert p.vectors or p.read_by, p.name
 
 
 def test_the_vector_holds_each_field_at_its_index() -> None:
@@ -71,9 +50,9 @@ def test_surface_reach_adds_both_body_radii_to_every_attack_range() -> None:
     surface = ExploreConfig.explore_v1()
     pc, ps = pack_params(centre), pack_params(surface)
     radii = surface.explorer_body_radius + surface.alien_body_radius
-    for name in ("explorer_attack_range", "alien_attack_range"):
-        i = Params._fields.index(name)
-        assert pc[i] == getattr(centre, name)
-        assert ps[i] == getattr(surface, name) + radii
-    assert surface.world == "explore_v1"
-    assert ExploreConfig(reach="surface").world == "explore_v1"
+    for side in ("explorer", "alien"):
+        i = Params._fields.index(f"{side}_reach")
+        assert pc[i] == getattr(centre, f"{side}_attack_range")
+        assert ps[i] == getattr(surface, f"{side}_attack_range") + radii
+    assert centre.world == surface.world == "explore_v1"
+    assert centre.differences() == {"reach": "centre"}

@@ -8,11 +8,11 @@ import dataclasses
 
 import numpy as np
 import pytest
-from crafted import make_crafted, order
 
 from gutree.domain.explore import ADVANCE, HOLD, PATROL, RETREAT, ExplorerOrders
 from gutree.domain.explore.sim.params import retreat_clear_ticks
-from gutree.domain.explore.sim.rules.formations import formation_units
+from gutree.domain.explore.sim.rules.units import formation_units
+from helpers.crafted import make_crafted, order
 
 FAR_ALIEN = [(160.0, 5.0)]  # out of everybody's sensing range
 QUIET = {"alien_sensing_range": 5.0}  # aliens never see the explorers

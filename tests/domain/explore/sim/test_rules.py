@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 import pytest
-from crafted import alien_order, make_crafted, order
 
 from gutree.domain.explore import ADVANCE, ATTACK, DEFEND, HOLD, PATROL
 from gutree.domain.explore.sim.rules.combat import hit_damage
+from helpers.crafted import alien_order, make_crafted, order
 
 
 def duel(formation: int = PATROL, **overrides: object):  # type: ignore[no-untyped-def]

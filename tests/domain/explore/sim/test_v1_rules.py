@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from crafted import make_crafted, order
 
 from gutree.domain.explore import (
     ADVANCE,
@@ -15,10 +14,11 @@ from gutree.domain.explore import (
     SelfInterestedAliens,
     Simulator,
 )
+from gutree.domain.explore.layout import start_positions
 from gutree.domain.explore.sim.rules.bodies import STATED_OVERLAP
-from gutree.domain.explore.sim.world import start_positions
 from gutree.errors import ConfigError
 from gutree.policies import EXPLORER_POLICIES, make_alien_policy, make_explorer_policy
+from helpers.crafted import make_crafted, order
 
 #: Overlap tolerated between two living bodies after a tick (map units): the stated bound.
 OVERLAP_TOLERANCE = STATED_OVERLAP
@@ -95,12 +95,17 @@ def test_a_v1_layout_in_the_alien_zone_is_refused() -> None:
         ExploreConfig.explore_v1(start_x=50.0)
 
 
-def test_world_version_follows_the_rules() -> None:
+def test_the_world_is_the_declaration_the_config_was_made_from() -> None:
     assert ExploreConfig.explore_v0().world == "explore_v0"
     assert ExploreConfig() == ExploreConfig.explore_v1()  # explore_v1 is the default world
     assert ExploreConfig.explore_v1().world == "explore_v1"
-    assert ExploreConfig.explore_v1(bodies=False, disengage="never").world == "explore_v1"
-    assert ExploreConfig.explore_v0(reach="surface").world == "explore_v1"
+    # rules switched off or on do not relabel a config: it lists what differs instead
+    v1_off = ExploreConfig.explore_v1(bodies=False, disengage="never")
+    assert v1_off.world == "explore_v1"
+    assert v1_off.differences() == {"bodies": False, "disengage": "never"}
+    v0_on = ExploreConfig.explore_v0(reach="surface")
+    assert v0_on.world == "explore_v0" and v0_on.differences() == {"reach": "surface"}
+    assert ExploreConfig.from_dict(v0_on.to_dict()) == v0_on
 
 
 class _Watching:

@@ -17,7 +17,8 @@ order, the ties exact). The candidates of every range query come from a uniform 
 lists are those of the loop over every agent.
 
 The config values the kernels read reach them as one float vector whose places are
-named once: :class:`EnvParams` lists them (config field names), :data:`Q` their places
+named once, in the parameter registry (a record listing the vector ``"env"``):
+:data:`EnvParams` lists them (config field names), :data:`Q` their places
 (``q[Q.map_width]``; numba folds it to a constant), :func:`pack_env_params` fills it.
 The reward weights likewise (:class:`RewardWeights`, :data:`RW`).
 """
@@ -61,26 +62,11 @@ from gutree.domain.explore.env.spaces import (
     STATE,
     EnvConfig,
 )
+from gutree.domain.explore.registry.fields import EnvParams, Q
 from gutree.domain.explore.sim.grid import build, gather, one_cell, scratch
+from gutree.domain.explore.sim.params import pack_params
 from gutree.domain.explore.sim.perception import dist2, in_range, perceived_by_team
 from gutree.domain.explore.targeting import NEAREST, pick, rule_key
-
-
-class EnvParams(NamedTuple):
-    """The config fields the env's kernels read, in the order of their vector."""
-
-    map_width: float
-    map_height: float
-    treasure_x: float
-    treasure_y: float
-    explorer_sensing_range: float
-    alien_sensing_range: float
-    initial_hp: float
-    initial_energy: float
-
-
-#: Index of each :class:`EnvParams` field in the kernels' vector (``q[Q.map_width]``).
-Q = EnvParams(*range(len(EnvParams._fields)))
 
 
 class RewardWeights(NamedTuple):
@@ -99,8 +85,9 @@ RW = RewardWeights(*range(len(RewardWeights._fields)))
 
 
 def pack_env_params(world: ExploreConfig) -> FloatArray:
-    """The config's :class:`EnvParams` fields as the kernels' float vector."""
-    return np.array([float(getattr(world, f)) for f in EnvParams._fields], dtype=np.float64)
+    """The config's :data:`EnvParams` fields as the kernels' float vector (the simulator's
+    packer, on the env's slots)."""
+    return pack_params(world, EnvParams._fields)
 
 
 def pack_reward_weights(cfg: EnvConfig, world: ExploreConfig) -> FloatArray:

@@ -1,8 +1,8 @@
 """The decision models of the Explore GUT: ``"paper"`` (default) and ``"authors-code"``.
 
 ``"paper"`` is the paper's reading (docs/explore-gut.md). ``"authors-code"`` reproduces,
-from their description (docs/reference.md, "Known quirks of the authors' code"; issue 12,
-item 6), how the authors' code decided, which produced their recorded trials:
+from their description (docs/reference.md, "Known quirks of the authors' code"), how the
+authors' code decided, which produced their recorded trials:
 
 1. **Level 1 transposed and cut to integers.** The authors' matrix has the aliens'
    strategies (with the aliens' Attack/Defend modifiers) as rows and the explorers' as

@@ -2,12 +2,46 @@
 its rules (one phase a module under :mod:`rules`), traces and results.
 
 The public entry points are :class:`Simulator`, :func:`run_trial` and :func:`trace_trial`.
+They load on first use: a config checks its start layout with the formation shapes and
+the mountains of this package (``domain/explore/layout.py``), so importing one of those
+must not import the simulator, which imports the config.
 """
 
-from gutree.domain.explore.sim.result import TrialResult
-from gutree.domain.explore.sim.simulator import RngLike, Simulator, make_rng, run_trial, trace_trial
-from gutree.domain.explore.sim.state import ExploreState
-from gutree.domain.explore.sim.trace import Trace
+from __future__ import annotations
+
+import importlib
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from gutree.domain.explore.sim.result import TrialResult
+    from gutree.domain.explore.sim.simulator import (
+        RngLike,
+        Simulator,
+        make_rng,
+        run_trial,
+        trace_trial,
+    )
+    from gutree.domain.explore.sim.state import ExploreState
+    from gutree.domain.explore.sim.trace import Trace
+
+_LAZY = {
+    "ExploreState": "gutree.domain.explore.sim.state",
+    "RngLike": "gutree.domain.explore.sim.simulator",
+    "Simulator": "gutree.domain.explore.sim.simulator",
+    "Trace": "gutree.domain.explore.sim.trace",
+    "TrialResult": "gutree.domain.explore.sim.result",
+    "make_rng": "gutree.domain.explore.sim.simulator",
+    "run_trial": "gutree.domain.explore.sim.simulator",
+    "trace_trial": "gutree.domain.explore.sim.simulator",
+}
+
+
+def __getattr__(name: str) -> Any:
+    """The public names load on first use (module docstring)."""
+    if name in _LAZY:
+        return getattr(importlib.import_module(_LAZY[name]), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
 
 __all__ = [
     "ExploreState",

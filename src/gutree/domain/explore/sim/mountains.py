@@ -21,10 +21,10 @@ import math
 import numpy as np
 
 from gutree.domain.explore.codes import FloatArray
-from gutree.domain.explore.config import ExploreConfig
+from gutree.domain.explore.registry.fields import ConfigFields
 
 
-def mountain_centres(config: ExploreConfig) -> FloatArray:
+def mountain_centres(config: ConfigFields) -> FloatArray:
     """Centres ``(n_mountains, 2)`` by the placement rule above."""
     sx, sy, tx, ty = config.start_x, config.start_y, config.treasure_x, config.treasure_y
     f = config.mountain_position
@@ -48,7 +48,7 @@ def regular_polygon(centre: FloatArray, radius: float, sides: int) -> FloatArray
     return points
 
 
-def mountain_polygons(config: ExploreConfig, inflate: float = 0.0) -> FloatArray:
+def mountain_polygons(config: ConfigFields, inflate: float = 0.0) -> FloatArray:
     """Polygons ``(n_mountains, mountain_sides, 2)``, inflated for a body of ``inflate``."""
     k = config.mountain_sides
     radius = config.mountain_radius + inflate / math.cos(math.pi / k)

@@ -25,7 +25,7 @@ from gutree.domain.explore.sim.params import (
 )
 from gutree.domain.explore.sim.perception import alien_view, explorer_view
 from gutree.domain.explore.sim.result import TrialResult
-from gutree.domain.explore.sim.rules.formations import engaged_by_formation, formation_units
+from gutree.domain.explore.sim.rules.units import engaged_by_formation, formation_units
 from gutree.domain.explore.sim.state import (
     C_A_ATTACKS,
     C_A_DECISIONS,
@@ -209,7 +209,7 @@ class Simulator:
     def apply_explorer_orders(self, orders: contract.ExplorerOrders) -> None:
         """Put explorer orders in force; charge their communication rounds (one decision).
 
-        The formation units are fixed here (:func:`formations.formation_units`): living
+        The formation units are fixed here (:func:`units.formation_units`): living
         ADVANCE explorers sharing group, target and observation-graph cluster.
         """
         s, c = self.state, self.config

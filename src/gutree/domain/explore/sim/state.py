@@ -7,6 +7,7 @@ per-agent Python object exists; the compiled tick loop (:mod:`.loop`) reads and 
 arrays in place, so a state pickles as plain numpy arrays.
 """
 
+# jit-folded: compiled code folds these values in (gutree._jit keys its cache on this file)
 from __future__ import annotations
 
 import dataclasses
@@ -51,7 +52,7 @@ class ExploreState:
         PATROL, ATTACK, DEFEND or CIRCLE (explorers).
     unit : (n,) int64
         Formation unit of an explorer (-1: not in a formation: dead, RETREAT or HOLD),
-        fixed at each explorer decision by :func:`formations.formation_units`: the living
+        fixed at each explorer decision by :func:`units.formation_units`: the living
         ADVANCE explorers sharing group, target and observation-graph cluster.
     slot : (n,) int64
         Slot of the agent inside its unit's formation.

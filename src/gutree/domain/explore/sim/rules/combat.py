@@ -84,7 +84,7 @@ def _attacks(  # type: ignore[no-untyped-def]
         d = target[a] + n_e if is_e else target[a]
         if not alive[d] or (is_e and move[a] == RETREAT):
             continue
-        reach = p[I.explorer_attack_range] if is_e else p[I.alien_attack_range]
+        reach = p[I.explorer_reach] if is_e else p[I.alien_reach]
         if not in_range(pos[a, 0], pos[a, 1], pos[d, 0], pos[d, 1], reach * reach):
             continue
         mt, _ = modifiers(is_e, formation[a], p[I.strong_modifier], p[I.weak_modifier])

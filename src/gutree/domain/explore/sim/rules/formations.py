@@ -17,17 +17,14 @@ group's frame (x forward, y to the left), ``spacing`` apart:
   members (``attacking.png``).
 - **Defend**: a regular polygon, one member a vertex, edge length ``spacing``, the front
   vertex towards the target (``defending.png``).
-- **Circle**: a ring of radius ``0.8 * circling_radius`` around the treasure
+- **Circle**: a ring of radius ``circle_ring * circling_radius`` around the treasure
   (``coverage.png``), see :func:`circle_slots`.
 
 The offsets are relative to the formation's *front point* (largest x); the kernels place
-that point at a stand-off from the target (see ``docs/explore-domain.md``).
-
-Formation units (:func:`formation_units`): a formation is laid out per *unit*, not per
-group index: the living ADVANCE explorers that share their group, their target and their
-cluster of the observation graph (explorers within sensing range, transitively) at the
-decision. Explorers of different clusters or with different targets never share one
-formation centre, even when a policy gives them the same group index.
+that point at a stand-off from the target (see ``docs/explore-domain.md``). Who forms a
+formation with whom is :mod:`.units`. The shapes depend on nothing but their arguments
+(no perception, no config), so the start layout (``domain/explore/layout.py``) and its
+checks, run when a config is made, use them.
 """
 
 from __future__ import annotations
@@ -37,9 +34,7 @@ import math
 import numpy as np
 
 from gutree._jit import compiled
-from gutree.domain.explore.codes import ADVANCE, ATTACK, DEFEND, FloatArray, IntArray
-from gutree.domain.explore.sim.grid import build, gather, one_cell, scratch
-from gutree.domain.explore.sim.perception import in_range
+from gutree.domain.explore.codes import ATTACK, DEFEND, FloatArray
 
 _SQRT3_2 = math.sqrt(3.0) / 2.0
 _COS45 = math.sqrt(0.5)
@@ -126,79 +121,10 @@ def formation_offsets(formation: int, n: int, spacing: float, arm: int = 0) -> F
 
 def circle_slots(n: int, centre: FloatArray, radius: float) -> FloatArray:
     """``n`` evenly spaced points on a circle of ``radius`` around ``centre``: circling the
-    treasure once it is reached (the trial is won at that tick; renders use this)."""
+    treasure once it is reached (the trial is won at that tick), at ``radius =
+    circle_ring * circling_radius`` (``ExploreConfig``)."""
     theta = 2.0 * np.pi * np.arange(n) / max(n, 1)
     points: FloatArray = np.asarray(centre, dtype=np.float64) + radius * np.stack(
         [np.cos(theta), np.sin(theta)], axis=1
     )
     return points
-
-
-@compiled
-def _root(parent: IntArray, i: int) -> int:
-    while parent[i] != i:
-        parent[i] = parent[parent[i]]
-        i = parent[i]
-    return i
-
-
-@compiled
-def formation_units(  # type: ignore[no-untyped-def]
-    pos, alive, group, target, move, n_e, sense_range, unit
-):  # fmt: skip
-    """Fill ``unit[:n_e]`` with the explorers' formation units (module docstring).
-
-    Living ADVANCE explorers with equal ``group`` and ``target`` that are connected in
-    the observation graph (pairs within ``sense_range``, transitively, among those
-    explorers) form one unit; units are numbered 0, 1, ... in order of their lowest
-    member index. Other explorers (dead, RETREAT, HOLD) get -1. The pairs come from a
-    grid of those explorers (:mod:`..grid`), in the order of the loop over all pairs.
-    """
-    parent = np.arange(n_e)
-    r2 = sense_range * sense_range
-    free = np.zeros(n_e, dtype=np.bool_)
-    for i in range(n_e):
-        free[i] = alive[i] and move[i] == ADVANCE
-    grid = build(pos, free, 0, n_e, sense_range)  # candidates in index order
-    every, one = grid[1], one_cell(grid)
-    near = every if one else scratch(grid)  # (one cell: no query, no buffer)
-    t = 0  # free explorers up to i (one cell: every[t - 1] == i, the later ones follow)
-    for i in range(n_e):
-        if not free[i]:
-            continue
-        t += 1
-        for k in every[t:] if one else gather(grid, pos[i, 0], pos[i, 1], sense_range, near):
-            if k <= i or group[k] != group[i] or target[k] != target[i]:
-                continue
-            if in_range(pos[i, 0], pos[i, 1], pos[k, 0], pos[k, 1], r2):
-                a = _root(parent, i)
-                b = _root(parent, k)
-                if a != b:
-                    parent[max(a, b)] = min(a, b)
-    label = np.full(n_e, -1, dtype=np.int64)
-    n_units = 0
-    for i in range(n_e):
-        unit[i] = -1
-        if not alive[i] or move[i] != ADVANCE:
-            continue
-        r = _root(parent, i)
-        if label[r] < 0:
-            label[r] = n_units
-            n_units += 1
-        unit[i] = label[r]
-    return n_units
-
-
-@compiled
-def engaged_by_formation(alive, target, formation, n_e):  # type: ignore[no-untyped-def]
-    """``(attack, defend)``: living explorers whose orders give them a target, in Attack
-    and in Defend formation (the decision counts of ``TrialResult``), as floats."""
-    attack = 0.0
-    defend = 0.0
-    for i in range(n_e):
-        if alive[i] and target[i] >= 0:
-            if formation[i] == ATTACK:
-                attack += 1.0
-            elif formation[i] == DEFEND:
-                defend += 1.0
-    return attack, defend

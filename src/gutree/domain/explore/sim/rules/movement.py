@@ -2,17 +2,17 @@
 
 Explorers (per order ``move``):
 
-Formations are laid out per *formation unit* (:func:`formations.formation_units`: living
+Formations are laid out per *formation unit* (:func:`units.formation_units`: living
 ADVANCE explorers sharing group, target and observation-graph cluster at the decision);
 a unit's slots and centroid count only members that can still move (energy left), so a
 member without energy never stalls the others.
 
-- ADVANCE with a living target: an explorer within attack range of its target holds its
-  position and fights; one out of range closes in on its slot. The unit's formation is
-  laid out towards the target (forward axis from the unit centroid to the target), its
-  front point at a stand-off of ``0.75 * explorer_attack_range`` from the target; a slot
-  farther than
-  ``0.9 * explorer_attack_range`` from the target is pulled radially into that disc
+- ADVANCE with a living target: an explorer within its reach of its target (``explorer_reach``:
+  the attack range, plus both body radii with ``reach = "surface"``) holds its position and
+  fights; one out of reach closes in on its slot. The unit's formation is laid out towards
+  the target (forward axis from the unit centroid to the target), its front point at a
+  stand-off of ``formation_stand_off * explorer_reach`` from the target; a slot farther
+  than ``slot_reach * explorer_reach`` from the target is pulled radially into that disc
   (everyone in the group can reach the target) and one nearer than the two body radii
   is pushed out.
 - ADVANCE without a living target: shortest path to the treasure in formation: the
@@ -23,7 +23,7 @@ member without energy never stalls the others.
 Every explorer moves at most ``step_length`` a tick towards its point; the route is
 checked against the mountains within its sensing range and *Adapting The Edge*
 (:mod:`edge`) steers it. Aliens move towards their target until within
-``0.9 * alien_attack_range`` and stay put otherwise; they slide along a mountain they
+``alien_stand_off * alien_reach`` and stay put otherwise; they slide along a mountain they
 run into (projection). Movement is resolved simultaneously for explorers. A move of
 length ``x`` costs ``move_cost * x / step_length`` energy (a full step costs the paper's
 0.015) and counts ``x / step_length`` movement steps. Agents with no energy do not move.
@@ -126,18 +126,18 @@ def _desired(i, pos, alive, unit, target, formation, slot, move, cnt, cen, p, n_
     t = target[i]
     if t >= 0 and alive[t + n_e] and not free:
         tx, ty = pos[t + n_e, 0], pos[t + n_e, 1]
-        if (tx - pos[i, 0]) ** 2 + (ty - pos[i, 1]) ** 2 <= p[I.explorer_attack_range] ** 2:
+        if (tx - pos[i, 0]) ** 2 + (ty - pos[i, 1]) ** 2 <= p[I.explorer_reach] ** 2:
             return pos[i, 0], pos[i, 1], 0.0
         fx, fy, d = _unit(tx - cen[g, 0], ty - cen[g, 1])
         if d == 0.0:
             fx, fy, d = _unit(tx - pos[i, 0], ty - pos[i, 1])
         if d == 0.0:
             fx, fy = 1.0, 0.0
-        stand = 0.75 * p[I.explorer_attack_range]
+        stand = p[I.formation_stand_off] * p[I.explorer_reach]
         dx = tx - fx * stand + ox * fx - oy * fy
         dy = ty - fy * stand + ox * fy + oy * fx
         vx, vy, r = _unit(dx - tx, dy - ty)
-        rmax = 0.9 * p[I.explorer_attack_range]
+        rmax = p[I.slot_reach] * p[I.explorer_reach]
         rmin = p[I.explorer_body_radius] + p[I.alien_body_radius]
         if r == 0.0:
             vx, vy = -fx, -fy
@@ -250,11 +250,11 @@ def _commit(i, nx, ny, pos, heading, energy, moves, counters, step, cost, c_ener
 
 @compiled
 def move_aliens(pos, heading, energy, alive, target, moves, counters, p, polys, n_e):  # type: ignore[no-untyped-def]
-    """Aliens close in on their target to ``0.9 * alien_attack_range``; else stay."""
+    """Aliens close in on their target to ``alien_stand_off * alien_reach``; else stay."""
     n = pos.shape[0]
     step = p[I.step_length]
     pay = p[I.bodies] <= 0
-    stop = 0.9 * p[I.alien_attack_range]
+    stop = p[I.alien_stand_off] * p[I.alien_reach]
     for j in range(n_e, n):
         t = target[j]
         if not alive[j] or energy[j] <= 0.0 or t < 0 or not alive[t]:

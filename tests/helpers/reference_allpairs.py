@@ -3,10 +3,15 @@ of ``test_grid_equality.py`` (a loop over every agent, in index order; the tests
 that the grid-based code of ``src`` gives the same results bit for bit).
 
 Copied from the simulator's source as it was; only range queries are here: every other
-rule is imported from ``src`` unchanged.
+rule is imported from ``src`` unchanged, and the tick loop is the simulator's own
+(``sim/loop.py``), run with these neighbour sources in place of the grid's
+(:func:`_with_phases`): a new phase of the loop is written once.
 """
 
 from __future__ import annotations
+
+import types
+from typing import Any
 
 import numba
 import numpy as np
@@ -19,7 +24,6 @@ from gutree.domain.explore.codes import (
     INDEPENDENT,
     PATROL,
     RETREAT,
-    FloatArray,
 )
 from gutree.domain.explore.env.observations import N_ALLY, N_OWN, OWN, Q, others_block
 from gutree.domain.explore.env.spaces import (
@@ -34,29 +38,12 @@ from gutree.domain.explore.env.spaces import (
     N_EXPLORER_ACTIONS,
     N_RULES,
 )
-from gutree.domain.explore.sim.params import EV_ALIEN, EV_DONE, EV_EXPLORER
+from gutree.domain.explore.sim import loop
 from gutree.domain.explore.sim.params import INDEX as I
 from gutree.domain.explore.sim.perception import _contacts_pairs, dist2, in_range
+from gutree.domain.explore.sim.rules import sense as rules_sense
 from gutree.domain.explore.sim.rules.bodies import MAX_PASSES, _overlapping, _push, _radius
-from gutree.domain.explore.sim.rules.combat import fight
-from gutree.domain.explore.sim.rules.disengage import disengage
-from gutree.domain.explore.sim.rules.formations import _root
-from gutree.domain.explore.sim.rules.movement import move_aliens, move_explorers, pay_moves
-from gutree.domain.explore.sim.rules.outcome import outcome
-from gutree.domain.explore.sim.rules.sense import (
-    _alien_targets,
-    _explorer_edges,
-    _first_sightings,
-    _needs_edges,
-)
-from gutree.domain.explore.sim.state import (
-    C_A_EVENT,
-    C_DONE,
-    C_E_EVENT,
-    C_LAST_DEC,
-    C_TICK,
-    ExploreState,
-)
+from gutree.domain.explore.sim.rules.units import _root
 from gutree.domain.explore.targeting import NEAREST, pick, rule_key
 
 compiled = numba.njit  # not cached: it calls src kernels that may change
@@ -175,106 +162,25 @@ def separate(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-d
     return MAX_PASSES
 
 
-@compiled
-def sense(  # type: ignore[no-untyped-def]
-    pos, hp, energy, alive, target, move, need, unseen, known, new_pending, counters, p, n_e,
-    seen, sees, now,
-):  # fmt: skip
-    """Perceive, update the aliens' knowledge and targets; return the event bits.
-
-    ``seen``, ``sees`` (n_a,) and ``now`` (max(n_e, 1),) are the tick loop's scratch
-    buffers (:func:`contacts` overwrites them), allocated once a call of the loop."""
-    contacts(pos, alive, n_e, p[I.explorer_sensing_range] ** 2, p[I.alien_sensing_range] ** 2,
-             seen, sees, now)  # fmt: skip
-    ev = _first_sightings(seen, known, new_pending)
-    ev |= _alien_targets(pos, alive, target, sees, p[I.alien_sensing_range] ** 2, n_e)
-    ev |= _explorer_edges(alive, target, move, unseen, now, p[I.retreat_clear_ticks], n_e)
-    if p[I.watch_hp] >= 0 or p[I.watch_energy] >= 0:  # a policy watches the needs
-        ev |= _needs_edges(hp, energy, alive, need, p[I.watch_hp], p[I.watch_energy], n_e)
-    if counters[C_E_EVENT] > 0:
-        ev |= EV_EXPLORER
-    if counters[C_A_EVENT] > 0:
-        ev |= EV_ALIEN
-    period = p[I.redecision_period]
-    if period > 0 and counters[C_TICK] - counters[C_LAST_DEC] >= period:
-        ev |= EV_EXPLORER
-    return ev
+def _with_phases(function: Any, **phases: Any) -> Any:
+    """The source of ``function`` (a compiled ``src`` function, or a plain one) run with
+    ``phases`` in place of the functions of those names it calls: compiled anew (not
+    cached) when it was compiled. So the tick loop and the sense phase below are the
+    simulator's own code, with the all-pairs neighbour source switched in."""
+    py = getattr(function, "py_func", function)
+    scope = {**py.__globals__, **phases}
+    clone = types.FunctionType(py.__code__, scope, py.__name__, py.__defaults__, py.__closure__)
+    return compiled(clone) if hasattr(function, "py_func") else clone
 
 
-@compiled
-def tick(  # type: ignore[no-untyped-def]
-    pos, heading, hp, energy, alive, unit, target, formation, slot, move, cooldown,
-    edge_dir, edge_wait, moves, hits, attacks, died_pending, hp_uc, counters, p,
-    polys_e, polys_a, n_e, start,
-):  # fmt: skip
-    """One tick after sensing: the phases in order (``start``: a scratch buffer for the
-    positions before the moves, used with bodies only)."""
-    bodies = p[I.bodies] > 0
-    disengage(alive, target, counters, p, n_e)
-    if bodies:
-        start[:] = pos
-    move_explorers(pos, heading, energy, alive, unit, target, formation, slot, move,
-                   edge_dir, edge_wait, moves, counters, p, polys_e, n_e)  # fmt: skip
-    move_aliens(pos, heading, energy, alive, target, moves, counters, p, polys_a, n_e)
-    if bodies:
-        separate(pos, alive, p, polys_e, polys_a, n_e)
-        pay_moves(start, pos, energy, moves, counters, p, n_e)
-    fight(pos, hp, energy, alive, target, formation, move, cooldown, hits, attacks,
-          died_pending, hp_uc, counters, p, n_e)  # fmt: skip
-    counters[C_TICK] += 1
-    outcome(pos, energy, alive, formation, counters, p, n_e)
-
-
-@compiled
-def run_ticks(  # type: ignore[no-untyped-def]
-    pos, heading, hp, energy, alive, unit, target, formation, slot, move, cooldown,
-    edge_dir, edge_wait, moves, hits, attacks, need, unseen, known, new_pending, died_pending,
-    hp_uc, counters, p, polys_e, polys_a, n_e, max_ticks, skip_sense, stop_mask,
-):  # fmt: skip
-    """Run up to ``max_ticks`` ticks; return at an event in ``stop_mask`` (before acting
-    on that tick, so the caller decides and resumes with ``skip_sense=True``) or at the
-    end of the trial (EV_DONE). Returns ``(event_bits, ticks_run)``."""
-    ran = 0
-    skip = skip_sense
-    n_a = pos.shape[0] - n_e  # scratch buffers, allocated once a call
-    seen, sees = np.zeros(n_a, dtype=np.bool_), np.zeros(n_a, dtype=np.bool_)
-    now, start = np.zeros(max(n_e, 1), dtype=np.bool_), np.empty_like(pos)
-    while ran < max_ticks:
-        if counters[C_DONE] > 0:
-            return EV_DONE, ran
-        if not skip:
-            ev = sense(pos, hp, energy, alive, target, move, need, unseen, known, new_pending,
-                       counters, p, n_e, seen, sees, now)  # fmt: skip
-            if ev & stop_mask:
-                return ev, ran
-        skip = False
-        tick(pos, heading, hp, energy, alive, unit, target, formation, slot, move, cooldown,
-             edge_dir, edge_wait, moves, hits, attacks, died_pending, hp_uc, counters, p,
-             polys_e, polys_a, n_e, start)  # fmt: skip
-        ran += 1
-    if counters[C_DONE] > 0:
-        return EV_DONE, ran
-    return 0, ran
-
-
-def run_state(
-    s: ExploreState,
-    p: FloatArray,
-    polys_e: FloatArray,
-    polys_a: FloatArray,
-    max_ticks: int,
-    skip_sense: bool,
-    stop_mask: int,
-) -> tuple[int, int]:
-    """:func:`run_ticks` on the arrays of ``s`` (in place)."""
-    ev, ran = run_ticks(
-        s.pos, s.heading, s.hp, s.energy, s.alive, s.unit, s.target, s.formation, s.slot,
-        s.move, s.cooldown, s.edge_dir, s.edge_wait, s.moves, s.hits_received, s.attacks,
-        s.need, s.unseen, s.known, s.new_pending, s.died_pending, s.hp_uc, s.counters, p,
-        polys_e, polys_a,
-        s.n_explorers, max_ticks, skip_sense, stop_mask,
-    )  # fmt: skip
-    return int(ev), int(ran)
+#: The sense phase with the all-pairs perception (:func:`contacts`).
+sense = _with_phases(rules_sense.sense, contacts=contacts)
+#: One tick with the all-pairs body separation (:func:`separate`).
+tick = _with_phases(loop.tick, separate=separate)
+#: The tick loop of ``src`` over those two.
+run_ticks = _with_phases(loop.run_ticks, sense=sense, tick=tick)
+#: ``loop.run_state`` over that loop (what the simulator calls).
+run_state = _with_phases(loop.run_state, run_ticks=run_ticks)
 
 
 @compiled

@@ -4,7 +4,7 @@
 the same columns as a real record (``rush`` gives no order: its attack share is
 undefined). ``GUTREE_FAKE_DELAY`` (seconds) makes each trial sleep, so a subprocess can be
 killed in the middle of a run. Selected in subprocesses with
-``GUTREE_TRIAL_FN=experiments_fake_trial:fake_trial_record``.
+``GUTREE_TRIAL_FN=helpers.fake_trial:fake_trial_record``.
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ import numpy as np
 from gutree.experiments.spec import TrialSpec
 from gutree.experiments.trial import make_record
 
-FAKE_PATH = "experiments_fake_trial:fake_trial_record"
+FAKE_PATH = "helpers.fake_trial:fake_trial_record"
 
 # Win probability per policy in the fake world (FC strong, NC weak) and info model.
 _POLICY_EDGE = {"gut-nc": -0.3, "qmix-greedy": -0.1, "gut-pc": 0.0, "gut-fc": 0.3}

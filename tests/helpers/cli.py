@@ -3,14 +3,11 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 
 from gutree.cli.main import main
 
-FAKE_DIR = Path(__file__).resolve().parent
-FAKE = "experiments_fake_trial:fake_trial_record"
+FAKE = "helpers.fake_trial:fake_trial_record"
 
 
 def run_cli(args: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, str, str]:
@@ -22,7 +19,6 @@ def run_cli(args: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, s
 
 @pytest.fixture
 def fake_trials(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.syspath_prepend(str(FAKE_DIR))
     monkeypatch.setenv("GUTREE_TRIAL_FN", FAKE)
 
 

@@ -1,8 +1,0 @@
-"""Make the crafted-fixture helpers (``crafted.py``) importable by this directory's tests."""
-
-from __future__ import annotations
-
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).parent))
