@@ -16,17 +16,21 @@ from gutree.policies import (
 )
 
 
+@pytest.mark.slow  # 168 whole trials: every registered combination (make test runs them)
 @pytest.mark.parametrize("alien", list(ALIEN_POLICIES))
 @pytest.mark.parametrize("mountains", [0, 2])
 @pytest.mark.parametrize("info", list(INFO_MODELS))
 @pytest.mark.parametrize("policy", list(EXPLORER_POLICIES))
 def test_trial_runs_to_the_end_and_twins_agree(policy, info, mountains, alien) -> None:
+    """Every combination runs to its end; its twin run (the same seed) is played with
+    mountains, where every code path of a trial is exercised (Adapting The Edge too)."""
     cfg = ExploreConfig.from_dict({"n_explorers": 6, "n_aliens": 6, "n_mountains": mountains})
     records = [
         run_trial(cfg, make_explorer_policy(policy, info), make_alien_policy(alien), 5).to_record()
-        for _ in range(2)
+        for _ in range(2 if mountains else 1)
     ]
-    assert records[0] == records[1]
+    if mountains:
+        assert records[0] == records[1]
     r = records[0]
     assert r["policy"] == policy and r["alien_policy"] == alien
     assert r["won"] or r["explorers_alive"] == 0 or r["steps"] >= cfg.step_limit

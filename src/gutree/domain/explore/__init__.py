@@ -13,8 +13,9 @@ The house (``docs/architecture.md`` draws it):
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
+from gutree._lazy import lazy_names
 from gutree.domain.explore.baselines import NearestExplorers, RushExplorers, SelfInterestedAliens
 from gutree.domain.explore.codes import (
     ADVANCE,
@@ -50,20 +51,12 @@ if TYPE_CHECKING:
     from gutree.domain.explore.env import parallel_env
     from gutree.domain.explore.gut import KnowledgeSummary, decide_explore
 
-_LAZY = {
+#: The GUT and the env load on first use (the env pulls in PettingZoo).
+__getattr__ = lazy_names(__name__, {
     "decide_explore": "gutree.domain.explore.gut",
     "KnowledgeSummary": "gutree.domain.explore.gut",
     "parallel_env": "gutree.domain.explore.env",
-}
-
-
-def __getattr__(name: str) -> Any:
-    """The GUT and the env load on first use (the env pulls in PettingZoo)."""
-    if name in _LAZY:
-        import importlib
-
-        return getattr(importlib.import_module(_LAZY[name]), name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+})  # fmt: skip
 
 
 __all__ = [

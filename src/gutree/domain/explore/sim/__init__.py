@@ -9,8 +9,9 @@ must not import the simulator, which imports the config.
 
 from __future__ import annotations
 
-import importlib
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
+
+from gutree._lazy import lazy_names
 
 if TYPE_CHECKING:
     from gutree.domain.explore.sim.result import TrialResult
@@ -24,7 +25,8 @@ if TYPE_CHECKING:
     from gutree.domain.explore.sim.state import ExploreState
     from gutree.domain.explore.sim.trace import Trace
 
-_LAZY = {
+#: The public names load on first use (module docstring).
+__getattr__ = lazy_names(__name__, {
     "ExploreState": "gutree.domain.explore.sim.state",
     "RngLike": "gutree.domain.explore.sim.simulator",
     "Simulator": "gutree.domain.explore.sim.simulator",
@@ -33,14 +35,7 @@ _LAZY = {
     "make_rng": "gutree.domain.explore.sim.simulator",
     "run_trial": "gutree.domain.explore.sim.simulator",
     "trace_trial": "gutree.domain.explore.sim.simulator",
-}
-
-
-def __getattr__(name: str) -> Any:
-    """The public names load on first use (module docstring)."""
-    if name in _LAZY:
-        return getattr(importlib.import_module(_LAZY[name]), name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+})  # fmt: skip
 
 
 __all__ = [
