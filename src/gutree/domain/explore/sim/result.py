@@ -55,7 +55,8 @@ class TrialResult:
     disengaged_at : int
         Tick at which the team disengaged (``ExploreConfig.disengage``), -1 if never.
     world : str
-        The world version whose rules played (``explore_v1``).
+        The declared world the trial's config was made from (``ExploreConfig.world``,
+        e.g. ``explore_v1``; ``run.json`` lists what the config changed from it).
     policy, alien_policy : str
         Names of the policies that played.
     """
