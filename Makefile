@@ -6,7 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 RUN_ARGS ?=
 
-.PHONY: run test lint bench clean
+.PHONY: run test lint bench generate golden clean
 
 # The replay page's tests drive Debian's Chromium headless (Playwright, pointed at this
 # binary; no browser is downloaded). Installed with apt where it is missing (as root, or
@@ -45,6 +45,16 @@ lint: $(VENV)/.installed-test
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check src tests benchmarks examples
 	$(BIN)/mypy
+
+# Rewrite what is made from the parameter registry as text: the type stub of its fields and
+# the parameter tables of docs/ (a test fails while they are stale; docs/extending.md).
+generate: $(VENV)/.installed-test
+	$(BIN)/python -m gutree.domain.explore.registry.generate
+
+# Rewrite the golden records (only in a commit that changes a rule or a value on purpose;
+# `golden ARGS=--add` writes only the cases missing from them).
+golden: $(VENV)/.installed-test
+	PYTHONPATH=tests $(BIN)/python -m helpers.golden $(ARGS)
 
 bench: $(VENV)/.installed-test $(CHROMIUM)
 	for b in benchmarks/bench_*.py; do $(BIN)/python $$b || exit 1; done

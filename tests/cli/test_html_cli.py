@@ -12,12 +12,10 @@ from pathlib import Path
 import pytest
 from PIL import Image
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "experiments"))
-from cli_harness import assert_one_line_error, fake_trials, real_run, run_cli  # noqa: F401
-
 from gutree.cli.simulate import simulate_spec
 from gutree.experiments.trial import run_trial_record
 from gutree.render.pack import decode, unpack
+from helpers.cli import assert_one_line_error, fake_trials, real_run, run_cli  # noqa: F401
 
 SMALL = ["simulate", "--explorers", "6", "--aliens", "5", "--seed", "4"]
 

@@ -1,19 +1,17 @@
 """``gutree reproduce`` and ``--config``: outputs, resume, one-line errors.
 
-``run_cli`` (``tests/experiments/cli_harness.py``) runs the commands the way
+``run_cli`` (``tests/helpers/cli.py``) runs the commands the way
 ``gutree.cli.main.main`` does; the trial function is the fake fixture of
 ``tests/experiments`` selected through ``GUTREE_TRIAL_FN`` (tests only).
 """
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "experiments"))
-from cli_harness import assert_one_line_error, fake_trials, run_cli  # noqa: F401
+from helpers.cli import assert_one_line_error, fake_trials, run_cli  # noqa: F401
 
 pytestmark = pytest.mark.usefixtures("fake_trials")
 

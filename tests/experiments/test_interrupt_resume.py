@@ -14,9 +14,9 @@ import time
 from pathlib import Path
 
 import pytest
-from experiments_fake_trial import fake_env as _env
 
 from gutree.experiments.store import LOG_NAME, read_log
+from helpers.fake_trial import fake_env as _env
 
 #: A shell started in the background ignores SIGINT, and a child inherits that; a terminal
 #: user's gutree does not, so the subprocess restores Python's default handler first.

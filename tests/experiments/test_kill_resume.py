@@ -9,12 +9,11 @@ import time
 from pathlib import Path
 
 import pytest
-from experiments_fake_trial import fake_env as _env
-from kill_run_script import CELLS, TRIALS
 
 from gutree.experiments.store import LOG_NAME, load_records, read_log
-
-HERE = Path(__file__).resolve().parent
+from helpers import TESTS
+from helpers.fake_trial import fake_env as _env
+from helpers.kill_run import CELLS, TRIALS
 
 
 def _children(pid: int) -> list[int]:
@@ -39,7 +38,7 @@ def _alive(pid: int) -> bool:
 
 
 def _cmd(out: Path, workers: int) -> list[str]:
-    return [sys.executable, str(HERE / "kill_run_script.py"), str(out), str(workers)]
+    return [sys.executable, str(TESTS / "helpers" / "kill_run.py"), str(out), str(workers)]
 
 
 @pytest.mark.slow

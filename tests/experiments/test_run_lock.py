@@ -13,10 +13,10 @@ import time
 from pathlib import Path
 
 import pytest
-from experiments_fake_trial import fake_env as _env
 
 from gutree.errors import ConfigError
 from gutree.experiments.store import LOCK_NAME, LOG_NAME, RunLock, read_log
+from helpers.fake_trial import fake_env as _env
 
 GUTREE = [sys.executable, "-c", "import sys; from gutree.cli.main import main; sys.exit(main())"]
 SWEEP = ["sweep", "--explorers", "5,6", "--aliens", "5", "--policies", "gut-fc,gut-nc",

@@ -12,22 +12,19 @@ and the scene's picture matches a stored reference (tolerance below).
 from __future__ import annotations
 
 import json
-import sys
 from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
 import pytest
-from browser import chromium, open_page
 from playwright.sync_api import Browser
 
 from gutree.cli.simulate import simulate_spec
 from gutree.domain.explore.codes import ATTACK, CIRCLE, DEFEND, HOLD, RETREAT
 from gutree.experiments.replay import Traced, traced_trial, write_html
 from gutree.render.pack import Q_LEVELS
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "experiments"))
-from cli_harness import run_cli
+from helpers.browser import chromium, open_page
+from helpers.cli import run_cli
 
 pytestmark = pytest.mark.slow
 

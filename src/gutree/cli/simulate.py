@@ -14,7 +14,7 @@ import typer
 from gutree.cli.config_file import SIMULATE, load_config, pick
 from gutree.cli.trial_outputs import TrialOutputs
 from gutree.domain.explore import Simulator
-from gutree.domain.explore.config import V0, V1, WORLDS, ExploreConfig
+from gutree.domain.explore.config import WORLDS, ExploreConfig
 from gutree.errors import ConfigError, GutreeError
 from gutree.experiments.names import allowed, check_names
 from gutree.experiments.replay import Traced, traced_trial
@@ -44,8 +44,6 @@ DEFAULTS: dict[str, int | str] = {
 }
 
 
-#: The worlds ``--versus world=...`` names, as config overrides.
-WORLD_OVERRIDES: dict[str, dict[str, Any]] = {WORLDS[0]: V0, WORLDS[1]: V1}
 #: The keys ``--versus`` takes besides the config fields: the flags of a trial.
 VERSUS_FLAGS = ("explorers", "aliens", "policy", "alien_policy", "info", "mountains", "seed")
 
@@ -113,7 +111,7 @@ def parse_versus(text: str) -> dict[str, str]:
 
 def versus_spec(spec: TrialSpec, text: str) -> TrialSpec:
     """The second trial of ``--versus``: ``spec`` with the given changes (a trial's flag,
-    ``world`` = explore_v0 / explore_v1, or an ExploreConfig field)."""
+    ``world`` = a declared world's name, or an ExploreConfig field)."""
     changes = parse_versus(text)
     values: dict[str, Any] = {k: getattr(spec, k) for k in VERSUS_FLAGS}
     overrides: dict[str, Any] = dict(spec.overrides)
@@ -127,10 +125,10 @@ def versus_spec(spec: TrialSpec, text: str) -> TrialSpec:
         elif key in VERSUS_FLAGS:
             values[key] = value
         elif key == "world":
-            if value not in WORLD_OVERRIDES:
+            if value not in WORLDS:
                 raise ConfigError(f"--versus: world must be one of {', '.join(WORLDS)}, got "
                                   f"{value!r}")  # fmt: skip
-            overrides.update(WORLD_OVERRIDES[value])
+            overrides["world"] = value
         elif key in fields and key not in ("n_explorers", "n_aliens", "n_mountains"):
             overrides[key] = _config_value(key, value)
         else:

@@ -17,6 +17,7 @@ from collections.abc import Sequence
 import numpy as np
 import numpy.typing as npt
 
+from gutree.tree.decide import decide_map, decide_path, map_paths, rule_paths
 from gutree.tree.decision import Decision
 from gutree.tree.evaluate import LevelSolution, compute_payoffs, solve_units
 from gutree.tree.level import Level
@@ -139,8 +140,6 @@ class GUT:
         list of Decision
             One per state, in batch order.
         """
-        from gutree.tree.decide import decide_map, decide_path
-
         batch_size = resolve_batch(states, batch_size)
         _check_call(batch_size, rule, rng)
         if rule == "map":
@@ -157,8 +156,6 @@ class GUT:
         """The chosen ``(row, col)`` of each state at each level, ``(B, L, 2)``: the
         paths of :meth:`decide` (same choices, same random draws), without building
         one :class:`~gutree.tree.Decision` a state (for large batches)."""
-        from gutree.tree.decide import map_paths, rule_paths
-
         batch_size = resolve_batch(states, batch_size)
         _check_call(batch_size, rule, rng)
         if rule == "map":

@@ -4,7 +4,7 @@
 the same columns as a real record (``rush`` gives no order: its attack share is
 undefined). ``GUTREE_FAKE_DELAY`` (seconds) makes each trial sleep, so a subprocess can be
 killed in the middle of a run. Selected in subprocesses with
-``GUTREE_TRIAL_FN=experiments_fake_trial:fake_trial_record``.
+``GUTREE_TRIAL_FN=helpers.fake_trial:fake_trial_record``.
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ import numpy as np
 from gutree.experiments.spec import TrialSpec
 from gutree.experiments.trial import make_record
 
-FAKE_PATH = "experiments_fake_trial:fake_trial_record"
+FAKE_PATH = "helpers.fake_trial:fake_trial_record"
 
 
 def fake_env(delay: str) -> dict[str, str]:
@@ -26,8 +26,8 @@ def fake_env(delay: str) -> dict[str, str]:
     env = dict(os.environ)
     env["GUTREE_TRIAL_FN"] = FAKE_PATH
     env["GUTREE_FAKE_DELAY"] = delay
-    here = os.path.dirname(os.path.abspath(__file__))
-    env["PYTHONPATH"] = os.pathsep.join([here, env.get("PYTHONPATH", "")])
+    tests = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    env["PYTHONPATH"] = os.pathsep.join([tests, env.get("PYTHONPATH", "")])
     return env
 
 
