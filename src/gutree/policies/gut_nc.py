@@ -17,7 +17,8 @@ round is spent. Explorers that perceive no alien Patrol (Algorithm 1).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -27,11 +28,23 @@ from gutree.policies.base import PolicyBase
 from gutree.policies.communication import closed_lists
 from gutree.policies.knowledge import batched_summary, own_rows
 from gutree.policies.orders import OrderBuilder, choice_targets, formation_codes, row_groups
+from gutree.policies.readings import NC_READINGS, known_aliens, member_rows, parts
+
+if TYPE_CHECKING:
+    from gutree.domain.explore.config import ExploreConfig
 
 
 @dataclass
 class GutNC(PolicyBase):
-    """GUT (NC): one GUT per explorer on its own perception (module docstring)."""
+    """GUT (NC): one GUT per explorer on its own perception (module docstring); its
+    knowledge reading is the world's (``ExploreConfig.nc_reading``, set at ``reset``)."""
+
+    reading: str = field(default=NC_READINGS[0], init=False)
+
+    def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
+        """Reset the information model; take the world's knowledge reading."""
+        super().reset(config, rng)
+        self.reading = config.nc_reading
 
     @property
     def name(self) -> str:
@@ -43,11 +56,13 @@ class GutNC(PolicyBase):
         self.info.observe(view)
         out = OrderBuilder(view)
         alive = np.asarray(view.alive, dtype=bool)
-        known = np.asarray(view.perceived, dtype=bool) & np.asarray(view.alien_alive)[None, :]
+        n_part, m_part = parts(self.reading)
+        local = closed_lists(view.observation_graph, alive)
+        known = known_aliens(view, local, m_part)
         deciders = np.flatnonzero(alive & known.any(axis=1))
         if deciders.size == 0:
             return out.build(self.needs_config)
-        members = closed_lists(view.observation_graph, alive).take(deciders)
+        members = member_rows(local, n_part, deciders, view.n_explorers)
         own = own_rows(deciders, view.n_explorers)  # HP_uc: its own hits (it talks to nobody)
         batch, ids = batched_summary(view, members, known[deciders], self.info, rng, own)
         choices = decide_batch(batch, self.needs_config, self.rule, rng, self.decision_model)

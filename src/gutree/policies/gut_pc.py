@@ -20,7 +20,8 @@ as under ``qmix-greedy``); an isolated explorer pays none.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -34,13 +35,25 @@ from gutree.policies.communication import (
     flooding_lists,
     member_lists,
 )
-from gutree.policies.knowledge import batched_summary, local_aliens
+from gutree.policies.knowledge import batched_summary
 from gutree.policies.orders import OrderBuilder, formation_codes
+from gutree.policies.readings import LOCAL_READINGS, known_aliens, member_rows, parts
+
+if TYPE_CHECKING:
+    from gutree.domain.explore.config import ExploreConfig
 
 
 @dataclass
 class GutPC(PolicyBase):
-    """GUT (PC): local GUTs, component-wide lowest-HP targets (module docstring)."""
+    """GUT (PC): local GUTs, component-wide lowest-HP targets (module docstring); its
+    knowledge reading is QMIX-greedy's, the world's ``ExploreConfig.local_reading``."""
+
+    reading: str = field(default=LOCAL_READINGS[0], init=False)
+
+    def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
+        """Reset the information model; take the world's knowledge reading."""
+        super().reset(config, rng)
+        self.reading = config.local_reading
 
     @property
     def name(self) -> str:
@@ -54,13 +67,14 @@ class GutPC(PolicyBase):
         alive = np.asarray(view.alive, dtype=bool)
         local = closed_lists(view.observation_graph, alive)  # self loops: the same searches
         labels, rounds = flooding_lists(local, alive)
-        known = local_aliens(view, local)
+        n_part, m_part = parts(self.reading)
+        known = known_aliens(view, local, m_part)
         informed = alive & known.any(axis=1)
         out.comm[:] = agreement_rounds(labels, rounds, informed)
         deciders = np.flatnonzero(informed)
         if deciders.size == 0:
             return out.build(self.needs_config)
-        members = local.take(deciders)
+        members = member_rows(local, n_part, deciders, view.n_explorers)
         batch, _ = batched_summary(view, members, known[deciders], self.info, rng)
         choices = decide_batch(batch, self.needs_config, self.rule, rng, self.decision_model)
         formation = np.zeros(view.n_explorers, dtype=np.int64)

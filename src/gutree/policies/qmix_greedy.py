@@ -21,7 +21,8 @@ one unmodulated W with a threshold, and ``int(1000 W) >= 500`` exactly when ``W 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 import numpy.typing as npt
@@ -33,8 +34,12 @@ from gutree.needs.winning import winning_probability
 from gutree.policies.base import PolicyBase
 from gutree.policies.communication import Lists, closed_lists
 from gutree.policies.info import AlienEstimates
-from gutree.policies.knowledge import ENERGY_FLOOR, estimates_for, local_aliens, member_sums
+from gutree.policies.knowledge import ENERGY_FLOOR, estimates_for, member_sums
 from gutree.policies.orders import OrderBuilder
+from gutree.policies.readings import LOCAL_READINGS, known_aliens, member_rows, parts
+
+if TYPE_CHECKING:
+    from gutree.domain.explore.config import ExploreConfig
 
 BoolArray = npt.NDArray[np.bool_]
 FloatArray = npt.NDArray[np.float64]
@@ -47,6 +52,13 @@ class QmixGreedy(PolicyBase):
     """The paper's QMIX baseline as a greedy rule (module docstring)."""
 
     attack_threshold: float = ATTACK_THRESHOLD
+    #: the world's knowledge reading (``ExploreConfig.local_reading``, set at ``reset``)
+    reading: str = field(default=LOCAL_READINGS[0], init=False)
+
+    def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
+        """Reset the information model; take the world's knowledge reading."""
+        super().reset(config, rng)
+        self.reading = config.local_reading
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -67,11 +79,12 @@ class QmixGreedy(PolicyBase):
         alive = np.asarray(view.alive, dtype=bool)
         local = closed_lists(view.observation_graph, alive)
         out.comm[:] = (local.sizes > 1).astype(np.int64)
-        known = local_aliens(view, local)
+        n_part, m_part = parts(self.reading)
+        known = known_aliens(view, local, m_part)
         deciders = np.flatnonzero(alive & known.any(axis=1))
         if deciders.size == 0:
             return out.build(self.needs_config)
-        mem, kn = local.take(deciders), known[deciders]
+        mem, kn = member_rows(local, n_part, deciders, view.n_explorers), known[deciders]
         w = local_win_probability(view, mem, kn, self, rng)
         out.formation[deciders] = np.where(w >= self.attack_threshold, ATTACK, DEFEND)
         hp = np.where(kn, np.asarray(view.alien_hp)[None, :], np.inf)

@@ -29,8 +29,19 @@ DISENGAGE = ("never", "survivors", "fraction")
 #: centres (explore_v0); ``surface`` - between their surfaces, so the centre distance may
 #: reach range + both body radii (explore_v1: a range beyond a collider's surface).
 REACH = ("centre", "surface")
+#: The knowledge readings of GUT (NC) and of QMIX-greedy / GUT (PC) (gutree.policies.readings;
+#: docs/policies.md, "Knowledge readings"); the first of each is explore_v0's and v1's.
+NC_READINGS = ("neighbours-perceived", "neighbours-engaging", "self-perceived", "self-engaging")
+LOCAL_READINGS = (
+    "neighbours-shared",
+    "neighbours-own",
+    "neighbours-engaging",
+    "self-shared",
+    "self-own",
+    "self-engaging",
+)
 #: The world versions: explore_v0 (every explore_v1 rule off) and explore_v1.
-WORLDS = ("explore_v0", "explore_v1")
+WORLDS = ("explore_v0", "explore_v1", "explore_v2")
 #: The Unity prototype's layout at scale 1 (docs/reference.md: start about 200 units from
 #: the treasure, map 240 x 160); explore_v0's map is it scaled by 0.7 (docs/calibration.md).
 UNITY_LAYOUT: dict[str, float] = {
@@ -73,6 +84,24 @@ V0: dict[str, Any] = {
     "attack_period": 8,
     "disengage_fraction": 0.2,
 }
+#: explore_v2 (prototype; the declaration moves to the registry): the authors' world as
+#: their video and the dissertation show it (docs/explore-domain.md, "explore_v2").
+V2: dict[str, Any] = {
+    **V1,
+    "map_width": 330.0,
+    "start_x": 50.0,
+    "treasure_x": 310.0,
+    "alien_zone_x_min": 150.0,
+    "alien_zone_x_max": 280.0,
+    "patrol_arm": 0,
+    "alien_guard": True,
+    "alien_reaction_range": 21.0,
+    "alien_leash": 7.0,
+    "attack_band": True,
+    "defend_away": True,
+    "body_passes": 6,
+}
+V2_RULES = ("alien_guard", "attack_band", "defend_away", "body_passes")
 #: The rules whose values make a world explore_v1 (any one differing from explore_v0).
 V1_RULES = ("bodies", "disengage", "needs_events", "reach")
 #: The layout's lengths, scaled together by :meth:`ExploreConfig.for_teams`.
@@ -86,7 +115,8 @@ REFERENCE_TEAM = 25
 #: Fields that must be integers >= 1.
 _POSITIVE_INT = ("attack_period", "step_limit", "mountain_sides")
 #: Fields that must be integers >= 0.
-_NONNEGATIVE_INT = ("n_mountains", "redecision_period", "trace_every", "edge_tie_wait")
+_NONNEGATIVE_INT = ("n_mountains", "redecision_period", "trace_every", "edge_tie_wait",
+                    "body_passes")
 #: Fields that must be finite floats > 0.
 _POSITIVE = (
     "map_width",
@@ -110,6 +140,7 @@ _POSITIVE = (
     "formation_spacing",
     "circling_radius",
     "mountain_radius",
+    "alien_reaction_range",
 )
 #: Fields that must be finite floats >= 0.
 _NONNEGATIVE = (
@@ -122,6 +153,7 @@ _NONNEGATIVE = (
     "alien_hp_per_hit",
     "mountain_gap",
     "disengage_fraction",
+    "alien_leash",
 )
 
 
@@ -192,6 +224,15 @@ class ExploreConfig:
     needs_events: bool = True
     patrol_arm: int = 3
     reach: str = "surface"
+    # the rules of explore_v2, off in explore_v0 and explore_v1 (docs/explore-domain.md)
+    alien_guard: bool = False
+    alien_reaction_range: float = 30.0
+    alien_leash: float = 0.0
+    attack_band: bool = False
+    defend_away: bool = False
+    body_passes: int = 0
+    nc_reading: str = "neighbours-perceived"
+    local_reading: str = "neighbours-shared"
     # timing
     step_limit: int = 60_000
     redecision_period: int = 0
@@ -230,6 +271,11 @@ class ExploreConfig:
     def explore_v1(cls, **changes: Any) -> ExploreConfig:
         """The explore_v1 world (the defaults, :data:`V1`), with ``changes`` applied."""
         return cls.from_dict({**V1, **changes})
+
+    @classmethod
+    def explore_v2(cls, **changes: Any) -> ExploreConfig:
+        """The explore_v2 world (:data:`V2` over the defaults), with ``changes`` applied."""
+        return cls.from_dict({**V2, **changes})
 
     @classmethod
     def explore_v0(cls, **changes: Any) -> ExploreConfig:
@@ -271,6 +317,10 @@ class ExploreConfig:
     def world(self) -> str:
         """``explore_v0`` if every rule of :data:`V1_RULES` has its explore_v0 value, else
         ``explore_v1``."""
+        if any(getattr(self, f) != V1[f] for f in V2_RULES if f in V1) or any(
+            bool(getattr(self, f)) for f in V2_RULES
+        ):
+            return WORLDS[2]
         v1 = any(getattr(self, f) != V0[f] for f in V1_RULES)
         return WORLDS[1] if v1 else WORLDS[0]
 
@@ -355,7 +405,7 @@ def _validate_relations(cfg: ExploreConfig) -> None:
         raise _fail("formation_spacing", f">= 2 * explorer_body_radius = "
                     f"{2 * cfg.explorer_body_radius} with bodies (neighbours must not overlap)",
                     cfg.formation_spacing)  # fmt: skip
-    for name in ("bodies", "needs_events"):
+    for name in ("bodies", "needs_events", "alien_guard", "attack_band", "defend_away"):
         if not isinstance(getattr(cfg, name), bool):
             raise _fail(name, "true or false", getattr(cfg, name))
     if (
@@ -367,6 +417,12 @@ def _validate_relations(cfg: ExploreConfig) -> None:
                     "the team)", cfg.patrol_arm)  # fmt: skip
     if not 0 <= cfg.disengage_fraction < 1:
         raise _fail("disengage_fraction", "in [0, 1)", cfg.disengage_fraction)
+    for name, allowed in (("nc_reading", NC_READINGS), ("local_reading", LOCAL_READINGS)):
+        if getattr(cfg, name) not in allowed:
+            raise _fail(name, f"one of {', '.join(allowed)}", getattr(cfg, name))
+    if cfg.body_passes > 64:
+        raise _fail("body_passes", "an integer in [0, 64] (0: passes until no overlap is left, "
+                    "at most 64)", cfg.body_passes)  # fmt: skip
     if cfg.reach not in REACH:
         raise _fail("reach", f"one of {', '.join(REACH)}", cfg.reach)
     if cfg.disengage not in DISENGAGE:

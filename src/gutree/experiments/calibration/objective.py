@@ -14,6 +14,18 @@ significant. The standardized difference is ``z = (mean_ours - mean_authors) /
 sqrt(se_ours**2 + se_authors**2)`` and the objective is the sum of ``z**2`` over every
 (policy, statistic) pair where both sides have a value.
 
+**Two objectives** (:data:`OBJECTIVES`, named in a world's calibration declaration):
+
+- ``sum-z2``, the fits of explore_v0 and explore_v1: ``sum z**2``. One statistic far out
+  (GUT (NC)'s attack share, z**2 of 195-272 in explore_v1) then holds the minimum far from
+  the point where most statistics agree.
+- ``count``, explore_v2's, chosen and frozen before its fit (docs/calibration.md, "The
+  count objective"): ``100 * (statistics outside 2 combined SE) + sum min(z**2, 4)``.
+  Its minimum is where the most statistics agree (each disagreeing one costs 100, more
+  than the 72 that 18 capped terms can add together); among points with the same count,
+  the agreeing statistics nearest the records win, and a disagreeing statistic counts
+  the same however far out it is. The uncapped ``sum z**2`` is reported beside it.
+
 The attack share of a trial is ``attack_orders / (attack_orders + defend_orders)``; a
 trial without those keys, or with no order at all, has no value, and a side with no trial
 with a value leaves that statistic out of the objective (reported as not available).
@@ -32,6 +44,18 @@ Extract = Callable[[Record], float | None]
 
 #: Within this many combined standard errors, a statistic "agrees" (acceptance 1).
 AGREE_Z = 2.0
+#: What one disagreeing statistic costs in the ``count`` objective: more than the capped
+#: terms of all 18 together (18 * AGREE_Z**2 = 72), so fewer disagreeing always wins.
+COUNT_WEIGHT = 100.0
+#: The objectives a world's fit may minimise (module docstring).
+OBJECTIVES = ("sum-z2", "count")
+
+
+def check_objective(name: str, flag: str = "objective") -> str:
+    """``name`` if it is one of :data:`OBJECTIVES`, else a ValueError naming ``flag``."""
+    if name not in OBJECTIVES:
+        raise ValueError(f"{flag}: must be one of {', '.join(OBJECTIVES)}, got {name!r}")
+    return name
 
 
 def _key(name: str) -> Extract:
@@ -132,6 +156,23 @@ class FitTable:
     def objective(self) -> float:
         """The sum of squared standardized differences over the available rows."""
         return math.fsum(z * z for z in self.zs)
+
+    @property
+    def capped(self) -> float:
+        """``sum min(z**2, AGREE_Z**2)``: each statistic's squared z, capped at the edge of
+        agreement."""
+        return math.fsum(min(z * z, AGREE_Z * AGREE_Z) for z in self.zs)
+
+    @property
+    def count_objective(self) -> float:
+        """The ``count`` objective: ``COUNT_WEIGHT * disagreeing + capped`` (module
+        docstring)."""
+        return COUNT_WEIGHT * (self.terms - self.agree) + self.capped
+
+    def value(self, name: str) -> float:
+        """The objective called ``name`` (:data:`OBJECTIVES`) of this table."""
+        check_objective(name)
+        return self.count_objective if name == "count" else self.objective
 
     @property
     def terms(self) -> int:

@@ -41,17 +41,18 @@ from gutree.domain.explore.sim.state import C_DONE, C_TICK, ExploreState
 def tick(  # type: ignore[no-untyped-def]
     pos, heading, hp, energy, alive, unit, target, formation, slot, move, cooldown,
     edge_dir, edge_wait, moves, hits, attacks, died_pending, hp_uc, counters, p,
-    polys_e, polys_a, n_e, start,
+    polys_e, polys_a, post, n_e, start,
 ):  # fmt: skip
     """One tick after sensing: the phases in order (``start``: a scratch buffer for the
-    positions before the moves, used with bodies only)."""
+    positions before the moves, used with bodies only; ``post``: the aliens' posts, their
+    start positions, read by guarding aliens)."""
     bodies = p[I.bodies] > 0
     disengage(alive, target, counters, p, n_e)
     if bodies:
         start[:] = pos
     move_explorers(pos, heading, energy, alive, unit, target, formation, slot, move,
                    edge_dir, edge_wait, moves, counters, p, polys_e, n_e)  # fmt: skip
-    move_aliens(pos, heading, energy, alive, target, moves, counters, p, polys_a, n_e)
+    move_aliens(pos, heading, energy, alive, target, moves, counters, p, polys_a, post, n_e)
     if bodies:
         separate(pos, alive, p, polys_e, polys_a, n_e)
         pay_moves(start, pos, energy, moves, counters, p, n_e)
@@ -65,7 +66,7 @@ def tick(  # type: ignore[no-untyped-def]
 def run_ticks(  # type: ignore[no-untyped-def]
     pos, heading, hp, energy, alive, unit, target, formation, slot, move, cooldown,
     edge_dir, edge_wait, moves, hits, attacks, need, unseen, known, new_pending, died_pending,
-    hp_uc, counters, p, polys_e, polys_a, n_e, max_ticks, skip_sense, stop_mask,
+    hp_uc, counters, p, polys_e, polys_a, post, n_e, max_ticks, skip_sense, stop_mask,
 ):  # fmt: skip
     """Run up to ``max_ticks`` ticks; return at an event in ``stop_mask`` (before acting
     on that tick, so the caller decides and resumes with ``skip_sense=True``) or at the
@@ -86,7 +87,7 @@ def run_ticks(  # type: ignore[no-untyped-def]
         skip = False
         tick(pos, heading, hp, energy, alive, unit, target, formation, slot, move, cooldown,
              edge_dir, edge_wait, moves, hits, attacks, died_pending, hp_uc, counters, p,
-             polys_e, polys_a, n_e, start)  # fmt: skip
+             polys_e, polys_a, post, n_e, start)  # fmt: skip
         ran += 1
     if counters[C_DONE] > 0:
         return EV_DONE, ran
@@ -98,16 +99,18 @@ def run_state(
     p: FloatArray,
     polys_e: FloatArray,
     polys_a: FloatArray,
+    post: FloatArray,
     max_ticks: int,
     skip_sense: bool,
     stop_mask: int,
 ) -> tuple[int, int]:
-    """:func:`run_ticks` on the arrays of ``s`` (in place)."""
+    """:func:`run_ticks` on the arrays of ``s`` (in place); ``post`` holds the aliens'
+    posts (``(n_a, 2)``, their start positions)."""
     ev, ran = run_ticks(
         s.pos, s.heading, s.hp, s.energy, s.alive, s.unit, s.target, s.formation, s.slot,
         s.move, s.cooldown, s.edge_dir, s.edge_wait, s.moves, s.hits_received, s.attacks,
         s.need, s.unseen, s.known, s.new_pending, s.died_pending, s.hp_uc, s.counters, p,
-        polys_e, polys_a,
+        polys_e, polys_a, post,
         s.n_explorers, max_ticks, skip_sense, stop_mask,
     )  # fmt: skip
     return int(ev), int(ran)

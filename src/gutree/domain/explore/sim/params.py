@@ -77,13 +77,22 @@ class Params(NamedTuple):
     #: explorer whose HP (energy) falls below it triggers a decision; -1 = not watched
     watch_hp: float
     watch_energy: float
+    #: 1.0 when aliens guard their posts (``ExploreConfig.alien_guard``, explore_v2)
+    alien_guard: float
+    #: derived: :func:`alien_engage_range`
+    alien_engage_range: float
+    alien_leash: float
+    attack_band: float
+    defend_away: float
+    body_passes: float
 
 
 #: Index of each field in the float vector the kernels take (``p[I.step_length]``).
 INDEX = Params(*range(len(Params._fields)))
 
 #: ``Params`` fields that are not config fields (computed by :func:`pack_params`).
-DERIVED = ("retreat_clear_ticks", "disengage_rule", "watch_hp", "watch_energy")
+DERIVED = ("retreat_clear_ticks", "disengage_rule", "watch_hp", "watch_energy",
+           "alien_engage_range")
 
 
 def retreat_clear_ticks(c: ExploreConfig) -> int:
@@ -99,6 +108,7 @@ def pack_params(c: ExploreConfig) -> FloatArray:
         "disengage_rule": float(DISENGAGE.index(c.disengage)),
         "watch_hp": -1.0,
         "watch_energy": -1.0,
+        "alien_engage_range": alien_engage_range(c),
     }
     values = {
         name: derived[name] if name in derived else float(getattr(c, name))
@@ -106,6 +116,13 @@ def pack_params(c: ExploreConfig) -> FloatArray:
     }
     values.update(attack_reaches(c))
     return np.array([values[name] for name in Params._fields], dtype=np.float64)
+
+
+def alien_engage_range(c: ExploreConfig) -> float:
+    """The range within which an alien takes, and keeps, an explorer as its target: its
+    sensing range, or with guarding aliens (``alien_guard``, explore_v2) its reaction
+    range."""
+    return float(c.alien_reaction_range if c.alien_guard else c.alien_sensing_range)
 
 
 def attack_reaches(c: ExploreConfig) -> dict[str, float]:
@@ -126,5 +143,6 @@ def watch_needs(p: FloatArray, levels: tuple[float, float] | None) -> None:
     p[int(INDEX.watch_hp)], p[int(INDEX.watch_energy)] = float(hp), float(energy)
 
 
-__all__ = ["DERIVED", "EV_ALIEN", "EV_DONE", "EV_EXPLORER", "Params", "attack_reaches",
+__all__ = ["DERIVED", "EV_ALIEN", "EV_DONE", "EV_EXPLORER", "Params", "alien_engage_range",
+           "attack_reaches",
            "pack_params", "retreat_clear_ticks"]  # fmt: skip

@@ -34,7 +34,7 @@ from gutree.domain.explore.codes import RETREAT, BoolArray, FloatArray
 from gutree.domain.explore.config import ExploreConfig
 from gutree.domain.explore.contract import Adjacency, AlienView, ExplorerView
 from gutree.domain.explore.sim.grid import build, span
-from gutree.domain.explore.sim.params import retreat_clear_ticks
+from gutree.domain.explore.sim.params import alien_engage_range, retreat_clear_ticks
 from gutree.domain.explore.sim.state import ExploreState
 
 
@@ -313,7 +313,7 @@ def alien_view(s: ExploreState, c: ExploreConfig) -> AlienView:
     """The aliens' view of ``s`` (read-only copies)."""
     n_e = s.n_explorers
     e, a = slice(0, n_e), slice(n_e, None)
-    perceived = within(s.pos[a], s.alive[a], s.pos[e], s.alive[e], c.alien_sensing_range)
+    perceived = within(s.pos[a], s.alive[a], s.pos[e], s.alive[e], alien_engage_range(c))
     tgt = s.target[a]
     valid = (tgt >= 0) & perceived[np.arange(tgt.size), np.maximum(tgt, 0)]
     return AlienView(

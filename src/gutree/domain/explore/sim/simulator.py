@@ -107,6 +107,8 @@ class Simulator:
             watch_needs(self._params, getattr(explorer_policy, "needs_watch", None))
         self._polys_e = mountain_polygons(config, config.explorer_body_radius)
         self._polys_a = mountain_polygons(config, config.alien_body_radius)
+        #: the aliens' posts: where each stands at the start (guarding aliens return there)
+        self._post = self.state.pos[config.n_explorers :].copy()
         self._skip_sense = False
         self.needs_explorer_decision = False
         self.needs_alien_decision = False
@@ -157,7 +159,8 @@ class Simulator:
                 every = self._trace.every
                 chunk = min(chunk, every - self.tick % every)
             ev, ran = run_state(self.state, self._params, self._polys_e, self._polys_a,
-                                chunk, self._skip_sense, EV_EXPLORER | EV_ALIEN)  # fmt: skip
+                                self._post, chunk, self._skip_sense,
+                                EV_EXPLORER | EV_ALIEN)  # fmt: skip
             done_ticks += ran
             self._skip_sense = False
             if self._trace is not None and (self.tick % self._trace.every == 0 or self.done):

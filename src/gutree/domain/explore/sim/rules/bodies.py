@@ -106,7 +106,8 @@ def separate(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-d
     drift = 0.0  # at least the square of the farthest any agent is from its home
     before = np.ones(n, dtype=np.bool_)
     now = np.zeros(n, dtype=np.bool_)
-    for k in range(MAX_PASSES):
+    limit = pass_limit(p)
+    for k in range(limit):
         moved = False
         for i in range(n):
             r_i = _radius(i, n_e, e_body, a_body)
@@ -141,7 +142,15 @@ def separate(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-d
             return k
         before, now = now, before
         now[:] = False
-    return MAX_PASSES
+    return limit
+
+
+@compiled(inline="always")
+def pass_limit(p):  # type: ignore[no-untyped-def]
+    """Passes a tick at most: ``body_passes`` (explore_v2: a fixed number, as Unity's
+    solver iterations), or :data:`MAX_PASSES` when it is 0 (passes until settled)."""
+    k = int(p[I.body_passes])
+    return MAX_PASSES if k <= 0 else k
 
 
 @compiled

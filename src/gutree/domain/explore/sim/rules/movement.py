@@ -36,7 +36,7 @@ import math
 import numpy as np
 
 from gutree._jit import compiled
-from gutree.domain.explore.codes import HOLD, RETREAT
+from gutree.domain.explore.codes import ATTACK, DEFEND, HOLD, RETREAT
 from gutree.domain.explore.sim.params import INDEX as I
 from gutree.domain.explore.sim.rules.edge import edge_side, push_out, ray_hit, tie_break
 from gutree.domain.explore.sim.rules.formations import slot_offset
@@ -126,8 +126,12 @@ def _desired(i, pos, alive, unit, target, formation, slot, move, cnt, cen, p, n_
     t = target[i]
     if t >= 0 and alive[t + n_e] and not free:
         tx, ty = pos[t + n_e, 0], pos[t + n_e, 1]
+        if formation[i] == DEFEND and p[I.defend_away] > 0:
+            return _defend_away(i, pos, formation, slot, cnt, cen, p, g, tx, ty, mean)
         if (tx - pos[i, 0]) ** 2 + (ty - pos[i, 1]) ** 2 <= p[I.explorer_attack_range] ** 2:
             return pos[i, 0], pos[i, 1], 0.0
+        if formation[i] == ATTACK and p[I.attack_band] > 0:
+            return _band_point(i, pos, p, tx, ty, cen[g, 0], cen[g, 1])
         fx, fy, d = _unit(tx - cen[g, 0], ty - cen[g, 1])
         if d == 0.0:
             fx, fy, d = _unit(tx - pos[i, 0], ty - pos[i, 1])
@@ -155,6 +159,60 @@ def _desired(i, pos, alive, unit, target, formation, slot, move, cnt, cen, p, n_
     oy -= my
     dx = cen[g, 0] + ox * fx - oy * fy + fx * sp
     dy = cen[g, 1] + ox * fy + oy * fx + fy * sp
+    return dx, dy, p[I.explorer_sensing_range]
+
+
+@compiled(inline="always")
+def _band_point(i, pos, p, tx, ty, cx, cy):  # type: ignore[no-untyped-def]
+    """Attack toward, as a band (``attack_band``, explore_v2): an attacking explorer out of
+    reach of its target closes in along the line from the target to itself, to
+    ``0.9 * explorer_attack_range`` from it; the unit's members arrive side by side on
+    the near side, the bodies keeping them apart, and none waits in a rear slot."""
+    vx, vy, r = _unit(pos[i, 0] - tx, pos[i, 1] - ty)
+    if r == 0.0:
+        vx, vy, r = _unit(cx - tx, cy - ty)
+    if r == 0.0:
+        vx, vy = -1.0, 0.0
+    stand = max(0.9 * p[I.explorer_attack_range], p[I.explorer_body_radius] + p[I.alien_body_radius])
+    dx, dy = tx + vx * stand, ty + vy * stand
+    route = math.hypot(dx - pos[i, 0], dy - pos[i, 1])
+    return dx, dy, min(p[I.explorer_sensing_range], route)
+
+
+@compiled(inline="always")
+def _defend_away(i, pos, formation, slot, cnt, cen, p, g, ax, ay, mean):  # type: ignore[no-untyped-def]
+    """Defend away (``defend_away``, explore_v2): a defending unit keeps its polygon and
+    moves straight away from the alien it defends against (its target) until the whole
+    polygon is out of that alien's reach, then heads for the treasure again, sliding
+    along the edge of the alien's reach (its tangent) while the treasure lies behind the
+    alien."""
+    sp = p[I.formation_spacing]
+    arm = int(p[I.patrol_arm])
+    n = cnt[g]
+    cx, cy = cen[g, 0], cen[g, 1]
+    mx, my, fx, fy = _unit_frame(mean, g, formation[i], n, sp, arm, cx, cy,
+                                p[I.treasure_x], p[I.treasure_y])  # fmt: skip
+    radius = 0.0
+    if n == 2:
+        radius = 0.5 * sp
+    elif n > 2:
+        radius = sp / (2.0 * math.sin(math.pi / n))
+    safe = p[I.alien_attack_range] + radius
+    vx, vy, d = _unit(cx - ax, cy - ay)
+    if d == 0.0:
+        vx, vy = -fx, -fy
+    if d < safe:
+        fx, fy = vx, vy
+    elif d < safe + sp and fx * vx + fy * vy < 0.0:
+        along = fx * vx + fy * vy
+        fx, fy, k = _unit(fx - along * vx, fy - along * vy)
+        if k == 0.0:
+            fx, fy = -vy, vx
+    ox, oy = slot_offset(formation[i], slot[i], n, sp, arm)
+    ox -= mx
+    oy -= my
+    dx = cx + ox * fx - oy * fy + fx * sp
+    dy = cy + ox * fy + oy * fx + fy * sp
     return dx, dy, p[I.explorer_sensing_range]
 
 
@@ -249,25 +307,57 @@ def _commit(i, nx, ny, pos, heading, energy, moves, counters, step, cost, c_ener
 
 
 @compiled
-def move_aliens(pos, heading, energy, alive, target, moves, counters, p, polys, n_e):  # type: ignore[no-untyped-def]
-    """Aliens close in on their target to ``0.9 * alien_attack_range``; else stay."""
+def move_aliens(pos, heading, energy, alive, target, moves, counters, p, polys, post, n_e):  # type: ignore[no-untyped-def]
+    """Aliens close in on their target to ``0.9 * alien_attack_range``; else stay. Guarding
+    aliens (``alien_guard``, explore_v2) never leave the disc of radius ``alien_leash``
+    around their post, and one without a target walks back to its post."""
     n = pos.shape[0]
     step = p[I.step_length]
     pay = p[I.bodies] <= 0
     stop = 0.9 * p[I.alien_attack_range]
+    guard = p[I.alien_guard] > 0
     for j in range(n_e, n):
         t = target[j]
-        if not alive[j] or energy[j] <= 0.0 or t < 0 or not alive[t]:
+        if not alive[j] or energy[j] <= 0.0:
             continue
-        ux, uy, d = _unit(pos[t, 0] - pos[j, 0], pos[t, 1] - pos[j, 1])
-        if d <= stop:
-            continue
-        length = min(step, d - stop)
+        if guard:
+            gx, gy = _guarded_point(j, t, pos, alive, post, step, stop, p[I.alien_leash], n_e)
+            ux, uy, d = _unit(gx - pos[j, 0], gy - pos[j, 1])
+            if d <= 1e-9:
+                continue
+            length = min(step, d)
+        else:
+            if t < 0 or not alive[t]:
+                continue
+            ux, uy, d = _unit(pos[t, 0] - pos[j, 0], pos[t, 1] - pos[j, 1])
+            if d <= stop:
+                continue
+            length = min(step, d - stop)
         nx, ny = push_out(pos[j, 0] + ux * length, pos[j, 1] + uy * length, polys)
         nx = min(max(nx, 0.0), p[I.map_width])
         ny = min(max(ny, 0.0), p[I.map_height])
         _commit(j, nx, ny, pos, heading, energy, moves, counters, step,
                 p[I.alien_move_cost], C_A_ENERGY, C_A_MOVES, pay)  # fmt: skip
+
+
+@compiled(inline="always")
+def _guarded_point(j, t, pos, alive, post, step, stop, leash, n_e):  # type: ignore[no-untyped-def]
+    """Where guarding alien j heads this tick: one step towards its living target (to
+    ``stop`` from it) but never beyond ``leash`` from its post, or its post when it has
+    no living target (``docs/explore-domain.md``, "The rules of explore_v2")."""
+    hx, hy = post[j - n_e, 0], post[j - n_e, 1]
+    if t < 0 or not alive[t]:
+        return hx, hy
+    ux, uy, d = _unit(pos[t, 0] - pos[j, 0], pos[t, 1] - pos[j, 1])
+    if d <= stop:
+        qx, qy = pos[j, 0], pos[j, 1]
+    else:
+        length = min(step, d - stop)
+        qx, qy = pos[j, 0] + ux * length, pos[j, 1] + uy * length
+    vx, vy, r = _unit(qx - hx, qy - hy)
+    if r > leash:
+        qx, qy = hx + vx * leash, hy + vy * leash
+    return qx, qy
 
 
 @compiled

@@ -38,10 +38,10 @@ def sense(  # type: ignore[no-untyped-def]
 
     ``seen``, ``sees`` (n_a,) and ``now`` (max(n_e, 1),) are the tick loop's scratch
     buffers (:func:`contacts` overwrites them), allocated once a call of the loop."""
-    contacts(pos, alive, n_e, p[I.explorer_sensing_range] ** 2, p[I.alien_sensing_range] ** 2,
+    contacts(pos, alive, n_e, p[I.explorer_sensing_range] ** 2, p[I.alien_engage_range] ** 2,
              seen, sees, now)  # fmt: skip
     ev = _first_sightings(seen, known, new_pending)
-    ev |= _alien_targets(pos, alive, target, sees, p[I.alien_sensing_range] ** 2, n_e)
+    ev |= _alien_targets(pos, alive, target, sees, p[I.alien_engage_range] ** 2, n_e)
     ev |= _explorer_edges(alive, target, move, unseen, now, p[I.retreat_clear_ticks], n_e)
     if p[I.watch_hp] >= 0 or p[I.watch_energy] >= 0:  # a policy watches the needs
         ev |= _needs_edges(hp, energy, alive, need, p[I.watch_hp], p[I.watch_energy], n_e)
