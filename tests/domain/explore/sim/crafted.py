@@ -26,9 +26,7 @@ def make_crafted(
         **{"n_explorers": len(explorers), "n_aliens": len(aliens), **overrides}
     )
     sim = Simulator(cfg, None, None, 0)
-    n_e = cfg.n_explorers
-    sim.state.pos[:n_e] = np.asarray(explorers, dtype=np.float64)
-    sim.state.pos[n_e:] = np.asarray(aliens, dtype=np.float64)
+    sim.place_agents(explorers, aliens)
     return sim
 
 

@@ -184,10 +184,10 @@ def sense(  # type: ignore[no-untyped-def]
 
     ``seen``, ``sees`` (n_a,) and ``now`` (max(n_e, 1),) are the tick loop's scratch
     buffers (:func:`contacts` overwrites them), allocated once a call of the loop."""
-    contacts(pos, alive, n_e, p[I.explorer_sensing_range] ** 2, p[I.alien_sensing_range] ** 2,
+    contacts(pos, alive, n_e, p[I.explorer_sensing_range] ** 2, p[I.alien_engage_range] ** 2,
              seen, sees, now)  # fmt: skip
     ev = _first_sightings(seen, known, new_pending)
-    ev |= _alien_targets(pos, alive, target, sees, p[I.alien_sensing_range] ** 2, n_e)
+    ev |= _alien_targets(pos, alive, target, sees, p[I.alien_engage_range] ** 2, n_e)
     ev |= _explorer_edges(alive, target, move, unseen, now, p[I.retreat_clear_ticks], n_e)
     if p[I.watch_hp] >= 0 or p[I.watch_energy] >= 0:  # a policy watches the needs
         ev |= _needs_edges(hp, energy, alive, need, p[I.watch_hp], p[I.watch_energy], n_e)
@@ -205,7 +205,7 @@ def sense(  # type: ignore[no-untyped-def]
 def tick(  # type: ignore[no-untyped-def]
     pos, heading, hp, energy, alive, unit, target, formation, slot, move, cooldown,
     edge_dir, edge_wait, moves, hits, attacks, died_pending, hp_uc, counters, p,
-    polys_e, polys_a, n_e, start,
+    polys_e, polys_a, post, n_e, start,
 ):  # fmt: skip
     """One tick after sensing: the phases in order (``start``: a scratch buffer for the
     positions before the moves, used with bodies only)."""
@@ -215,7 +215,7 @@ def tick(  # type: ignore[no-untyped-def]
         start[:] = pos
     move_explorers(pos, heading, energy, alive, unit, target, formation, slot, move,
                    edge_dir, edge_wait, moves, counters, p, polys_e, n_e)  # fmt: skip
-    move_aliens(pos, heading, energy, alive, target, moves, counters, p, polys_a, n_e)
+    move_aliens(pos, heading, energy, alive, target, moves, counters, p, polys_a, post, n_e)
     if bodies:
         separate(pos, alive, p, polys_e, polys_a, n_e)
         pay_moves(start, pos, energy, moves, counters, p, n_e)
@@ -229,7 +229,7 @@ def tick(  # type: ignore[no-untyped-def]
 def run_ticks(  # type: ignore[no-untyped-def]
     pos, heading, hp, energy, alive, unit, target, formation, slot, move, cooldown,
     edge_dir, edge_wait, moves, hits, attacks, need, unseen, known, new_pending, died_pending,
-    hp_uc, counters, p, polys_e, polys_a, n_e, max_ticks, skip_sense, stop_mask,
+    hp_uc, counters, p, polys_e, polys_a, post, n_e, max_ticks, skip_sense, stop_mask,
 ):  # fmt: skip
     """Run up to ``max_ticks`` ticks; return at an event in ``stop_mask`` (before acting
     on that tick, so the caller decides and resumes with ``skip_sense=True``) or at the
@@ -250,7 +250,7 @@ def run_ticks(  # type: ignore[no-untyped-def]
         skip = False
         tick(pos, heading, hp, energy, alive, unit, target, formation, slot, move, cooldown,
              edge_dir, edge_wait, moves, hits, attacks, died_pending, hp_uc, counters, p,
-             polys_e, polys_a, n_e, start)  # fmt: skip
+             polys_e, polys_a, post, n_e, start)  # fmt: skip
         ran += 1
     if counters[C_DONE] > 0:
         return EV_DONE, ran
@@ -262,6 +262,7 @@ def run_state(
     p: FloatArray,
     polys_e: FloatArray,
     polys_a: FloatArray,
+    post: FloatArray,
     max_ticks: int,
     skip_sense: bool,
     stop_mask: int,
@@ -271,7 +272,7 @@ def run_state(
         s.pos, s.heading, s.hp, s.energy, s.alive, s.unit, s.target, s.formation, s.slot,
         s.move, s.cooldown, s.edge_dir, s.edge_wait, s.moves, s.hits_received, s.attacks,
         s.need, s.unseen, s.known, s.new_pending, s.died_pending, s.hp_uc, s.counters, p,
-        polys_e, polys_a,
+        polys_e, polys_a, post,
         s.n_explorers, max_ticks, skip_sense, stop_mask,
     )  # fmt: skip
     return int(ev), int(ran)

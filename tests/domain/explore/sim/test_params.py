@@ -35,6 +35,9 @@ NOT_IN_KERNELS = {
     "disengage": "pack_params, as its code disengage_rule",
     "needs_events": "Simulator (sets watch_hp / watch_energy from the policy)",
     "reach": "pack_params, added to the attack ranges (attack_reaches)",
+    "alien_reaction_range": "pack_params, as alien_engage_range (with alien_guard)",
+    "nc_reading": "the GUT (NC) policy (gutree.policies.readings)",
+    "local_reading": "the QMIX-greedy and GUT (PC) policies (gutree.policies.readings)",
 }
 RULES = Path(params.__file__).parent
 

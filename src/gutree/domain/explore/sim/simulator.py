@@ -11,6 +11,7 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from gutree.domain.explore import contract
 from gutree.domain.explore.config import ExploreConfig
@@ -199,6 +200,38 @@ class Simulator:
             return True
         apply(policy.decide(view(), self.rng))
         return False
+
+    def place_agents(
+        self, explorers: npt.ArrayLike | None = None, aliens: npt.ArrayLike | None = None
+    ) -> None:
+        """Put the explorers and / or the aliens at the given ``(n, 2)`` positions before
+        the first tick (a scene laid by hand: tests, the video's scene); the aliens'
+        posts move with them. A ValueError names the argument on a wrong shape, a value
+        off the map, or a simulator that has already run."""
+        s, c = self.state, self.config
+        if s.tick > 0:
+            raise ValueError(f"place_agents: only before the first tick, got tick {s.tick}")
+        n_e = c.n_explorers
+        for name, given, rows in (("explorers", explorers, slice(0, n_e)),
+                                  ("aliens", aliens, slice(n_e, None))):  # fmt: skip
+            if given is None:
+                continue
+            pos = np.asarray(given, dtype=np.float64)
+            size = rows.indices(c.n_agents)
+            want = (size[1] - size[0], 2)
+            if pos.shape != want:
+                raise ValueError(f"place_agents: {name} must have shape {want}, got {pos.shape}")
+            inside = (np.isfinite(pos).all() and (pos[:, 0] >= 0).all()
+                      and (pos[:, 0] <= c.map_width).all() and (pos[:, 1] >= 0).all()
+                      and (pos[:, 1] <= c.map_height).all())  # fmt: skip
+            if not inside:
+                raise ValueError(f"place_agents: {name} must lie on the map [0, {c.map_width}]"
+                                 f" x [0, {c.map_height}]")  # fmt: skip
+            s.pos[rows] = pos
+        self._post = s.pos[n_e:].copy()
+        if self._trace is not None:
+            self._trace = TraceRecorder(self._trace.every)
+            self._trace.frame(s)
 
     # -------------------------------------------------------------- views, orders
     def explorer_view(self) -> contract.ExplorerView:

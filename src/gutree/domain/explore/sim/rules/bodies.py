@@ -69,6 +69,13 @@ SLOP = 0.005
 MAX_PASSES = 64
 #: The overlap two living bodies may keep after a tick (map units; see above).
 STATED_OVERLAP = 0.01
+#: explore_v2 (a fixed number of passes, ``body_passes`` 6): the overlap two living bodies
+#: may keep after a tick, as a fraction of their two radii, and the mean over a trial's
+#: ticks of each tick's largest overlap, at the paper's sizes (measured 2026-12-21 on
+#: GUT (FC), QMIX-greedy and GUT (NC) trials at 25v25, 20v30 and 30v20, seed 1: at most
+#: 0.033 and 0.006; Unity tolerates the penetration its solver iterations leave).
+STATED_OVERLAP_FRACTION = 0.05
+STATED_MEAN_OVERLAP_FRACTION = 0.01
 #: How far beyond touching (map units) a pair is kept in a tick's first contact lists;
 #: they are made again, with twice the margin, once two agents may have closed the gap
 #: (one has moved half the margin).
