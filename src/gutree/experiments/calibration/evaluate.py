@@ -29,7 +29,12 @@ from typing import Any
 
 from gutree.domain.explore.config import ExploreConfig
 from gutree.experiments.backends import chunked, exit_with_parent, run_chunk, stop_workers
-from gutree.experiments.calibration.objective import FitTable, Record, fit_table
+from gutree.experiments.calibration.objective import (
+    FitTable,
+    Record,
+    check_objective,
+    fit_table,
+)
 from gutree.experiments.calibration.reference import load_reference, reference_records
 from gutree.experiments.calibration.scales import (
     FREE_SCALES,
@@ -135,15 +140,24 @@ def authors_records(policies: Sequence[str] = POLICIES) -> dict[str, list[Record
     return {p: list(reference_records(p, trials)) for p in policies}
 
 
+def authors_orders(policies: Sequence[str] = POLICIES) -> dict[str, float]:
+    """The authors' mean orders a trial per policy (:func:`mean_orders` of their records)."""
+    return mean_orders(authors_records(policies))
+
+
 class CandidateEvaluator:
     """The fit table of a candidate, with the common seeds, on a :class:`TrialPool`."""
 
     def __init__(self, pool: TrialPool, trials: int, seed: int,
                  scales: Sequence[FreeScale] = FREE_SCALES,
                  decision_model: str = "paper",
-                 world_fields: Mapping[str, Any] | None = None) -> None:  # fmt: skip
+                 world_fields: Mapping[str, Any] | None = None,
+                 objective: str = "sum-z2") -> None:  # fmt: skip
         self.pool, self.trials, self.seed, self.scales = pool, trials, seed, scales
         self.decision_model = decision_model
+        self.objective_name = check_objective(objective)
+        #: each candidate's mean orders a trial (attack + defend) per policy
+        self.orders: dict[tuple[tuple[str, Value], ...], dict[str, float]] = {}
         self.world_fields = dict(world_fields or {})
         self.authors = authors_records()
         self.tables: dict[tuple[tuple[str, Value], ...], FitTable] = {}
@@ -155,9 +169,28 @@ class CandidateEvaluator:
             specs = candidate_specs(values, self.trials, self.seed, self.scales,
                                     decision_model=self.decision_model,
                                     world_fields=self.world_fields)  # fmt: skip
-            self.tables[key] = fit_table(by_policy(self.pool.run(specs)), self.authors)
+            grouped = by_policy(self.pool.run(specs))
+            self.tables[key] = fit_table(grouped, self.authors)
+            self.orders[key] = mean_orders(grouped)
         return self.tables[key]
 
+    def orders_of(self, values: Mapping[str, Value]) -> dict[str, float]:
+        """The candidate's mean orders a trial per policy (run by :meth:`table`)."""
+        self.table(values)
+        return self.orders[tuple((s.name, values[s.name]) for s in self.scales)]
+
     def objective(self, values: Mapping[str, Value]) -> float:
-        """The objective of a candidate (what the optimiser minimises)."""
-        return self.table(values).objective
+        """The objective of a candidate (what the optimiser minimises): the world's
+        (``sum-z2`` or ``count``, :mod:`.objective`)."""
+        return self.table(values).value(self.objective_name)
+
+
+def mean_orders(records: Mapping[str, Sequence[Record]]) -> dict[str, float]:
+    """Per policy, the mean over its trials of the orders a trial gives (attack + defend
+    orders: the counts of the authors' records, reported beside the 18 statistics)."""
+    out = {}
+    for policy, rows in records.items():
+        counts = [float(r["attack_orders"]) + float(r["defend_orders"]) for r in rows
+                  if r.get("attack_orders") is not None and r.get("defend_orders") is not None]
+        out[policy] = sum(counts) / len(counts) if counts else float("nan")
+    return out

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from gutree.errors import ConfigError
 from gutree.experiments.calibration.evaluate import (
@@ -43,6 +43,10 @@ class CalibrationResult:
     evaluations: tuple[Evaluation, ...]
     decision_model: str = "paper"
     world: str = "explore_v1"
+    #: the objective of the world's fit (``sum-z2`` or ``count``)
+    objective: str = "sum-z2"
+    #: per policy, our mean orders a trial (attack + defend), reported beside the 18
+    orders: Mapping[str, float] = field(default_factory=dict)
 
 
 #: The world a fit is for when none is named.
@@ -73,13 +77,16 @@ def evaluate_scales(
     check_run(trials, seed, workers)
     scales = world.scales if scales is None else scales
     with TrialPool(workers, trial_fn) as pool:
-        evaluator = CandidateEvaluator(pool, trials, seed, scales, decision_model, world.fields)
+        evaluator = CandidateEvaluator(pool, trials, seed, scales, decision_model, world.fields,
+                                       world.objective)  # fmt: skip
         table = evaluator.table(values)
+        orders = evaluator.orders_of(values)
     point = tuple((s.name, values[s.name]) for s in scales)
-    only = Evaluation(1, "evaluate", point, table.objective)
+    only = Evaluation(1, "evaluate", point, table.value(world.objective))
     return CalibrationResult(
-        "evaluate", trials, seed, None, dict(values), table, (only,), decision_model, world.name
-    )
+        "evaluate", trials, seed, None, dict(values), table, (only,), decision_model, world.name,
+        world.objective, orders,
+    )  # fmt: skip
 
 
 def fit_scales(
@@ -102,9 +109,11 @@ def fit_scales(
     if budget < 1:
         raise ConfigError(f"budget: must be >= 1, got {budget}")
     with TrialPool(workers, trial_fn) as pool:
-        evaluator = CandidateEvaluator(pool, trials, seed, scales, decision_model, world.fields)
+        evaluator = CandidateEvaluator(pool, trials, seed, scales, decision_model, world.fields,
+                                       world.objective)  # fmt: skip
         outcome = optimise(scales, evaluator.objective, budget, refine, on_evaluation)
         table = evaluator.table(outcome.best.values)
+        orders = evaluator.orders_of(outcome.best.values)
     return CalibrationResult(
         "fit",
         trials,
@@ -115,4 +124,6 @@ def fit_scales(
         outcome.evaluations,
         decision_model,
         world.name,
+        world.objective,
+        orders,
     )

@@ -13,6 +13,7 @@ from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
+from gutree.experiments.calibration.evaluate import authors_orders
 from gutree.experiments.calibration.fit import CalibrationResult
 from gutree.experiments.calibration.objective import AGREE_Z, FitRow, Summary
 from gutree.experiments.calibration.scan import ScanResult
@@ -56,8 +57,12 @@ def result_dict(result: CalibrationResult) -> dict[str, Any]:
         "decision_model": result.decision_model,
         "world": result.world,
         "scales": result.scales,
-        "objective": table.objective,
+        "objective_name": result.objective,
+        "objective": table.value(result.objective),
+        "sum_z2": table.objective,
         "terms": table.terms,
+        "orders": dict(result.orders),
+        "authors_orders": authors_orders(),
         "within_2se": table.agree,
         "rows": [row_dict(r) for r in table.rows],
         "evaluations": [
@@ -90,10 +95,22 @@ def format_result(result: CalibrationResult) -> str:
             f"{_cell(row.authors, digits):>18s} {z:>7s}"
         )
     t = result.table
-    lines.append(
-        f"objective {t.objective:.3f} over {t.terms} of {len(t.rows)} statistics; "
-        f"{t.agree} of {t.terms} within {AGREE_Z:g} combined standard errors"
-    )
+    if result.objective == "sum-z2":
+        lines.append(
+            f"objective {t.objective:.3f} over {t.terms} of {len(t.rows)} statistics; "
+            f"{t.agree} of {t.terms} within {AGREE_Z:g} combined standard errors"
+        )
+    else:
+        lines.append(
+            f"objective ({result.objective}) {t.value(result.objective):.3f}, sum of z^2 "
+            f"{t.objective:.3f} over {t.terms} of {len(t.rows)} statistics; {t.agree} of "
+            f"{t.terms} within {AGREE_Z:g} combined standard errors"
+        )
+    if result.orders:
+        theirs = authors_orders()
+        lines.append("orders a trial (attack + defend; not in the count): " + ", ".join(
+            f"{p} {v:.0f} (authors {theirs.get(p, float('nan')):.0f})"
+            for p, v in result.orders.items()))  # fmt: skip
     return "\n".join(lines)
 
 

@@ -16,7 +16,7 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 
-from gutree.domain.explore.config import UNITY_LAYOUT, V0, V1, WORLDS, ExploreConfig
+from gutree.domain.explore.config import UNITY_LAYOUT, V0, V1, V2, WORLDS, ExploreConfig
 from gutree.errors import ConfigError
 
 #: The Unity prototype's layout at scale 1 (defined with the config).
@@ -108,6 +108,15 @@ V1_SCALES: tuple[FreeScale, ...] = (
     FreeScale("attack_period", 2, 24, V1["attack_period"], integer=True, grid=(2, 4, 8)),
     FreeScale("disengage_fraction", 0.0, 0.6, V1["disengage_fraction"], digits=3),
 )
+#: The free scales of explore_v2: explore_v1's and the guarding aliens' reaction range and
+#: leash, with bounds in patrol spacings of 7 (docs/calibration.md, "explore_v2").
+V2_SCALES: tuple[FreeScale, ...] = (
+    FreeScale("step_length", 0.03, 0.4, V2["step_length"]),
+    FreeScale("attack_period", 2, 24, V2["attack_period"], integer=True, grid=(2, 4, 8)),
+    FreeScale("disengage_fraction", 0.0, 0.6, V2["disengage_fraction"], digits=3),
+    FreeScale("alien_reaction_range", 14.0, 35.0, V2["alien_reaction_range"], digits=2),
+    FreeScale("alien_leash", 0.0, 21.0, V2["alien_leash"], digits=2),
+)
 #: The free scales of the default world (explore_v1).
 FREE_SCALES = V1_SCALES
 
@@ -122,6 +131,8 @@ class FittedWorld:
     name: str
     fields: Mapping[str, object]
     scales: tuple[FreeScale, ...]
+    #: the objective its fit minimises (``objective.OBJECTIVES``)
+    objective: str = "sum-z2"
 
     def base(self) -> ExploreConfig:
         """The world's config (its scales at their defaults)."""
@@ -132,6 +143,7 @@ class FittedWorld:
 FITTED_WORLDS: dict[str, FittedWorld] = {
     WORLDS[0]: FittedWorld(WORLDS[0], dict(V0), V0_SCALES),
     WORLDS[1]: FittedWorld(WORLDS[1], dict(V1), V1_SCALES),
+    WORLDS[2]: FittedWorld(WORLDS[2], dict(V2), V2_SCALES, objective="count"),
 }
 
 

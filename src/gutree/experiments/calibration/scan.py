@@ -77,17 +77,19 @@ class ScanResult:
     points_per_scale: int
     points: tuple[ScanPoint, ...]
     axes: tuple[tuple[str, int], ...] = ()
+    #: the world's objective (``sum-z2`` or ``count``)
+    objective: str = "sum-z2"
 
     @property
     def best_objective(self) -> ScanPoint:
-        """The point with the smallest objective (the first on a tie)."""
-        return min(self.points, key=lambda p: p.table.objective)
+        """The point with the smallest objective (the world's; the first on a tie)."""
+        return min(self.points, key=lambda p: p.table.value(self.objective))
 
     @property
     def most_agreeing(self) -> ScanPoint:
         """The point with the most statistics within two combined standard errors
         (ties: the smaller objective, then the first)."""
-        return min(self.points, key=lambda p: (-p.table.agree, p.table.objective))
+        return min(self.points, key=lambda p: (-p.table.agree, p.table.value(self.objective)))
 
     def reach(self) -> list[Reach]:
         """Per fit-table row (in table order): how near it gets anywhere in the scan."""
@@ -155,7 +157,7 @@ def scan_scales(
     done = []
     with TrialPool(workers, trial_fn) as pool:
         evaluator = CandidateEvaluator(pool, trials, seed, world.scales, decision_model,
-                                       world.fields)  # fmt: skip
+                                       world.fields, world.objective)  # fmt: skip
         for k, values in enumerate(grid, start=1):
             point = ScanPoint(k, tuple((s.name, values[s.name]) for s in world.scales),
                               evaluator.table(values))  # fmt: skip
@@ -163,4 +165,5 @@ def scan_scales(
             if on_point is not None:
                 on_point(point, len(grid))
     axes = tuple((s.name, len(scale_values(s, points))) for s in world.scales)
-    return ScanResult(world.name, decision_model, trials, seed, points, tuple(done), axes)
+    return ScanResult(world.name, decision_model, trials, seed, points, tuple(done), axes,
+                      world.objective)  # fmt: skip
