@@ -34,8 +34,10 @@ from gutree.experiments.calibration.output import (
 from gutree.experiments.calibration.scales import (
     FITTED_WORLDS,
     FittedWorld,
+    changed_world,
     config_for,
     fitted_world,
+    parse_fields,
     parse_scales,
     started_at,
 )
@@ -144,12 +146,20 @@ def register(app: typer.Typer) -> None:
             "--world",
             help=f"The world whose free scales are fitted: {', '.join(FITTED_WORLDS)}.",
         ),
+        changes: str | None = typer.Option(
+            None,
+            "--set",
+            help="Change these fields of the world before its scales (an ablation): e.g. "
+            "alien_guard=false,body_passes=0",
+        ),
     ) -> None:
         """Fit the free scales on the reference cell (25v25) for gut-fc, qmix-greedy and
         gut-nc at once, with common random numbers; print the fit table."""
         root = _seed(seed)
         model = check_decision_model(decision_model, "--decision-model")
         world = fitted_world(world_name)
+        if changes is not None:
+            world = changed_world(world, parse_fields(changes, "--set"))
         out_dir = check_out_dir("--out", out) if out is not None else None
         n_workers = workers or available_cores()
         if scan is not None:

@@ -36,7 +36,6 @@ BoolArray = npt.NDArray[np.bool_]
 IntArray = npt.NDArray[np.int64]
 
 
-
 def parts(reading: str) -> tuple[str, str]:
     """``(n, m)`` of a reading (``"self-own"`` -> ``("self", "own")``)."""
     n, _, m = reading.partition("-")
@@ -48,9 +47,9 @@ def known_aliens(view: ExplorerView, local: Lists, m: str) -> BoolArray:
     (``local``: each explorer's closed observation lists, for ``shared``)."""
     if m == "shared":
         return local_aliens(view, local)
-    own: BoolArray = np.asarray(view.perceived, dtype=bool) & np.asarray(
-        view.alien_alive, dtype=bool
-    )[None, :]
+    own: BoolArray = (
+        np.asarray(view.perceived, dtype=bool) & np.asarray(view.alien_alive, dtype=bool)[None, :]
+    )
     if m == "engaging":
         mine = np.asarray(view.alien_target)[None, :] == np.arange(view.n_explorers)[:, None]
         out: BoolArray = own & mine

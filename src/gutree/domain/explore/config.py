@@ -115,8 +115,13 @@ REFERENCE_TEAM = 25
 #: Fields that must be integers >= 1.
 _POSITIVE_INT = ("attack_period", "step_limit", "mountain_sides")
 #: Fields that must be integers >= 0.
-_NONNEGATIVE_INT = ("n_mountains", "redecision_period", "trace_every", "edge_tie_wait",
-                    "body_passes")
+_NONNEGATIVE_INT = (
+    "n_mountains",
+    "redecision_period",
+    "trace_every",
+    "edge_tie_wait",
+    "body_passes",
+)
 #: Fields that must be finite floats > 0.
 _POSITIVE = (
     "map_width",

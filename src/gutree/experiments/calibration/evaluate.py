@@ -190,7 +190,10 @@ def mean_orders(records: Mapping[str, Sequence[Record]]) -> dict[str, float]:
     orders: the counts of the authors' records, reported beside the 18 statistics)."""
     out = {}
     for policy, rows in records.items():
-        counts = [float(r["attack_orders"]) + float(r["defend_orders"]) for r in rows
-                  if r.get("attack_orders") is not None and r.get("defend_orders") is not None]
+        counts = [
+            float(r["attack_orders"]) + float(r["defend_orders"])
+            for r in rows
+            if r.get("attack_orders") is not None and r.get("defend_orders") is not None
+        ]
         out[policy] = sum(counts) / len(counts) if counts else float("nan")
     return out

@@ -9,13 +9,14 @@ from __future__ import annotations
 
 import csv
 import json
+import math
 from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
 from gutree.experiments.calibration.evaluate import authors_orders
 from gutree.experiments.calibration.fit import CalibrationResult
-from gutree.experiments.calibration.objective import AGREE_Z, FitRow, Summary
+from gutree.experiments.calibration.objective import AGREE_Z, FitRow, FitTable, Summary
 from gutree.experiments.calibration.scan import ScanResult
 
 FIT_CSV, EVALUATIONS_CSV, JSON_FILE = "fit.csv", "evaluations.csv", "calibration.json"
@@ -106,12 +107,50 @@ def format_result(result: CalibrationResult) -> str:
             f"{t.objective:.3f} over {t.terms} of {len(t.rows)} statistics; {t.agree} of "
             f"{t.terms} within {AGREE_Z:g} combined standard errors"
         )
+    lines += direction_lines(result.table)
     if result.orders:
         theirs = authors_orders()
         lines.append("orders a trial (attack + defend; not in the count): " + ", ".join(
             f"{p} {v:.0f} (authors {theirs.get(p, float('nan')):.0f})"
             for p, v in result.orders.items()))  # fmt: skip
     return "\n".join(lines)
+
+
+#: The records' direction between the policies (acceptance 2 of the fidelity issue): GUT
+#: (FC) against each other policy, on explorers lost and aliens killed.
+DIRECTIONS = (("gut-fc", "qmix-greedy"), ("gut-fc", "gut-nc"))
+DIRECTION_STATISTICS = ("explorers_lost", "aliens_killed")
+#: The normal quantile of a two-sided 95% interval.
+Z95 = 1.959963984540054
+
+
+def direction(table: FitTable, a: str, b: str, statistic: str) -> tuple[float, float, float] | None:
+    """``mean_a - mean_b`` of ``statistic`` in our trials, with its 95% interval (normal,
+    the unfloored sample SDs: ``Z95 * sqrt(sd_a**2 / n_a + sd_b**2 / n_b)``); None if a
+    policy has no value."""
+    rows = {(r.policy, r.statistic): r.ours for r in table.rows}
+    sa, sb = rows.get((a, statistic)), rows.get((b, statistic))
+    if sa is None or sb is None:
+        return None
+    diff = sa.mean - sb.mean
+    half = Z95 * math.sqrt(sa.sd**2 / sa.n + sb.sd**2 / sb.n)
+    return diff, diff - half, diff + half
+
+
+def direction_lines(table: FitTable) -> list[str]:
+    """Ours against the authors' direction, one line a pair of policies and statistic."""
+    authors = {(r.policy, r.statistic): r.authors for r in table.rows}
+    lines = []
+    for a, b in DIRECTIONS:
+        for stat in DIRECTION_STATISTICS:
+            found = direction(table, a, b, stat)
+            ta, tb = authors.get((a, stat)), authors.get((b, stat))
+            if found is None or ta is None or tb is None:
+                continue
+            diff, low, high = found
+            lines.append(f"{a} - {b} {stat}: {diff:+.1f} [{low:+.1f}, {high:+.1f}] "
+                         f"(authors {ta.mean - tb.mean:+.1f})")  # fmt: skip
+    return lines
 
 
 def write_result(result: CalibrationResult, out: Path) -> list[Path]:

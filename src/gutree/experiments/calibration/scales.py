@@ -147,6 +147,36 @@ FITTED_WORLDS: dict[str, FittedWorld] = {
 }
 
 
+def parse_fields(text: str, flag: str = "--set") -> dict[str, object]:
+    """``"alien_guard=false,body_passes=0"`` -> ``{"alien_guard": False, "body_passes": 0}``
+    (each value read as a YAML scalar); a malformed item is a ConfigError naming ``flag``."""
+    import yaml
+
+    out: dict[str, object] = {}
+    for item in (x.strip() for x in text.split(",")):
+        name, sep, raw = item.partition("=")
+        name = name.strip()
+        if not sep or not name or not raw.strip():
+            raise ConfigError(f"{flag}: must be comma-separated field=value items, got {text!r}")
+        if name in out:
+            raise ConfigError(f"{flag}: {name} given twice")
+        out[name] = yaml.safe_load(raw.strip())
+    return out
+
+
+def changed_world(world: FittedWorld, changes: Mapping[str, object]) -> FittedWorld:
+    """``world`` with some of its fixed fields changed (an ablation: one rule switched off);
+    an unknown field or a bad value is the config's ConfigError, naming it; a field that is
+    one of the world's free scales is refused (give it as a scale)."""
+    scaled = sorted(set(changes) & {f for s in world.scales for f in s.fields})
+    if scaled:
+        raise ConfigError(f"--set: {', '.join(scaled)} is a free scale of {world.name}; "
+                          "give it with --evaluate")  # fmt: skip
+    fields = {**world.fields, **changes}
+    ExploreConfig.from_dict(fields)  # names the bad field
+    return FittedWorld(world.name, fields, world.scales, world.objective)
+
+
 def fitted_world(name: str, flag: str = "--world") -> FittedWorld:
     """The world called ``name``, or a ConfigError naming ``flag`` and the choices."""
     if name not in FITTED_WORLDS:

@@ -91,8 +91,13 @@ class Params(NamedTuple):
 INDEX = Params(*range(len(Params._fields)))
 
 #: ``Params`` fields that are not config fields (computed by :func:`pack_params`).
-DERIVED = ("retreat_clear_ticks", "disengage_rule", "watch_hp", "watch_energy",
-           "alien_engage_range")
+DERIVED = (
+    "retreat_clear_ticks",
+    "disengage_rule",
+    "watch_hp",
+    "watch_energy",
+    "alien_engage_range",
+)
 
 
 def retreat_clear_ticks(c: ExploreConfig) -> int:

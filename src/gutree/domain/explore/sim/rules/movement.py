@@ -173,7 +173,9 @@ def _band_point(i, pos, p, tx, ty, cx, cy):  # type: ignore[no-untyped-def]
         vx, vy, r = _unit(cx - tx, cy - ty)
     if r == 0.0:
         vx, vy = -1.0, 0.0
-    stand = max(0.9 * p[I.explorer_attack_range], p[I.explorer_body_radius] + p[I.alien_body_radius])
+    stand = max(
+        0.9 * p[I.explorer_attack_range], p[I.explorer_body_radius] + p[I.alien_body_radius]
+    )
     dx, dy = tx + vx * stand, ty + vy * stand
     route = math.hypot(dx - pos[i, 0], dy - pos[i, 1])
     return dx, dy, min(p[I.explorer_sensing_range], route)
