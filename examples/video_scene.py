@@ -108,7 +108,7 @@ def play(world: str, seed: int, trace_every: int = 0) -> tuple[dict[str, Any], S
         "engaged_at_once": {
             "median": float(np.median(engaged)) if engaged else 0.0,
             "largest": int(max(engaged)) if engaged else 0,
-        },  # fmt: skip
+        },
         "fight_spacing_ratio": ratio,
         "explorers_lost": result.explorers_lost,
         "aliens_killed": result.aliens_killed,
