@@ -100,6 +100,26 @@ BAD: dict[str, tuple[list[str], str, dict[str, str]]] = {
         "--out: cannot create directory afile/fit: afile is not a directory",
         {"afile": ""},
     ),
+    "set an unknown field": (
+        [*TINY, "--evaluate", "step_length=0.1", "--set", "alien_guardd=false"],
+        "ExploreConfig: unknown key(s) ['alien_guardd']; allowed keys are",
+        {},
+    ),
+    "set a bad value": (
+        [*TINY, "--evaluate", "step_length=0.1", "--set", "body_passes=-2"],
+        "ExploreConfig.body_passes: must be >= 0, got -2",
+        {},
+    ),
+    "set a free scale": (
+        [*TINY, "--evaluate", "step_length=0.1", "--set", "step_length=0.2"],
+        "--set: step_length is a free scale of explore_v0; give it with --evaluate",
+        {},
+    ),
+    "set not field=value": (
+        [*TINY, "--evaluate", "step_length=0.1", "--set", "alien_guard"],
+        "--set: must be comma-separated field=value items, got 'alien_guard'",
+        {},
+    ),
     "zero trials": (
         ["calibrate", "--trials", "0"],
         "Invalid value for '--trials': Input should be greater than or equal to 1",
@@ -134,7 +154,7 @@ def test_bad_input_is_one_error_line_and_exit_2(
         "gutree.experiments.calibration.evaluate.default_trial_fn", lambda: _no_trial
     )
     code, _, err = run_cli(argv, capsys)
-    assert err == f"error: {message}\n"
+    assert err.startswith(f"error: {message}") and err.count("\n") == 1
     assert code == 2
 
 
@@ -150,7 +170,14 @@ def test_a_tiny_fit_prints_the_table_and_writes_its_files(
     assert "3 of 3 evaluations" in lines[0]
     assert lines[1].startswith("scales: map_scale=")
     assert sum(1 for line in lines if line.startswith(("gut-fc ", "qmix-greedy ", "gut-nc "))) == 18
-    assert lines[-1].startswith("objective ") and "over 18 of 18 statistics" in lines[-1]
+    objective = next(line for line in lines if line.startswith("objective "))
+    assert "over 18 of 18 statistics" in objective
+    assert lines[-1].startswith("orders a trial (attack + defend; not in the count): gut-fc ")
+    directions = [line for line in lines if line.startswith("direction: ")]
+    assert [d.split(":")[1].strip() for d in directions] == [
+        "gut-fc - qmix-greedy explorers_lost", "gut-fc - qmix-greedy aliens_killed",
+        "gut-fc - gut-nc explorers_lost", "gut-fc - gut-nc aliens_killed",
+    ]  # fmt: skip
     data = json.loads((out / "calibration.json").read_text())
     assert data["mode"] == "fit" and data["seed"] == 4 and data["budget"] == 3
     assert len(data["evaluations"]) == 3 and data["terms"] == 18
@@ -238,3 +265,23 @@ def test_a_scan_covers_the_box_and_its_points_are_evaluations(
     code, stdout, err = run_cli([*TINY, "--seed", "4", "--evaluate", values, "--json"], capsys)
     assert code == 0, err
     assert json.loads(stdout)["objective"] == pytest.approx(float(p["objective"]), rel=1e-12)
+
+
+@pytest.mark.usefixtures("fake_trials")
+def test_set_changes_the_world_the_trials_are_played_in(
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    seen: list[dict[str, object]] = []
+    from gutree.experiments.calibration import evaluate
+
+    fake = evaluate.default_trial_fn()
+
+    def spy(spec: TrialSpec) -> dict[str, object]:
+        seen.append(dict(spec.overrides))
+        return fake(spec)
+
+    monkeypatch.setattr(evaluate, "default_trial_fn", lambda: spy)
+    argv = [*TINY, "--evaluate", "step_length=0.1", "--set", "needs_events=true,disengage=survivors"]
+    code, _, err = run_cli(argv, capsys)
+    assert code == 0, err
+    assert seen and all(o["needs_events"] is True and o["disengage"] == "survivors" for o in seen)

@@ -130,3 +130,45 @@ def test_a_single_trial_has_sd_zero_and_the_floor() -> None:
     assert summarise(STATISTICS[3], []) is None
     with pytest.raises(ValueError, match="n: must be >= 1"):
         floored_se(1.0, 0, 1.0)
+
+
+def test_the_count_objective_counts_the_disagreeing_and_caps_the_rest() -> None:
+    table = fit_table({"gut-fc": OURS}, {"gut-fc": AUTHORS})
+    capped = math.fsum(min(v, 4.0) for v in BY_HAND.values())
+    # aliens killed (z^2 6.0) and the attack share (z^2 5.6) disagree
+    assert table.agree == 4
+    assert table.capped == pytest.approx(capped, rel=1e-12)
+    assert table.count_objective == pytest.approx(200.0 + capped, rel=1e-12)
+    assert table.value("count") == table.count_objective
+    assert table.value("sum-z2") == table.objective
+    with pytest.raises(ValueError, match=r"^objective: must be one of sum-z2, count, got 'x'$"):
+        table.value("x")
+
+
+def _shifted(z: list[float]) -> Any:
+    """A fit table whose rows have the given z (ours shifted from the authors' means)."""
+    from gutree.experiments.calibration.objective import FitRow, FitTable, Summary
+
+    rows = []
+    for k, zk in enumerate(z):
+        theirs = Summary(n=1, mean=0.0, sd=0.0, se=1.0 / math.sqrt(2.0))
+        ours = Summary(n=1, mean=zk, sd=0.0, se=1.0 / math.sqrt(2.0))
+        rows.append(FitRow("p", f"s{k}", ours, theirs))
+    return FitTable(tuple(rows))
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_more_agreeing_statistics_always_give_a_smaller_count_objective(seed: int) -> None:
+    import numpy as np
+
+    rng = np.random.default_rng(seed)
+    a, b = (_shifted(list(rng.normal(0.0, 3.0, size=18))) for _ in range(2))
+    if a.agree != b.agree:
+        more, fewer = (a, b) if a.agree > b.agree else (b, a)
+        assert more.count_objective < fewer.count_objective
+    # while the sum of z^2 need not follow the count: a far outlier outweighs it
+    outlier = _shifted([0.0] * 17 + [30.0])
+    spread = _shifted([2.5] * 18)
+    assert outlier.agree > spread.agree
+    assert outlier.count_objective < spread.count_objective
+    assert outlier.objective > spread.objective

@@ -120,9 +120,19 @@ def test_the_explore_v1_scales_sit_on_explore_v1_and_keep_its_layout() -> None:
         config = spec_config(spec)
         assert config == ExploreConfig.explore_v1(**values)
         assert config.world == "explore_v1"
-    assert set(FITTED_WORLDS) == {"explore_v0", "explore_v1"}
-    with pytest.raises(ConfigError, match=r"--world: must be one of explore_v0, explore_v1"):
-        fitted_world("explore_v2")
+    assert set(FITTED_WORLDS) == {"explore_v0", "explore_v1", "explore_v2"}
+    with pytest.raises(ConfigError, match=r"--world: must be one of explore_v0, explore_v1, "
+                       "explore_v2, got 'explore_v3'"):  # fmt: skip
+        fitted_world("explore_v3")
+
+
+def test_the_explore_v2_scales_sit_on_explore_v2_and_its_fit_counts() -> None:
+    world = fitted_world("explore_v2")
+    assert world.base() == ExploreConfig.explore_v2()
+    assert world.objective == "count"
+    assert default_scales(world.scales) == {
+        s.name: getattr(ExploreConfig.explore_v2(), s.name) for s in world.scales
+    }
 
 
 def test_a_scan_takes_each_grid_and_evenly_spaced_distinct_values() -> None:

@@ -148,7 +148,7 @@ def direction_lines(table: FitTable) -> list[str]:
             if found is None or ta is None or tb is None:
                 continue
             diff, low, high = found
-            lines.append(f"{a} - {b} {stat}: {diff:+.1f} [{low:+.1f}, {high:+.1f}] "
+            lines.append(f"direction: {a} - {b} {stat}: {diff:+.1f} [{low:+.1f}, {high:+.1f}] "
                          f"(authors {ta.mean - tb.mean:+.1f})")  # fmt: skip
     return lines
 
