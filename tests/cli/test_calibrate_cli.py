@@ -281,7 +281,13 @@ def test_set_changes_the_world_the_trials_are_played_in(
         return fake(spec)
 
     monkeypatch.setattr(evaluate, "default_trial_fn", lambda: spy)
-    argv = [*TINY, "--evaluate", "step_length=0.1", "--set", "needs_events=true,disengage=survivors"]
+    argv = [
+        *TINY,
+        "--evaluate",
+        "step_length=0.1",
+        "--set",
+        "needs_events=true,disengage=survivors",
+    ]
     code, _, err = run_cli(argv, capsys)
     assert code == 0, err
     assert seen and all(o["needs_events"] is True and o["disengage"] == "survivors" for o in seen)

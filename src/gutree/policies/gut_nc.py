@@ -28,7 +28,8 @@ from gutree.policies.base import PolicyBase
 from gutree.policies.communication import closed_lists
 from gutree.policies.knowledge import batched_summary, own_rows
 from gutree.policies.orders import OrderBuilder, choice_targets, formation_codes, row_groups
-from gutree.policies.readings import NC_READINGS, known_aliens, member_rows, parts
+from gutree.policies.readings import EVENTS, NC_READINGS, known_aliens, member_rows, parts
+from gutree.policies.timing import OwnEvents, deciding
 
 if TYPE_CHECKING:
     from gutree.domain.explore.config import ExploreConfig
@@ -40,11 +41,14 @@ class GutNC(PolicyBase):
     knowledge reading is the world's (``ExploreConfig.nc_reading``, set at ``reset``)."""
 
     reading: str = field(default=NC_READINGS[0], init=False)
+    events: str = field(default=EVENTS[0], init=False)
+    memory: OwnEvents = field(default_factory=OwnEvents, init=False, repr=False)
 
     def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
-        """Reset the information model; take the world's knowledge reading."""
+        """Reset the information model; take the world's knowledge reading and timing."""
         super().reset(config, rng)
-        self.reading = config.nc_reading
+        self.reading, self.events = config.nc_reading, config.nc_events
+        self.memory.reset(config.n_explorers, config.n_aliens)
 
     @property
     def name(self) -> str:
@@ -59,9 +63,13 @@ class GutNC(PolicyBase):
         n_part, m_part = parts(self.reading)
         local = closed_lists(view.observation_graph, alive)
         known = known_aliens(view, local, m_part)
-        deciders = np.flatnonzero(alive & known.any(axis=1))
+        decided = deciding(self.events, self.memory, view, known, self.needs_config)
+        now = alive if decided is None else decided
+        if decided is not None:
+            out.keep(alive & ~decided)
+        deciders = np.flatnonzero(now & known.any(axis=1))
         if deciders.size == 0:
-            return out.build(self.needs_config)
+            return out.build(self.needs_config, decided)
         members = member_rows(local, n_part, deciders, view.n_explorers)
         own = own_rows(deciders, view.n_explorers)  # HP_uc: its own hits (it talks to nobody)
         batch, ids = batched_summary(view, members, known[deciders], self.info, rng, own)
@@ -73,4 +81,4 @@ class GutNC(PolicyBase):
         out.formation[deciders] = formation_codes(choices)
         out.group[deciders] = group
         out.target[deciders] = targets[np.arange(deciders.size), group]
-        return out.build(self.needs_config)
+        return out.build(self.needs_config, decided)

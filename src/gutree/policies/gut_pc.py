@@ -37,7 +37,8 @@ from gutree.policies.communication import (
 )
 from gutree.policies.knowledge import batched_summary
 from gutree.policies.orders import OrderBuilder, formation_codes
-from gutree.policies.readings import LOCAL_READINGS, known_aliens, member_rows, parts
+from gutree.policies.readings import EVENTS, LOCAL_READINGS, known_aliens, member_rows, parts
+from gutree.policies.timing import OwnEvents, deciding
 
 if TYPE_CHECKING:
     from gutree.domain.explore.config import ExploreConfig
@@ -49,11 +50,14 @@ class GutPC(PolicyBase):
     knowledge reading is QMIX-greedy's, the world's ``ExploreConfig.local_reading``."""
 
     reading: str = field(default=LOCAL_READINGS[0], init=False)
+    events: str = field(default=EVENTS[0], init=False)
+    memory: OwnEvents = field(default_factory=OwnEvents, init=False, repr=False)
 
     def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
-        """Reset the information model; take the world's knowledge reading."""
+        """Reset the information model; take the world's knowledge reading and timing."""
         super().reset(config, rng)
-        self.reading = config.local_reading
+        self.reading, self.events = config.local_reading, config.local_events
+        self.memory.reset(config.n_explorers, config.n_aliens)
 
     @property
     def name(self) -> str:
@@ -71,9 +75,14 @@ class GutPC(PolicyBase):
         known = known_aliens(view, local, m_part)
         informed = alive & known.any(axis=1)
         out.comm[:] = agreement_rounds(labels, rounds, informed)
+        decided = deciding(self.events, self.memory, view, known, self.needs_config)
+        if decided is not None:  # a component agrees again when one of its members has an event
+            decided = alive & np.isin(labels, labels[decided])
+            out.keep(alive & ~decided)
+            informed &= decided
         deciders = np.flatnonzero(informed)
         if deciders.size == 0:
-            return out.build(self.needs_config)
+            return out.build(self.needs_config, decided)
         members = member_rows(local, n_part, deciders, view.n_explorers)
         batch, _ = batched_summary(view, members, known[deciders], self.info, rng)
         choices = decide_batch(batch, self.needs_config, self.rule, rng, self.decision_model)
@@ -85,7 +94,7 @@ class GutPC(PolicyBase):
         hp = np.asarray(view.alien_hp, dtype=np.float64)
         form, targets = agree(comps.indptr, comps.indices, known, hp, formation, groups)
         out.engage_rows(comps, form, targets)
-        return out.build(self.needs_config)
+        return out.build(self.needs_config, decided)
 
 
 @compiled

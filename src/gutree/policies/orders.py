@@ -142,8 +142,17 @@ class OrderBuilder:
         self.group[idx] = groups
         self.target[idx] = np.asarray(targets, dtype=np.int64)[row, groups]
 
-    def build(self, needs: NeedsConfig) -> ExplorerOrders:
-        """Gate engaged explorers by their needs, zero the dead, return valid orders."""
+    def keep(self, explorers: BoolArray) -> None:
+        """``explorers`` keep the orders in force (formation, target, group): they did not
+        decide now (:mod:`gutree.policies.timing`)."""
+        v = self.view
+        self.formation[explorers] = np.asarray(v.formation)[explorers]
+        self.target[explorers] = np.asarray(v.target)[explorers]
+        self.group[explorers] = np.asarray(v.group)[explorers]
+
+    def build(self, needs: NeedsConfig, decided: BoolArray | None = None) -> ExplorerOrders:
+        """Gate engaged explorers by their needs, zero the dead, return valid orders
+        (``decided``: who decided now, ``ExplorerOrders.decided``; None: everyone)."""
         v = self.view
         alive = np.asarray(v.alive, dtype=bool)
         move = np.full(v.n_explorers, ADVANCE, dtype=np.int64)
@@ -164,7 +173,7 @@ class OrderBuilder:
         self.target[dead] = -1
         self.group[dead] = 0
         self.comm[dead] = 0
-        orders = ExplorerOrders(self.formation, self.target, self.group, self.comm, move)
+        orders = ExplorerOrders(self.formation, self.target, self.group, self.comm, move, decided)
         orders.validate(v.n_explorers, v.n_aliens)
         return orders
 

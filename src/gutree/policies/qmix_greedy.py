@@ -36,7 +36,8 @@ from gutree.policies.communication import Lists, closed_lists
 from gutree.policies.info import AlienEstimates
 from gutree.policies.knowledge import ENERGY_FLOOR, estimates_for, member_sums
 from gutree.policies.orders import OrderBuilder
-from gutree.policies.readings import LOCAL_READINGS, known_aliens, member_rows, parts
+from gutree.policies.readings import EVENTS, LOCAL_READINGS, known_aliens, member_rows, parts
+from gutree.policies.timing import OwnEvents, deciding
 
 if TYPE_CHECKING:
     from gutree.domain.explore.config import ExploreConfig
@@ -54,11 +55,14 @@ class QmixGreedy(PolicyBase):
     attack_threshold: float = ATTACK_THRESHOLD
     #: the world's knowledge reading (``ExploreConfig.local_reading``, set at ``reset``)
     reading: str = field(default=LOCAL_READINGS[0], init=False)
+    events: str = field(default=EVENTS[0], init=False)
+    memory: OwnEvents = field(default_factory=OwnEvents, init=False, repr=False)
 
     def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
-        """Reset the information model; take the world's knowledge reading."""
+        """Reset the information model; take the world's knowledge reading and timing."""
         super().reset(config, rng)
-        self.reading = config.local_reading
+        self.reading, self.events = config.local_reading, config.local_events
+        self.memory.reset(config.n_explorers, config.n_aliens)
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -81,15 +85,19 @@ class QmixGreedy(PolicyBase):
         out.comm[:] = (local.sizes > 1).astype(np.int64)
         n_part, m_part = parts(self.reading)
         known = known_aliens(view, local, m_part)
-        deciders = np.flatnonzero(alive & known.any(axis=1))
+        decided = deciding(self.events, self.memory, view, known, self.needs_config)
+        now = alive if decided is None else decided
+        if decided is not None:
+            out.keep(alive & ~decided)
+        deciders = np.flatnonzero(now & known.any(axis=1))
         if deciders.size == 0:
-            return out.build(self.needs_config)
+            return out.build(self.needs_config, decided)
         mem, kn = member_rows(local, n_part, deciders, view.n_explorers), known[deciders]
         w = local_win_probability(view, mem, kn, self, rng)
         out.formation[deciders] = np.where(w >= self.attack_threshold, ATTACK, DEFEND)
         hp = np.where(kn, np.asarray(view.alien_hp)[None, :], np.inf)
         out.target[deciders] = np.argmin(hp, axis=1)
-        return out.build(self.needs_config)
+        return out.build(self.needs_config, decided)
 
 
 def local_win_probability(

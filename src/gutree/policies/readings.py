@@ -27,7 +27,7 @@ from __future__ import annotations
 import numpy as np
 import numpy.typing as npt
 
-from gutree.domain.explore.config import LOCAL_READINGS, NC_READINGS
+from gutree.domain.explore.config import EVENTS, LOCAL_READINGS, NC_READINGS
 from gutree.domain.explore.contract import ExplorerView
 from gutree.policies.communication import Lists
 from gutree.policies.knowledge import local_aliens, own_rows
@@ -64,4 +64,4 @@ def member_rows(local: Lists, n: str, deciders: IntArray, n_explorers: int) -> L
     return local.take(deciders)
 
 
-__all__ = ["LOCAL_READINGS", "NC_READINGS", "known_aliens", "member_rows", "parts"]
+__all__ = ["EVENTS", "LOCAL_READINGS", "NC_READINGS", "known_aliens", "member_rows", "parts"]

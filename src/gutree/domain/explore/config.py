@@ -40,6 +40,9 @@ LOCAL_READINGS = (
     "self-own",
     "self-engaging",
 )
+#: When GUT (NC) and QMIX-greedy / GUT (PC) decide (gutree.policies.timing): at every team
+#: event (explore_v0's and explore_v1's), or at the events of the explorer's own knowledge.
+EVENTS = ("team", "own")
 #: The world versions: explore_v0 (every explore_v1 rule off) and explore_v1.
 WORLDS = ("explore_v0", "explore_v1", "explore_v2")
 #: The Unity prototype's layout at scale 1 (docs/reference.md: start about 200 units from
@@ -238,6 +241,8 @@ class ExploreConfig:
     body_passes: int = 0
     nc_reading: str = "neighbours-perceived"
     local_reading: str = "neighbours-shared"
+    nc_events: str = "team"
+    local_events: str = "team"
     # timing
     step_limit: int = 60_000
     redecision_period: int = 0
@@ -422,7 +427,8 @@ def _validate_relations(cfg: ExploreConfig) -> None:
                     "the team)", cfg.patrol_arm)  # fmt: skip
     if not 0 <= cfg.disengage_fraction < 1:
         raise _fail("disengage_fraction", "in [0, 1)", cfg.disengage_fraction)
-    for name, allowed in (("nc_reading", NC_READINGS), ("local_reading", LOCAL_READINGS)):
+    for name, allowed in (("nc_reading", NC_READINGS), ("local_reading", LOCAL_READINGS),
+                          ("nc_events", EVENTS), ("local_events", EVENTS)):  # fmt: skip
         if getattr(cfg, name) not in allowed:
             raise _fail(name, f"one of {', '.join(allowed)}", getattr(cfg, name))
     if cfg.body_passes > 64:

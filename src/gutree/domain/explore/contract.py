@@ -305,6 +305,11 @@ class ExplorerOrders:
     move : (n_e,) int
         ADVANCE (0; engage the target, else head for the treasure), RETREAT (1; back
         towards the start, no attack) or HOLD (2; stay, attack in range).
+    decided : (n_e,) bool or None
+        Optional: which explorers made a decision now (the others' orders are the ones in
+        force, given again). ``None`` (the default) means every explorer decided. Only the
+        decision counts of the result read it (``attack_orders``, ``defend_orders``: the
+        orders a trial gives, as the authors' records count them).
     """
 
     formation: IntArray
@@ -312,6 +317,7 @@ class ExplorerOrders:
     group: IntArray
     comm_rounds: IntArray
     move: IntArray
+    decided: BoolArray | None = None
 
     def validate(self, n_explorers: int, n_aliens: int) -> None:
         """Raise ValueError naming the field if a shape or a value is out of range.
@@ -319,6 +325,11 @@ class ExplorerOrders:
         One vectorised check (the five arrays stacked, one min and one max per row); only
         when it fails are the fields checked one by one for the message.
         """
+        if self.decided is not None:
+            d = self.decided
+            if type(d) is not np.ndarray or d.dtype != np.bool_ or d.shape != (n_explorers,):
+                raise ValueError(f"ExplorerOrders.decided: must be None or a bool array of "
+                                 f"shape ({n_explorers},)")  # fmt: skip
         arrays = (self.formation, self.target, self.group, self.comm_rounds, self.move)
         if all(
             type(a) is np.ndarray and a.shape == (n_explorers,) and a.dtype == np.int64

@@ -265,7 +265,8 @@ class Simulator:
             s.energy[:n_e] = new_e
             s.counters[C_COMM] += float(rounds.sum())
         s.counters[C_DECISIONS] += 1.0
-        attack, defend = engaged_by_formation(s.alive, orders.target, orders.formation, n_e)
+        counted = s.alive if orders.decided is None else s.alive[:n_e] & orders.decided
+        attack, defend = engaged_by_formation(counted, orders.target, orders.formation, n_e)
         s.counters[C_ATTACK_ORDERS] += attack
         s.counters[C_DEFEND_ORDERS] += defend
         s.counters[C_LAST_DEC] = float(s.tick)
