@@ -152,10 +152,15 @@ class CandidateEvaluator:
                  scales: Sequence[FreeScale] = FREE_SCALES,
                  decision_model: str = "paper",
                  world_fields: Mapping[str, Any] | None = None,
-                 objective: str = "sum-z2") -> None:  # fmt: skip
+                 objective: str = "sum-z2",
+                 readings: Mapping[str, Sequence[Mapping[str, Any]]] | None = None,
+                 ) -> None:  # fmt: skip
         self.pool, self.trials, self.seed, self.scales = pool, trials, seed, scales
         self.decision_model = decision_model
         self.objective_name = check_objective(objective)
+        self.readings = {p: tuple(dict(c) for c in cs) for p, cs in (readings or {}).items()}
+        #: each candidate's reading picked per policy (the policies with a choice)
+        self.picks: dict[tuple[tuple[str, Value], ...], dict[str, dict[str, Any]]] = {}
         #: each candidate's mean orders a trial (attack + defend) per policy
         self.orders: dict[tuple[tuple[str, Value], ...], dict[str, float]] = {}
         self.world_fields = dict(world_fields or {})
@@ -166,13 +171,42 @@ class CandidateEvaluator:
         """The candidate's fit table (its trials run once, then remembered)."""
         key = tuple((s.name, values[s.name]) for s in self.scales)
         if key not in self.tables:
-            specs = candidate_specs(values, self.trials, self.seed, self.scales,
-                                    decision_model=self.decision_model,
-                                    world_fields=self.world_fields)  # fmt: skip
-            grouped = by_policy(self.pool.run(specs))
+            grouped, picks = self._play(values)
             self.tables[key] = fit_table(grouped, self.authors)
             self.orders[key] = mean_orders(grouped)
+            self.picks[key] = picks
         return self.tables[key]
+
+    def _play(self, values: Mapping[str, Value]) -> tuple[dict[str, list[Record]],
+                                                          dict[str, dict[str, Any]]]:  # fmt: skip
+        """Every policy's trials under each of its readings (one batch for the pool), and
+        per policy the records of the reading of least objective on its own statistics."""
+        runs: list[tuple[str, dict[str, Any], int, int]] = []
+        specs: list[TrialSpec] = []
+        for policy in POLICIES:
+            for choice in self.readings.get(policy) or ({},):
+                fields = {**self.world_fields, **choice}
+                batch = candidate_specs(values, self.trials, self.seed, self.scales, (policy,),
+                                        self.decision_model, fields)  # fmt: skip
+                runs.append((policy, choice, len(specs), len(specs) + len(batch)))
+                specs += batch
+        records = self.pool.run(specs)
+        grouped: dict[str, list[Record]] = {}
+        picks: dict[str, dict[str, Any]] = {}
+        best: dict[str, float] = {}
+        for policy, choice, lo, hi in runs:
+            rows = by_policy(records[lo:hi], (policy,))
+            score = fit_table(rows, {policy: self.authors[policy]}).value(self.objective_name)
+            if policy not in best or score < best[policy]:
+                best[policy], grouped[policy] = score, rows[policy]
+                if policy in self.readings:
+                    picks[policy] = dict(choice)
+        return {p: grouped[p] for p in POLICIES}, picks
+
+    def picks_of(self, values: Mapping[str, Value]) -> dict[str, dict[str, Any]]:
+        """The readings the candidate picked per policy (run by :meth:`table`)."""
+        self.table(values)
+        return self.picks[tuple((s.name, values[s.name]) for s in self.scales)]
 
     def orders_of(self, values: Mapping[str, Value]) -> dict[str, float]:
         """The candidate's mean orders a trial per policy (run by :meth:`table`)."""

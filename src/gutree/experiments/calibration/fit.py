@@ -47,6 +47,8 @@ class CalibrationResult:
     objective: str = "sum-z2"
     #: per policy, our mean orders a trial (attack + defend), reported beside the 18
     orders: Mapping[str, float] = field(default_factory=dict)
+    #: per policy with a choice of readings, the one the candidate picked
+    readings: Mapping[str, Mapping[str, object]] = field(default_factory=dict)
 
 
 #: The world a fit is for when none is named.
@@ -78,14 +80,15 @@ def evaluate_scales(
     scales = world.scales if scales is None else scales
     with TrialPool(workers, trial_fn) as pool:
         evaluator = CandidateEvaluator(pool, trials, seed, scales, decision_model, world.fields,
-                                       world.objective)  # fmt: skip
+                                       world.objective, world.readings)  # fmt: skip
         table = evaluator.table(values)
         orders = evaluator.orders_of(values)
+        picks = evaluator.picks_of(values)
     point = tuple((s.name, values[s.name]) for s in scales)
     only = Evaluation(1, "evaluate", point, table.value(world.objective))
     return CalibrationResult(
         "evaluate", trials, seed, None, dict(values), table, (only,), decision_model, world.name,
-        world.objective, orders,
+        world.objective, orders, picks,
     )  # fmt: skip
 
 
@@ -110,10 +113,11 @@ def fit_scales(
         raise ConfigError(f"budget: must be >= 1, got {budget}")
     with TrialPool(workers, trial_fn) as pool:
         evaluator = CandidateEvaluator(pool, trials, seed, scales, decision_model, world.fields,
-                                       world.objective)  # fmt: skip
+                                       world.objective, world.readings)  # fmt: skip
         outcome = optimise(scales, evaluator.objective, budget, refine, on_evaluation)
         table = evaluator.table(outcome.best.values)
         orders = evaluator.orders_of(outcome.best.values)
+        picks = evaluator.picks_of(outcome.best.values)
     return CalibrationResult(
         "fit",
         trials,
@@ -126,4 +130,5 @@ def fit_scales(
         world.name,
         world.objective,
         orders,
+        picks,
     )

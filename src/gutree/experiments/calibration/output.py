@@ -63,6 +63,7 @@ def result_dict(result: CalibrationResult) -> dict[str, Any]:
         "sum_z2": table.objective,
         "terms": table.terms,
         "orders": dict(result.orders),
+        "readings": {p: dict(r) for p, r in result.readings.items()},
         "authors_orders": authors_orders(),
         "within_2se": table.agree,
         "rows": [row_dict(r) for r in table.rows],
@@ -107,6 +108,10 @@ def format_result(result: CalibrationResult) -> str:
             f"{t.objective:.3f} over {t.terms} of {len(t.rows)} statistics; {t.agree} of "
             f"{t.terms} within {AGREE_Z:g} combined standard errors"
         )
+    if result.readings:
+        lines.append("readings picked: " + "; ".join(
+            f"{p} " + ",".join(f"{k}={v}" for k, v in r.items())
+            for p, r in result.readings.items()))  # fmt: skip
     lines += direction_lines(result.table)
     if result.orders:
         theirs = authors_orders()
@@ -204,9 +209,11 @@ def scan_dict(result: ScanResult) -> dict[str, Any]:
             {
                 "index": p.index,
                 **p.values,
-                "objective": p.table.objective,
+                "objective": p.table.value(result.objective),
+                "sum_z2": p.table.objective,
                 "terms": p.table.terms,
                 "within_2se": p.table.agree,
+                **{f"{pol}:{k}": v for pol, r in p.readings.items() for k, v in r.items()},
                 **{_row_key(r): r.z for r in p.table.rows},
                 **{
                     _row_key(r, "ours"): None if r.ours is None else r.ours.mean
@@ -259,8 +266,17 @@ def format_scan(result: ScanResult) -> str:
                  f"(|z| <= {AGREE_Z:g} at one point or another)")  # fmt: skip
     for label, p in (("most agreeing", result.most_agreeing),
                      ("least objective", result.best_objective)):  # fmt: skip
-        lines.append(f"{label}: point {p.index} ({scales_text(p.scales)}): {p.table.agree} of "
-                     f"{p.table.terms} agree, objective {p.table.objective:.3f}")  # fmt: skip
+        picked = "".join(f"; {pol} " + ",".join(f"{k}={v}" for k, v in r.items())
+                         for pol, r in p.readings.items())  # fmt: skip
+        value = p.table.value(result.objective)
+        extra = (
+            ""
+            if result.objective == "sum-z2"
+            else f" ({result.objective}; sum of z^2 {p.table.objective:.3f})"
+        )
+        lines.append(f"{label}: point {p.index} ({scales_text(p.scales)}{picked}): "
+                     f"{p.table.agree} of {p.table.terms} agree, objective {value:.3f}"
+                     f"{extra}")  # fmt: skip
     return "\n".join(lines)
 
 

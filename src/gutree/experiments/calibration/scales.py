@@ -117,6 +117,19 @@ V2_SCALES: tuple[FreeScale, ...] = (
     FreeScale("alien_reaction_range", 14.0, 35.0, V2["alien_reaction_range"], digits=2),
     FreeScale("alien_leash", 0.0, 21.0, V2["alien_leash"], digits=2),
 )
+#: The knowledge readings explore_v2's fit picks from, per policy (docs/policies.md,
+#: "Knowledge readings"; the screen that left these: docs/calibration.md, "Readings
+#: picked by the fit"). GUT (FC) has one reading.
+V2_READINGS: dict[str, tuple[Mapping[str, object], ...]] = {
+    "gut-nc": tuple(
+        {"nc_reading": "neighbours-perceived", "nc_events": e} for e in ("team", "own")
+    ),
+    "qmix-greedy": tuple(
+        {"local_reading": r, "local_events": e}
+        for r in ("neighbours-shared", "neighbours-own")
+        for e in ("team", "own")
+    ),
+}
 #: The free scales of the default world (explore_v1).
 FREE_SCALES = V1_SCALES
 
@@ -133,6 +146,11 @@ class FittedWorld:
     scales: tuple[FreeScale, ...]
     #: the objective its fit minimises (``objective.OBJECTIVES``)
     objective: str = "sum-z2"
+    #: per policy, the readings the fit picks from (each a dict of the world's fields,
+    #: e.g. ``{"nc_reading": ..., "nc_events": ...}``): at every candidate each policy
+    #: plays each of its readings and keeps the one of least objective on its own six
+    #: statistics (docs/calibration.md, "Readings picked by the fit"); none: no choice
+    readings: Mapping[str, tuple[Mapping[str, object], ...]] = field(default_factory=dict)
 
     def base(self) -> ExploreConfig:
         """The world's config (its scales at their defaults)."""
@@ -143,7 +161,7 @@ class FittedWorld:
 FITTED_WORLDS: dict[str, FittedWorld] = {
     WORLDS[0]: FittedWorld(WORLDS[0], dict(V0), V0_SCALES),
     WORLDS[1]: FittedWorld(WORLDS[1], dict(V1), V1_SCALES),
-    WORLDS[2]: FittedWorld(WORLDS[2], dict(V2), V2_SCALES, objective="count"),
+    WORLDS[2]: FittedWorld(WORLDS[2], dict(V2), V2_SCALES, objective="count", readings=V2_READINGS),
 }
 
 
@@ -174,7 +192,7 @@ def changed_world(world: FittedWorld, changes: Mapping[str, object]) -> FittedWo
                           "give it with --evaluate")  # fmt: skip
     fields = {**world.fields, **changes}
     ExploreConfig.from_dict(fields)  # names the bad field
-    return FittedWorld(world.name, fields, world.scales, world.objective)
+    return FittedWorld(world.name, fields, world.scales, world.objective, world.readings)
 
 
 def fitted_world(name: str, flag: str = "--world") -> FittedWorld:

@@ -15,8 +15,8 @@ scan point and a fit's candidate with the same values give the same table.
 from __future__ import annotations
 
 import itertools
-from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -40,6 +40,8 @@ class ScanPoint:
     index: int
     scales: tuple[tuple[str, Value], ...]
     table: FitTable
+    #: per policy with a choice of readings, the one this point picked
+    readings: Mapping[str, Mapping[str, object]] = field(default_factory=dict)
 
     @property
     def values(self) -> dict[str, Value]:
@@ -157,10 +159,11 @@ def scan_scales(
     done = []
     with TrialPool(workers, trial_fn) as pool:
         evaluator = CandidateEvaluator(pool, trials, seed, world.scales, decision_model,
-                                       world.fields, world.objective)  # fmt: skip
+                                       world.fields, world.objective,
+                                       world.readings)  # fmt: skip
         for k, values in enumerate(grid, start=1):
             point = ScanPoint(k, tuple((s.name, values[s.name]) for s in world.scales),
-                              evaluator.table(values))  # fmt: skip
+                              evaluator.table(values), evaluator.picks_of(values))  # fmt: skip
             done.append(point)
             if on_point is not None:
                 on_point(point, len(grid))
