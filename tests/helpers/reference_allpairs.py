@@ -42,7 +42,12 @@ from gutree.domain.explore.sim import loop
 from gutree.domain.explore.sim.params import INDEX as I
 from gutree.domain.explore.sim.perception import _contacts_pairs, dist2, in_range
 from gutree.domain.explore.sim.rules import sense as rules_sense
-from gutree.domain.explore.sim.rules.bodies import MAX_PASSES, _overlapping, _push, _radius
+from gutree.domain.explore.sim.rules.bodies import (
+    _overlapping,
+    _push,
+    _radius,
+    pass_limit,
+)
 from gutree.domain.explore.sim.rules.units import _root
 from gutree.domain.explore.targeting import NEAREST, pick, rule_key
 
@@ -155,11 +160,12 @@ def _one_pass_all(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-unty
 @compiled
 def separate(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
     """Push overlapping bodies apart, every pass over every pair (the loop the contact
-    lists' passes must equal)."""
-    for k in range(MAX_PASSES):
+    lists' passes must equal), at most the world's passes (``bodies.pass_limit``)."""
+    limit = pass_limit(p)
+    for k in range(limit):
         if not _one_pass_all(pos, alive, p, polys_e, polys_a, n_e):
             return k
-    return MAX_PASSES
+    return limit
 
 
 def _with_phases(function: Any, **phases: Any) -> Any:

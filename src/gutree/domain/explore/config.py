@@ -23,7 +23,15 @@ from typing import Any, ClassVar
 from gutree.domain.explore.layout import layout_problem
 from gutree.domain.explore.registry.build import FROM_WORLD
 from gutree.domain.explore.registry.fields import ConfigFields
-from gutree.domain.explore.registry.parameters import DISENGAGE, LAYOUT_FIELDS, REACH, UNITY_LAYOUT
+from gutree.domain.explore.registry.parameters import (
+    DISENGAGE,
+    EVENTS,
+    LAYOUT_FIELDS,
+    LOCAL_READINGS,
+    NC_READINGS,
+    REACH,
+    UNITY_LAYOUT,
+)
 from gutree.domain.explore.registry.registry import REGISTRY, Registry
 from gutree.errors import ConfigError, check_known_keys
 
@@ -87,6 +95,12 @@ class ExploreConfig(ConfigFields):
     def explore_v1(cls, **changes: Any) -> ExploreConfig:
         """The explore_v1 world (the default), with ``changes`` applied."""
         return cls.from_world("explore_v1", **changes)
+
+    @classmethod
+    def explore_v2(cls, **changes: Any) -> ExploreConfig:
+        """The explore_v2 world (the authors' world as their video and dissertation show
+        it), with ``changes`` applied."""
+        return cls.from_world("explore_v2", **changes)
 
     @classmethod
     def explore_v0(cls, **changes: Any) -> ExploreConfig:
@@ -173,5 +187,6 @@ def _validate_layout(cfg: ExploreConfig) -> None:
         raise LayoutError(problem)
 
 
-__all__ = ["DISENGAGE", "LAYOUT_FIELDS", "REACH", "REFERENCE_TEAM", "UNITY_LAYOUT", "WORLDS",
-           "ExploreConfig", "LayoutError", "config_class"]  # fmt: skip
+__all__ = ["DISENGAGE", "EVENTS", "LAYOUT_FIELDS", "LOCAL_READINGS", "NC_READINGS", "REACH",
+           "REFERENCE_TEAM", "UNITY_LAYOUT", "WORLDS", "ExploreConfig", "LayoutError",
+           "config_class"]  # fmt: skip

@@ -107,6 +107,13 @@ class FittedWorld:
     name: str
     fields: Mapping[str, object]
     scales: tuple[FreeScale, ...]
+    #: the objective its fit minimises (``objective.OBJECTIVES``)
+    objective: str = "sum-z2"
+    #: per policy, the readings the fit picks from (each a dict of the world's fields,
+    #: e.g. ``{"nc_reading": ..., "nc_events": ...}``): at every candidate each policy
+    #: plays each of its readings and keeps the one of least objective on its own six
+    #: statistics (docs/calibration.md, "Readings picked by the fit"); none: no choice
+    readings: Mapping[str, tuple[Mapping[str, object], ...]] = field(default_factory=dict)
 
     def base(self) -> ExploreConfig:
         """The world's config (its scales at their defaults)."""
@@ -139,7 +146,9 @@ def world_scales(world: World, registry: Registry = REGISTRY) -> tuple[FreeScale
 
 #: The worlds ``gutree calibrate --world`` knows, by version name: every declared world.
 FITTED_WORLDS: dict[str, FittedWorld] = {
-    w.name: FittedWorld(w.name, {"world": w.name}, world_scales(w)) for w in REGISTRY.worlds
+    w.name: FittedWorld(w.name, {"world": w.name}, world_scales(w), w.objective,
+                        {p: tuple(dict(c) for c in cs) for p, cs in w.readings})
+    for w in REGISTRY.worlds
 }
 #: The free scales of explore_v0 (docs/calibration.md, "explore_v0").
 V0_SCALES: tuple[FreeScale, ...] = FITTED_WORLDS["explore_v0"].scales
@@ -147,6 +156,36 @@ V0_SCALES: tuple[FreeScale, ...] = FITTED_WORLDS["explore_v0"].scales
 V1_SCALES: tuple[FreeScale, ...] = FITTED_WORLDS["explore_v1"].scales
 #: The free scales of the default world.
 FREE_SCALES: tuple[FreeScale, ...] = FITTED_WORLDS[REGISTRY.default_world].scales
+
+
+def parse_fields(text: str, flag: str = "--set") -> dict[str, object]:
+    """``"alien_guard=false,body_passes=0"`` -> ``{"alien_guard": False, "body_passes": 0}``
+    (each value read as a YAML scalar); a malformed item is a ConfigError naming ``flag``."""
+    import yaml
+
+    out: dict[str, object] = {}
+    for item in (x.strip() for x in text.split(",")):
+        name, sep, raw = item.partition("=")
+        name = name.strip()
+        if not sep or not name or not raw.strip():
+            raise ConfigError(f"{flag}: must be comma-separated field=value items, got {text!r}")
+        if name in out:
+            raise ConfigError(f"{flag}: {name} given twice")
+        out[name] = yaml.safe_load(raw.strip())
+    return out
+
+
+def changed_world(world: FittedWorld, changes: Mapping[str, object]) -> FittedWorld:
+    """``world`` with some of its fixed fields changed (an ablation: one rule switched off);
+    an unknown field or a bad value is the config's ConfigError, naming it; a field that is
+    one of the world's free scales is refused (give it as a scale)."""
+    scaled = sorted(set(changes) & {f for s in world.scales for f in s.fields})
+    if scaled:
+        raise ConfigError(f"--set: {', '.join(scaled)} is a free scale of {world.name}; "
+                          "give it with --evaluate")  # fmt: skip
+    fields = {**world.fields, **changes}
+    ExploreConfig.from_dict(fields)  # names the bad field
+    return FittedWorld(world.name, fields, world.scales, world.objective, world.readings)
 
 
 def fitted_world(name: str, flag: str = "--world") -> FittedWorld:

@@ -257,6 +257,71 @@ PARAMETERS: tuple[Parameter, ...] = (
               "of 1 + 3k abreast (bounded arms, more arrows for larger teams)", RULES, low=0,
               high=10, note="0: one arrow, arms of a third of the team", switch=True,
               vectors=("sim",)),
+    # -------------------------------- explore_v2's rules (docs/explore-domain.md, evidence)
+    Parameter("alien_guard", bool, False, "", "Video facts 3, 5, 8 (aliens wait at their "
+              "posts, engage one or two at a time, do not join a neighbour's fight, stay as "
+              "the team walks on) and the dissertation's Robotarium text (\"guarding the "
+              "corresponding areas\", pp. 132-136): an alien takes and keeps as its target "
+              "only an explorer within alien_reaction_range, never goes farther than "
+              "alien_leash from its post (its start) and walks back to it without a target "
+              "(sim/rules/movement.py, sense.py)", RULES, switch=True, vectors=("sim",)),
+    Parameter("alien_reaction_range", float, 30.0, MU, "Cal, a free scale (with alien_guard): "
+              "the range within which a guarding alien reacts to an explorer, centre to "
+              "centre (unused without alien_guard: aliens react within their sensing range)",
+              RULES, low=0.0, open_low=True,
+              read_by="sim/params.py, as alien_engage_range (with alien_guard)",
+              free=Box(14.0, 35.0, digits=2, why="2 to 5 patrol spacings of 7: the alien in a "
+                       "fight is within 3 explorer spacings of the team, those 5 or more "
+                       "away never react (video fact 5); the explorers switch to attack at "
+                       "2-2.5 spacings (fact 4), so a later reaction is hit before it reacts")),
+    Parameter("alien_leash", float, 0.0, MU, "Cal, a free scale (with alien_guard): how far "
+              "from its post a guarding alien may follow its target", RULES, low=0.0,
+              vectors=("sim",),
+              free=Box(0.0, 21.0, digits=2, why="0 to 3 patrol spacings: no pursuit, the "
+                       "alien nearest the team stays as it walks away (video fact 8); "
+                       "aliens do close in on explorers in the NC and QMIX trials "
+                       "(dissertation p. 124); 3 spacings is the engaged alien's distance "
+                       "to the team (fact 5)")),
+    Parameter("attack_band", bool, False, "", "Video fact 6 (the team tightens into a "
+              "shallow band on the near side of the alien, never around it) and the "
+              "dissertation p. 128 (attacking drones move towards the alien): an attacking "
+              "explorer out of reach closes in along the line from its target to itself to "
+              "slot_reach * explorer_reach; the bodies keep the band apart, no member waits "
+              "in a rear slot", RULES, switch=True, vectors=("sim",)),
+    Parameter("defend_away", bool, False, "", "The dissertation p. 128 (defending drones, "
+              "grouped in an ellipse, move away from the aliens): a defending unit keeps its "
+              "polygon and moves away from the alien it defends against until the polygon "
+              "is out of its reach, then heads for the treasure, sliding along the edge of "
+              "that reach while the treasure lies behind it (the route: Ours)", RULES,
+              switch=True, vectors=("sim",)),
+    Parameter("body_passes", int, 0, "passes", "Unity's physics resolves contacts with a "
+              "fixed number of solver iterations a step (its documented default, 6) and "
+              "tolerates the penetration left over: with bodies, at most this many passes a "
+              "tick; 0 is passes until no overlap is left (at most 64)", RULES, low=0,
+              high=64, note="0: passes until settled", switch=True, vectors=("sim",)),
+    Parameter("nc_reading", str, "neighbours-perceived", "", "Ours, a pick of the fit among "
+              "the readings the paper's text allows (docs/policies.md, \"Knowledge "
+              "readings\"): what GUT (NC) counts as its n (itself and the explorers it "
+              "perceives, or itself) and m (the aliens it perceives, or those engaging it)",
+              RULES, choices=("neighbours-perceived", "neighbours-engaging", "self-perceived",
+                              "self-engaging"),
+              read_by="the GUT (NC) policy (gutree.policies.readings)"),
+    Parameter("local_reading", str, "neighbours-shared", "", "Ours, a pick of the fit "
+              "(docs/policies.md): what QMIX-greedy and GUT (PC) count as their n and m "
+              "(m: the aliens any explorer it observes perceives, those it perceives, or "
+              "those engaging it)", RULES,
+              choices=("neighbours-shared", "neighbours-own", "neighbours-engaging",
+                       "self-shared", "self-own", "self-engaging"),
+              read_by="the QMIX-greedy and GUT (PC) policies (gutree.policies.readings)"),
+    Parameter("nc_events", str, "team", "", "Ours, a pick of the fit (docs/policies.md): GUT "
+              "(NC) decides at every team event (team) or only at the events of its own "
+              "knowledge (own: Algorithm 1 for an explorer that does not communicate)",
+              RULES, choices=("team", "own"),
+              read_by="the GUT (NC) policy (gutree.policies.timing)"),
+    Parameter("local_events", str, "team", "", "Ours, a pick of the fit: the same for "
+              "QMIX-greedy and GUT (PC) (own: the events of what it and the explorers it "
+              "observes know)", RULES, choices=("team", "own"),
+              read_by="the QMIX-greedy and GUT (PC) policies (gutree.policies.timing)"),
 )  # fmt: skip
 
 #: Slots of the tick loop's vector that no parameter fills as it is: ``sim/params.py``
@@ -271,6 +336,8 @@ SIM_DERIVED: tuple[tuple[str, str], ...] = (
     ("watch_hp", "the explorer policy's needs level for HP (its needs_watch), set by the "
      "simulator; -1 = not watched"),
     ("watch_energy", "the same for energy"),
+    ("alien_engage_range", "the range within which an alien takes and keeps its target: "
+     "alien_sensing_range, or alien_reaction_range with alien_guard"),
 )  # fmt: skip
 
 #: The records by name.
@@ -283,7 +350,14 @@ UNITY_LAYOUT: dict[str, float] = {n: float(PARAMETER[n].default) for n in LAYOUT
 DISENGAGE: tuple[str, ...] = PARAMETER["disengage"].choices
 #: How an attack range is measured (``reach``'s choices).
 REACH: tuple[str, ...] = PARAMETER["reach"].choices
+#: The knowledge readings of GUT (NC) and of QMIX-greedy / GUT (PC), and when they decide
+#: (``gutree.policies.readings``, ``gutree.policies.timing``; the first of each is the
+#: default, explore_v0's and explore_v1's).
+NC_READINGS: tuple[str, ...] = PARAMETER["nc_reading"].choices
+LOCAL_READINGS: tuple[str, ...] = PARAMETER["local_reading"].choices
+EVENTS: tuple[str, ...] = PARAMETER["nc_events"].choices
 
 
-__all__ = ["DISENGAGE", "LAYOUT_FIELDS", "PARAMETER", "PARAMETERS", "REACH", "SECTIONS",
-           "SIM_DERIVED", "UNITY_LAYOUT"]  # fmt: skip
+__all__ = ["DISENGAGE", "EVENTS", "LAYOUT_FIELDS", "LOCAL_READINGS", "NC_READINGS",
+           "PARAMETER", "PARAMETERS", "REACH", "SECTIONS", "SIM_DERIVED",
+           "UNITY_LAYOUT"]  # fmt: skip

@@ -59,6 +59,13 @@ class World:
         The other values it sets.
     free
         Its free scales, added to its base's (one of the same name replaces the base's).
+    objective
+        The objective its fit minimises (``sum-z2`` or ``count``,
+        ``gutree.experiments.calibration.objective``; not inherited).
+    readings
+        Per policy, the knowledge readings its fit picks from: ``(policy, (choice, ...))``
+        with each choice a tuple of ``(field, value)`` pairs (not inherited; none: the
+        policies play the world's own readings).
     """
 
     name: str
@@ -67,6 +74,8 @@ class World:
     rules: tuple[Change, ...] = ()
     values: tuple[Change, ...] = ()
     free: tuple[Free, ...] = ()
+    objective: str = "sum-z2"
+    readings: tuple[tuple[str, tuple[tuple[tuple[str, Value], ...], ...]], ...] = ()
 
     def own_changes(self) -> tuple[Change, ...]:
         """The changes this declaration writes (its rules, then its values)."""
