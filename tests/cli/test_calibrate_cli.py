@@ -104,7 +104,7 @@ BAD: dict[str, tuple[list[str], str, dict[str, str]]] = {
     ),
     "set a bad value": (
         [*TINY, "--evaluate", "step_length=0.1", "--set", "body_passes=-2"],
-        "ExploreConfig.body_passes: must be >= 0, got -2",
+        "ExploreConfig.body_passes: must be an integer in [0, 64]",
         {},
     ),
     "set a free scale": (

@@ -49,15 +49,26 @@ V1_CASES: tuple[Case, ...] = (
     ("gut-pc", "self", 0, 17),
     ("gut-nc@linear", "self", 0, 18),
 )
+#: The same in the explore_v2 world (its rules on and its frozen fit: docs/calibration.md).
+V2_CASES: tuple[Case, ...] = (
+    ("gut-fc", "self", 0, 21),
+    ("qmix-greedy", "self", 0, 22),
+    ("gut-nc", "self", 0, 23),
+    ("gut-pc", "qmix-greedy", 2, 24),
+    ("nearest", "self", 2, 25),
+    ("gut-nc@poly", "self", 0, 26),
+)
 #: Every trial case with its world.
 CASES: tuple[tuple[Case, str], ...] = (
     *((c, "explore_v0") for c in TRIAL_CASES),
     *((c, "explore_v1") for c in V1_CASES),
+    *((c, "explore_v2") for c in V2_CASES),
 )
 #: The traced trial of each world (explore_v0's is the record ``trace``).
 TRACE_CASES: dict[str, Case] = {
     "explore_v0": ("gut-fc", "self", 2, 11),
     "explore_v1": ("gut-fc", "self", 2, 19),
+    "explore_v2": ("gut-fc", "self", 2, 27),
 }
 #: The env rollout of each world: seed, steps.
 ENV_CASES: dict[str, tuple[int, int]] = {"explore_v0": (12, 50), "explore_v1": (20, 50)}

@@ -91,7 +91,7 @@ def test_a_parameter_added_to_the_registry_alone_reaches_everything() -> None:
         "step_length", "attack_period", "disengage_fraction", "defend_miss",
     ]  # fmt: skip
     row = next(r for r in parameter_tables(registry).splitlines() if "`defend_miss`" in r)
-    assert row.startswith("| `defend_miss` | 0 | 0 | 0.25 | a number in [0, 1) |")
+    assert row.startswith("| `defend_miss` | 0 | 0 | 0 | 0.25 | a number in [0, 1) |")
     assert "Ours: an example" in row and "kernels (sim)" in row
     assert "| `defend_miss` | `defend_miss` | [0, 0.5] | 0.25 |" in scale_tables(registry)
     assert "    defend_miss: float = ..." in stub(registry)
@@ -285,5 +285,5 @@ def test_a_config_knows_its_world_and_lists_what_differs() -> None:
             assert getattr(cfg, change.name) == change.value
     assert ExploreConfig() == ExploreConfig.from_world(REGISTRY.default_world)
     with pytest.raises(ConfigError, match=r"^ExploreConfig.world: must be one of explore_v0, "
-                       r"explore_v1, got 'explore_v9'$"):  # fmt: skip
+                       r"explore_v1, explore_v2, got 'explore_v9'$"):  # fmt: skip
         ExploreConfig.from_world("explore_v9")

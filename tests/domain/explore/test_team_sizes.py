@@ -11,10 +11,12 @@ from hypothesis import strategies as st
 from scipy.spatial import cKDTree
 
 from gutree.domain.explore import ExploreConfig, NearestExplorers, SelfInterestedAliens, Simulator
+from gutree.domain.explore.config import WORLDS
 from gutree.domain.explore.layout import layout_problem, start_positions
 from gutree.domain.explore.sim.world import initial_state
 from gutree.errors import ConfigError
 from gutree.limits import MAX_ALIENS, MAX_EXPLORERS
+from gutree.policies import EXPLORER_POLICIES, make_explorer_policy
 
 SIZES = st.one_of(st.integers(1, 40), st.integers(1, MAX_EXPLORERS))
 #: Worlds up to this many agents in all also play two ticks (bigger ones: the start only;
@@ -24,23 +26,39 @@ PLAYED_AGENTS = 2000
 
 @pytest.mark.slow
 @settings(max_examples=40)
-@given(SIZES, SIZES)
-def test_every_team_size_gets_a_valid_start_and_plays_past_tick_1(n_e: int, n_a: int) -> None:
+@given(SIZES, SIZES, st.sampled_from(WORLDS))
+def test_every_team_size_gets_a_valid_start_and_plays_past_tick_1(
+    n_e: int, n_a: int, world: str
+) -> None:
     n_a = min(n_a, MAX_ALIENS)
-    cfg = ExploreConfig.for_teams(n_e, n_a)
+    cfg = ExploreConfig.for_teams(n_e, n_a, world=world)
+    assert cfg.world == world
     assert layout_problem(cfg) is None
     pos = start_positions(cfg)
     assert pos.shape == (n_e, 2)
     assert (pos >= 0).all() and (pos[:, 0] <= cfg.map_width).all()
     d2 = (pos[:, 0] - cfg.treasure_x) ** 2 + (pos[:, 1] - cfg.treasure_y) ** 2
     assert (d2 > cfg.circling_radius**2).all()
-    if cfg.map_scale > 1.0:  # the scaled world keeps the explorers out of the alien zone
+    if world != "explore_v0":  # every later world keeps the explorers out of the alien zone
         assert pos[:, 0].max() < cfg.alien_zone_x_min
     if n_e + n_a > PLAYED_AGENTS:  # the start is checked at every size; ticks cost more
         return
     sim = Simulator(cfg, NearestExplorers(), SelfInterestedAliens(), 0)
     sim.step(2)
     assert not sim.done and sim.tick == 2
+
+
+@pytest.mark.parametrize("policy", EXPLORER_POLICIES)
+@pytest.mark.parametrize("world", ["explore_v1", "explore_v2"])
+def test_no_trial_of_any_policy_starts_won(world: str, policy: str) -> None:
+    """At 1 to 5,000 a side (the start only at the largest; two ticks played up to 500 a
+    side), every explorer policy's trial is running after its first ticks."""
+    for n_e, n_a in ((1, 1), (1, 40), (40, 1), (25, 25), (500, 500), (MAX_EXPLORERS, 1)):
+        cfg = ExploreConfig.for_teams(n_e, n_a, world=world)
+        sim = Simulator(cfg, make_explorer_policy(policy), SelfInterestedAliens(), 0)
+        assert not sim.done, (n_e, n_a)
+        sim.step(2)
+        assert not sim.done and sim.tick == 2, (n_e, n_a)
 
 
 def test_the_paper_cells_keep_the_default_map() -> None:

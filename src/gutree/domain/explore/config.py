@@ -137,7 +137,7 @@ class ExploreConfig(ConfigFields):
         arms, more arrows and rows for larger teams); if the arrows still reach the alien
         zone (many explorers against few aliens), the scale grows by 5% until they do not.
         ``changes`` apply on top (before scaling, a changed layout field is scaled too;
-        ``world`` picks the world, default explore_v1).
+        ``world`` picks the world, default the registry's default world).
         """
         base = {**changes, "n_explorers": n_explorers, "n_aliens": n_aliens}
         with contextlib.suppress(LayoutError):  # the teams outgrow it; other errors stand

@@ -146,8 +146,13 @@ def world_scales(world: World, registry: Registry = REGISTRY) -> tuple[FreeScale
 
 #: The worlds ``gutree calibrate --world`` knows, by version name: every declared world.
 FITTED_WORLDS: dict[str, FittedWorld] = {
-    w.name: FittedWorld(w.name, {"world": w.name}, world_scales(w), w.objective,
-                        {p: tuple(dict(c) for c in cs) for p, cs in w.readings})
+    w.name: FittedWorld(
+        w.name,
+        {"world": w.name},
+        world_scales(w),
+        w.objective,
+        {p: tuple(dict(c) for c in cs) for p, cs in w.readings},
+    )
     for w in REGISTRY.worlds
 }
 #: The free scales of explore_v0 (docs/calibration.md, "explore_v0").

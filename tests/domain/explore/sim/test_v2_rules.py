@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from crafted import make_crafted, order
 
 from gutree.domain.explore import (
     ADVANCE,
@@ -27,6 +26,7 @@ from gutree.domain.explore.sim.rules.formations import formation_offsets
 from gutree.domain.explore.sim.world import start_positions
 from gutree.errors import ConfigError
 from gutree.policies import make_alien_policy, make_explorer_policy
+from helpers.crafted import make_crafted, order
 
 #: explore_v1's bodies and reach, a step long enough for short scenes, explore_v0's map.
 WORLD = {"bodies": True, "reach": "surface", "formation_spacing": 7.0, "step_length": 0.3}
@@ -100,7 +100,7 @@ def _band(on: bool, n: int) -> np.ndarray:
 def test_an_attacking_band_closes_until_every_member_can_reach_its_target(on: bool) -> None:
     reach = attack_reaches(make_crafted([(20.0, 20.0)], [(90.0, 60.0)], **WORLD).config)
     d = _band(on, 20)
-    assert bool((d <= reach["explorer_attack_range"] + 1e-9).all()) is on
+    assert bool((d <= reach["explorer_reach"] + 1e-9).all()) is on
 
 
 def _defend(on: bool) -> list[tuple[float, float]]:
@@ -121,7 +121,7 @@ def test_a_defending_unit_moves_away_until_out_of_reach_then_walks_on(on: bool) 
     cfg = make_crafted([(20.0, 20.0)], [(90.0, 60.0)], **WORLD).config
     polygon = cfg.formation_spacing / (2 * np.sin(np.pi / 5))  # the pentagon's circumradius
     out = _defend(on)
-    escaped = bool(out[-1][1] >= attack_reaches(cfg)["alien_attack_range"] + polygon - 1e-6)
+    escaped = bool(out[-1][1] >= attack_reaches(cfg)["alien_reach"] + polygon - 1e-6)
     walked_on = bool(out[-1][0] > out[0][0] + 10.0)  # towards the treasure (x grows)
     assert escaped is on
     assert walked_on is on

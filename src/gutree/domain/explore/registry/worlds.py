@@ -62,7 +62,7 @@ EXPLORE_V1 = World(
 STEP, PERIOD, DISENGAGE_AT, REACTION, LEASH = 0.2606, 2, 0.187, 26.91, 14.39
 
 #: The video's and the dissertation's evidence, cited by explore_v2's changes.
-_VIDEO = "the authors' video (docs/explore-domain.md, \"The rules of explore_v2\")"
+_VIDEO = 'the authors\' video (docs/explore-domain.md, "The rules of explore_v2")'
 
 EXPLORE_V2 = World(
     "explore_v2",
