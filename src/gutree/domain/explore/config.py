@@ -23,7 +23,15 @@ from typing import Any, ClassVar
 from gutree.domain.explore.layout import layout_problem
 from gutree.domain.explore.registry.build import FROM_WORLD
 from gutree.domain.explore.registry.fields import ConfigFields
-from gutree.domain.explore.registry.parameters import DISENGAGE, LAYOUT_FIELDS, REACH, UNITY_LAYOUT
+from gutree.domain.explore.registry.parameters import (
+    DISENGAGE,
+    EVENTS,
+    LAYOUT_FIELDS,
+    LOCAL_READINGS,
+    NC_READINGS,
+    REACH,
+    UNITY_LAYOUT,
+)
 from gutree.domain.explore.registry.registry import REGISTRY, Registry
 from gutree.errors import ConfigError, check_known_keys
 
@@ -89,6 +97,12 @@ class ExploreConfig(ConfigFields):
         return cls.from_world("explore_v1", **changes)
 
     @classmethod
+    def explore_v2(cls, **changes: Any) -> ExploreConfig:
+        """The explore_v2 world (the authors' world as their video and dissertation show
+        it), with ``changes`` applied."""
+        return cls.from_world("explore_v2", **changes)
+
+    @classmethod
     def explore_v0(cls, **changes: Any) -> ExploreConfig:
         """The explore_v0 world (the first), with ``changes`` applied."""
         return cls.from_world("explore_v0", **changes)
@@ -123,7 +137,7 @@ class ExploreConfig(ConfigFields):
         arms, more arrows and rows for larger teams); if the arrows still reach the alien
         zone (many explorers against few aliens), the scale grows by 5% until they do not.
         ``changes`` apply on top (before scaling, a changed layout field is scaled too;
-        ``world`` picks the world, default explore_v1).
+        ``world`` picks the world, default the registry's default world).
         """
         base = {**changes, "n_explorers": n_explorers, "n_aliens": n_aliens}
         with contextlib.suppress(LayoutError):  # the teams outgrow it; other errors stand
@@ -173,5 +187,6 @@ def _validate_layout(cfg: ExploreConfig) -> None:
         raise LayoutError(problem)
 
 
-__all__ = ["DISENGAGE", "LAYOUT_FIELDS", "REACH", "REFERENCE_TEAM", "UNITY_LAYOUT", "WORLDS",
-           "ExploreConfig", "LayoutError", "config_class"]  # fmt: skip
+__all__ = ["DISENGAGE", "EVENTS", "LAYOUT_FIELDS", "LOCAL_READINGS", "NC_READINGS", "REACH",
+           "REFERENCE_TEAM", "UNITY_LAYOUT", "WORLDS", "ExploreConfig", "LayoutError",
+           "config_class"]  # fmt: skip

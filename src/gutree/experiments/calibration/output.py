@@ -9,12 +9,14 @@ from __future__ import annotations
 
 import csv
 import json
+import math
 from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
+from gutree.experiments.calibration.evaluate import authors_orders
 from gutree.experiments.calibration.fit import CalibrationResult
-from gutree.experiments.calibration.objective import AGREE_Z, FitRow, Summary
+from gutree.experiments.calibration.objective import AGREE_Z, FitRow, FitTable, Summary
 from gutree.experiments.calibration.scan import ScanResult
 
 FIT_CSV, EVALUATIONS_CSV, JSON_FILE = "fit.csv", "evaluations.csv", "calibration.json"
@@ -56,8 +58,13 @@ def result_dict(result: CalibrationResult) -> dict[str, Any]:
         "decision_model": result.decision_model,
         "world": result.world,
         "scales": result.scales,
-        "objective": table.objective,
+        "objective_name": result.objective,
+        "objective": table.value(result.objective),
+        "sum_z2": table.objective,
         "terms": table.terms,
+        "orders": dict(result.orders),
+        "readings": {p: dict(r) for p, r in result.readings.items()},
+        "authors_orders": authors_orders(),
         "within_2se": table.agree,
         "rows": [row_dict(r) for r in table.rows],
         "evaluations": [
@@ -90,11 +97,65 @@ def format_result(result: CalibrationResult) -> str:
             f"{_cell(row.authors, digits):>18s} {z:>7s}"
         )
     t = result.table
-    lines.append(
-        f"objective {t.objective:.3f} over {t.terms} of {len(t.rows)} statistics; "
-        f"{t.agree} of {t.terms} within {AGREE_Z:g} combined standard errors"
-    )
+    if result.objective == "sum-z2":
+        lines.append(
+            f"objective {t.objective:.3f} over {t.terms} of {len(t.rows)} statistics; "
+            f"{t.agree} of {t.terms} within {AGREE_Z:g} combined standard errors"
+        )
+    else:
+        lines.append(
+            f"objective ({result.objective}) {t.value(result.objective):.3f}, sum of z^2 "
+            f"{t.objective:.3f} over {t.terms} of {len(t.rows)} statistics; {t.agree} of "
+            f"{t.terms} within {AGREE_Z:g} combined standard errors"
+        )
+    if result.readings:
+        lines.append("readings picked: " + "; ".join(
+            f"{p} " + ",".join(f"{k}={v}" for k, v in r.items())
+            for p, r in result.readings.items()))  # fmt: skip
+    lines += direction_lines(result.table)
+    if result.orders:
+        theirs = authors_orders()
+        lines.append("orders a trial (attack + defend; not in the count): " + ", ".join(
+            f"{p} {v:.0f} (authors {theirs.get(p, float('nan')):.0f})"
+            for p, v in result.orders.items()))  # fmt: skip
     return "\n".join(lines)
+
+
+#: The records' direction between the policies (acceptance 2 of the fidelity issue): GUT
+#: (FC) against each other policy, on explorers lost and aliens killed.
+DIRECTIONS = (("gut-fc", "qmix-greedy"), ("gut-fc", "gut-nc"))
+DIRECTION_STATISTICS = ("explorers_lost", "aliens_killed")
+#: The normal quantile of a two-sided 95% interval.
+Z95 = 1.959963984540054
+
+
+def direction(table: FitTable, a: str, b: str, statistic: str) -> tuple[float, float, float] | None:
+    """``mean_a - mean_b`` of ``statistic`` in our trials, with its 95% interval (normal,
+    the unfloored sample SDs: ``Z95 * sqrt(sd_a**2 / n_a + sd_b**2 / n_b)``); None if a
+    policy has no value."""
+    rows = {(r.policy, r.statistic): r.ours for r in table.rows}
+    sa, sb = rows.get((a, statistic)), rows.get((b, statistic))
+    if sa is None or sb is None:
+        return None
+    diff = sa.mean - sb.mean
+    half = Z95 * math.sqrt(sa.sd**2 / sa.n + sb.sd**2 / sb.n)
+    return diff, diff - half, diff + half
+
+
+def direction_lines(table: FitTable) -> list[str]:
+    """Ours against the authors' direction, one line a pair of policies and statistic."""
+    authors = {(r.policy, r.statistic): r.authors for r in table.rows}
+    lines = []
+    for a, b in DIRECTIONS:
+        for stat in DIRECTION_STATISTICS:
+            found = direction(table, a, b, stat)
+            ta, tb = authors.get((a, stat)), authors.get((b, stat))
+            if found is None or ta is None or tb is None:
+                continue
+            diff, low, high = found
+            lines.append(f"direction: {a} - {b} {stat}: {diff:+.1f} [{low:+.1f}, {high:+.1f}] "
+                         f"(authors {ta.mean - tb.mean:+.1f})")  # fmt: skip
+    return lines
 
 
 def write_result(result: CalibrationResult, out: Path) -> list[Path]:
@@ -148,9 +209,11 @@ def scan_dict(result: ScanResult) -> dict[str, Any]:
             {
                 "index": p.index,
                 **p.values,
-                "objective": p.table.objective,
+                "objective": p.table.value(result.objective),
+                "sum_z2": p.table.objective,
                 "terms": p.table.terms,
                 "within_2se": p.table.agree,
+                **{f"{pol}:{k}": v for pol, r in p.readings.items() for k, v in r.items()},
                 **{_row_key(r): r.z for r in p.table.rows},
                 **{
                     _row_key(r, "ours"): None if r.ours is None else r.ours.mean
@@ -203,8 +266,17 @@ def format_scan(result: ScanResult) -> str:
                  f"(|z| <= {AGREE_Z:g} at one point or another)")  # fmt: skip
     for label, p in (("most agreeing", result.most_agreeing),
                      ("least objective", result.best_objective)):  # fmt: skip
-        lines.append(f"{label}: point {p.index} ({scales_text(p.scales)}): {p.table.agree} of "
-                     f"{p.table.terms} agree, objective {p.table.objective:.3f}")  # fmt: skip
+        picked = "".join(f"; {pol} " + ",".join(f"{k}={v}" for k, v in r.items())
+                         for pol, r in p.readings.items())  # fmt: skip
+        value = p.table.value(result.objective)
+        extra = (
+            ""
+            if result.objective == "sum-z2"
+            else f" ({result.objective}; sum of z^2 {p.table.objective:.3f})"
+        )
+        lines.append(f"{label}: point {p.index} ({scales_text(p.scales)}{picked}): "
+                     f"{p.table.agree} of {p.table.terms} agree, objective {value:.3f}"
+                     f"{extra}")  # fmt: skip
     return "\n".join(lines)
 
 

@@ -149,6 +149,12 @@ class Registry:
             raise TypeError(f"world {world.name}: {exc}") from None
         for scale in world.free_scales():
             self._check_scale(world, scale)
+        for policy, choices in world.readings:
+            for choice in choices:
+                try:
+                    self.check({**world.resolved(self.parameters), **dict(choice)})
+                except (ConfigError, KeyError) as exc:
+                    raise TypeError(f"world {world.name}: a reading of {policy}: {exc}") from None
 
     def _check_scale(self, world: World, scale: Free) -> None:
         box = self.box(scale)

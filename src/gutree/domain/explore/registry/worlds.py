@@ -58,9 +58,57 @@ EXPLORE_V1 = World(
     free=(Free("step_length"), Free("attack_period"), Free("disengage_fraction")),
 )  # fmt: skip
 
+#: explore_v2's frozen fit (docs/calibration.md, "explore_v2: frozen fit").
+STEP, PERIOD, DISENGAGE_AT, REACTION, LEASH = 0.2606, 2, 0.187, 26.91, 14.39
+
+#: The video's and the dissertation's evidence, cited by explore_v2's changes.
+_VIDEO = 'the authors\' video (docs/explore-domain.md, "The rules of explore_v2")'
+
+EXPLORE_V2 = World(
+    "explore_v2",
+    "The authors' world as their video and the first author's dissertation show it: "
+    "guarding aliens, attack toward the alien as a band, defend away from it, one patrol "
+    "arrow, Unity-like contacts, and the knowledge readings picked by its fit; refitted to "
+    "the authors' 25v25 records with the count objective.",
+    base=EXPLORE_V1,
+    rules=(
+        Change("alien_guard", True, f"{_VIDEO}, facts 3, 5, 8; the dissertation pp. 132-136"),
+        Change("attack_band", True, f"{_VIDEO}, fact 6; the dissertation p. 128"),
+        Change("defend_away", True, "the dissertation p. 128: defending drones move away"),
+        Change("patrol_arm", 0, f"{_VIDEO}, fact 2: one Y arrow, a third of the team an arm"),
+        Change("body_passes", 6, "Unity: a fixed number of solver iterations a step (6)"),
+    ),
+    values=(
+        Change("map_width", 330.0, "Ours: explore_v1's distances measured from the team's "
+               "front, so that one Y arrow of 25 (about 95 long) starts 40 short of the "
+               "alien zone (docs/explore-domain.md, \"explore_v2\")"),
+        Change("start_x", 50.0, "Ours: the same (the team's centroid; its tip at x = 110)"),
+        Change("treasure_x", 310.0, "Ours: the same (200 from a 25-explorer Y's tip)"),
+        Change("alien_zone_x_min", 150.0, "Ours: the same (40 beyond the tip)"),
+        Change("alien_zone_x_max", 280.0, "Ours: the same (130 wide, 30 short of the "
+               "treasure)"),
+        Change("step_length", STEP, "Cal: explore_v2's frozen fit (docs/calibration.md)"),
+        Change("attack_period", PERIOD, "Cal: explore_v2's frozen fit"),
+        Change("disengage_fraction", DISENGAGE_AT, "Cal: explore_v2's frozen fit"),
+        Change("alien_reaction_range", REACTION, "Cal: explore_v2's frozen fit"),
+        Change("alien_leash", LEASH, "Cal: explore_v2's frozen fit"),
+        Change("local_reading", "neighbours-own", "Cal: the reading QMIX-greedy's fit picked "
+               "(docs/calibration.md, \"Readings picked by the fit\")"),
+    ),
+    free=(Free("alien_reaction_range"), Free("alien_leash")),
+    objective="count",
+    readings=(
+        ("gut-nc", tuple((("nc_reading", "neighbours-perceived"), ("nc_events", e))
+                         for e in ("team", "own"))),
+        ("qmix-greedy", tuple((("local_reading", r), ("local_events", e))
+                              for r in ("neighbours-shared", "neighbours-own")
+                              for e in ("team", "own"))),
+    ),
+)  # fmt: skip
+
 #: The declared worlds, in order of versions.
-DECLARED: tuple[World, ...] = (EXPLORE_V0, EXPLORE_V1)
+DECLARED: tuple[World, ...] = (EXPLORE_V0, EXPLORE_V1, EXPLORE_V2)
 #: The world ``ExploreConfig()`` is.
 DEFAULT_WORLD = EXPLORE_V1.name
 
-__all__ = ["DECLARED", "DEFAULT_WORLD", "EXPLORE_V0", "EXPLORE_V1", "MAP_SCALE"]
+__all__ = ["DECLARED", "DEFAULT_WORLD", "EXPLORE_V0", "EXPLORE_V1", "EXPLORE_V2", "MAP_SCALE"]

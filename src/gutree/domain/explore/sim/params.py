@@ -49,6 +49,13 @@ def attack_reaches(c: ExploreConfig) -> dict[str, float]:
     }
 
 
+def alien_engage_range(c: ExploreConfig) -> float:
+    """The range within which an alien takes, and keeps, an explorer as its target: its
+    sensing range, or with guarding aliens (``alien_guard``, explore_v2) its reaction
+    range."""
+    return float(c.alien_reaction_range if c.alien_guard else c.alien_sensing_range)
+
+
 def derived_slots(c: ExploreConfig) -> dict[str, float]:
     """The vector's derived slots (``SIM_DERIVED``) for ``c``: the reaches, the retreat's
     hysteresis, the disengagement rule's code, and the needs levels unwatched (-1; the
@@ -59,6 +66,7 @@ def derived_slots(c: ExploreConfig) -> dict[str, float]:
         "disengage_rule": float(DISENGAGE.index(c.disengage)),
         "watch_hp": -1.0,
         "watch_energy": -1.0,
+        "alien_engage_range": alien_engage_range(c),
     }
 
 
@@ -76,5 +84,6 @@ def watch_needs(p: FloatArray, levels: tuple[float, float] | None) -> None:
     p[int(INDEX.watch_hp)], p[int(INDEX.watch_energy)] = float(hp), float(energy)
 
 
-__all__ = ["EV_ALIEN", "EV_DONE", "EV_EXPLORER", "INDEX", "Params", "attack_reaches",
-           "derived_slots", "pack_params", "retreat_clear_ticks", "watch_needs"]  # fmt: skip
+__all__ = ["EV_ALIEN", "EV_DONE", "EV_EXPLORER", "INDEX", "Params", "alien_engage_range",
+           "attack_reaches", "derived_slots", "pack_params", "retreat_clear_ticks",
+           "watch_needs"]  # fmt: skip

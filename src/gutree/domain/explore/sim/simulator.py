@@ -11,6 +11,7 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from gutree.domain.explore import contract
 from gutree.domain.explore.config import ExploreConfig
@@ -107,6 +108,8 @@ class Simulator:
             watch_needs(self._params, getattr(explorer_policy, "needs_watch", None))
         self._polys_e = mountain_polygons(config, config.explorer_body_radius)
         self._polys_a = mountain_polygons(config, config.alien_body_radius)
+        #: the aliens' posts: where each stands at the start (guarding aliens return there)
+        self._post = self.state.pos[config.n_explorers :].copy()
         self._skip_sense = False
         self.needs_explorer_decision = False
         self.needs_alien_decision = False
@@ -157,7 +160,8 @@ class Simulator:
                 every = self._trace.every
                 chunk = min(chunk, every - self.tick % every)
             ev, ran = run_state(self.state, self._params, self._polys_e, self._polys_a,
-                                chunk, self._skip_sense, EV_EXPLORER | EV_ALIEN)  # fmt: skip
+                                self._post, chunk, self._skip_sense,
+                                EV_EXPLORER | EV_ALIEN)  # fmt: skip
             done_ticks += ran
             self._skip_sense = False
             if self._trace is not None and (self.tick % self._trace.every == 0 or self.done):
@@ -197,6 +201,38 @@ class Simulator:
         apply(policy.decide(view(), self.rng))
         return False
 
+    def place_agents(
+        self, explorers: npt.ArrayLike | None = None, aliens: npt.ArrayLike | None = None
+    ) -> None:
+        """Put the explorers and / or the aliens at the given ``(n, 2)`` positions before
+        the first tick (a scene laid by hand: tests, the video's scene); the aliens'
+        posts move with them. A ValueError names the argument on a wrong shape, a value
+        off the map, or a simulator that has already run."""
+        s, c = self.state, self.config
+        if s.tick > 0:
+            raise ValueError(f"place_agents: only before the first tick, got tick {s.tick}")
+        n_e = c.n_explorers
+        for name, given, rows in (("explorers", explorers, slice(0, n_e)),
+                                  ("aliens", aliens, slice(n_e, None))):  # fmt: skip
+            if given is None:
+                continue
+            pos = np.asarray(given, dtype=np.float64)
+            size = rows.indices(c.n_agents)
+            want = (size[1] - size[0], 2)
+            if pos.shape != want:
+                raise ValueError(f"place_agents: {name} must have shape {want}, got {pos.shape}")
+            inside = (np.isfinite(pos).all() and (pos[:, 0] >= 0).all()
+                      and (pos[:, 0] <= c.map_width).all() and (pos[:, 1] >= 0).all()
+                      and (pos[:, 1] <= c.map_height).all())  # fmt: skip
+            if not inside:
+                raise ValueError(f"place_agents: {name} must lie on the map [0, {c.map_width}]"
+                                 f" x [0, {c.map_height}]")  # fmt: skip
+            s.pos[rows] = pos
+        self._post = s.pos[n_e:].copy()
+        if self._trace is not None:
+            self._trace = TraceRecorder(self._trace.every)
+            self._trace.frame(s)
+
     # -------------------------------------------------------------- views, orders
     def explorer_view(self) -> contract.ExplorerView:
         """What the explorers can know now."""
@@ -229,7 +265,8 @@ class Simulator:
             s.energy[:n_e] = new_e
             s.counters[C_COMM] += float(rounds.sum())
         s.counters[C_DECISIONS] += 1.0
-        attack, defend = engaged_by_formation(s.alive, orders.target, orders.formation, n_e)
+        counted = s.alive if orders.decided is None else s.alive[:n_e] & orders.decided
+        attack, defend = engaged_by_formation(counted, orders.target, orders.formation, n_e)
         s.counters[C_ATTACK_ORDERS] += attack
         s.counters[C_DEFEND_ORDERS] += defend
         s.counters[C_LAST_DEC] = float(s.tick)
