@@ -7,7 +7,7 @@ Run: ``.venv/bin/python benchmarks/bench_render.py [--seconds 8] [--speed 8]
 Each page is built as ``gutree simulate --html`` builds it (the trial traced, a frame a
 tick up to 200 agents and one every ``ceil(agents / 200)`` ticks above, then interpolated)
 and opened from disk in Debian's Chromium, headless, network off, with the flags of the
-page's tests (``tests/render/browser.py``), on a 1400 x 1000 viewport. In the page,
+page's tests (``tests/helpers/browser.py``), on a 1400 x 1000 viewport. In the page,
 ``window.gutree.bench(seconds, speed, start)`` plays at ``speed`` (8x = 240 ticks a
 second) and records the time of every ``requestAnimationFrame`` callback; each frame
 draws the whole scene and moves the timeline's cursor. Three runs a page: from tick 0
@@ -35,11 +35,10 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests" / "render"))
-from browser import chromium, open_page  # noqa: E402  (the page tests' headless Chromium)
-
+sys.path.insert(0, str(ROOT / "tests"))
 from gutree.cli.simulate import simulate_spec  # noqa: E402
 from gutree.experiments.replay import traced_trial, write_html  # noqa: E402
+from helpers.browser import chromium, open_page  # noqa: E402  (the page tests' Chromium)
 
 #: Where the pages are kept (git ignores results/) and where the numbers go.
 PAGES = ROOT / "results" / "render"

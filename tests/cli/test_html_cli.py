@@ -67,7 +67,7 @@ def test_versus_puts_a_second_trial_on_the_same_page(
     assert code == 0, err
     first, second = _page_trials(page)
     assert first["facts"]["policy"] == "gut-fc" and second["facts"]["policy"] == "gut-nc"  # type: ignore[index]
-    assert (first["scene"]["world"], second["scene"]["world"]) == ("explore_v1", "explore_v0")  # type: ignore[index]
+    assert (first["scene"]["world"], second["scene"]["world"]) == ("explore_v2", "explore_v0")  # type: ignore[index]
     assert first["facts"]["seed"] == second["facts"]["seed"] == 4  # type: ignore[index]
     assert out.count("\nseed ") == 2 and f"page written to {page}" in out
 

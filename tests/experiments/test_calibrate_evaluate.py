@@ -4,11 +4,17 @@ from __future__ import annotations
 
 from gutree.experiments.calibration.evaluate import POLICIES, candidate_specs
 from gutree.experiments.calibration.fit import evaluate_scales, fit_scales
-from gutree.experiments.calibration.scales import default_scales
+from gutree.experiments.calibration.scales import FITTED_WORLDS, default_scales
 from helpers.fake_trial import fake_trial_record
 
 TODAY = default_scales()
-OTHER = {"step_length": 0.1, "attack_period": 4, "disengage_fraction": 0.3}
+OTHER = {
+    "step_length": 0.1,
+    "attack_period": 4,
+    "disengage_fraction": 0.3,
+    "alien_reaction_range": 20.0,
+    "alien_leash": 7.0,
+}
 
 
 def test_every_candidate_gets_the_same_seeds() -> None:
@@ -26,13 +32,19 @@ def test_one_or_two_workers_give_the_same_fit() -> None:
     two = fit_scales(trials=3, seed=1, budget=4, workers=2, trial_fn=fake_trial_record)
     assert one == two
     assert one.mode == "fit" and len(one.evaluations) == 4
-    assert one.table.objective == min(e.objective for e in one.evaluations)
+    assert one.table.value(one.objective) == min(e.objective for e in one.evaluations)
 
 
 def test_evaluate_is_the_fit_tables_candidate() -> None:
     fit = fit_scales(trials=2, seed=3, budget=1, trial_fn=fake_trial_record)
     only = evaluate_scales(TODAY, trials=2, seed=3, trial_fn=fake_trial_record)
-    assert only.table == fit.table and only.scales == fit.scales == TODAY
+    assert only.scales == fit.scales == TODAY
+    assert only.readings == {}  # an evaluation plays the world's own (frozen) readings
+    v1 = FITTED_WORLDS["explore_v1"]  # no readings to pick: the fit's table is the candidate's
+    fit1 = fit_scales(trials=2, seed=3, budget=1, trial_fn=fake_trial_record, world=v1)
+    only1 = evaluate_scales(default_scales(v1.scales), trials=2, seed=3,
+                            trial_fn=fake_trial_record, world=v1)  # fmt: skip
+    assert only1.table == fit1.table and only1.scales == fit1.scales
     # the fake records carry order counts: all 6 statistics of each policy
     assert only.table.terms == 18
 

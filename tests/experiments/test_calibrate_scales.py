@@ -24,8 +24,10 @@ FIELDS = {f.name for f in dataclasses.fields(ExploreConfig)}
 
 
 def test_the_defaults_are_todays_world_exactly() -> None:
-    assert config_for(default_scales()) == ExploreConfig()  # the default world, explore_v1
-    assert fitted_world("explore_v1").scales == FREE_SCALES
+    assert config_for(default_scales()) == ExploreConfig()  # the default world, explore_v2
+    assert fitted_world("explore_v2").scales == FREE_SCALES
+    v1 = fitted_world("explore_v1")
+    assert config_for(default_scales(v1.scales), v1.base(), v1.scales) == ExploreConfig.explore_v1()
     v0 = fitted_world("explore_v0")
     assert config_for(default_scales(V0_SCALES), v0.base(), V0_SCALES) == ExploreConfig.explore_v0()
     assert default_scales(V0_SCALES) == {"map_scale": 0.7, "step_length": 0.075, "attack_period": 8}

@@ -97,7 +97,7 @@ def test_run_json_records_configs_times_and_wall_time_per_trial(tmp_path: Path) 
         config = run["configs"][cell.cell_id]
         world = ExploreConfig.from_dict(config["explore"])
         assert (world.n_explorers, world.n_aliens) == (cell.explorers, cell.aliens)
-        assert config["explore"]["world"] == world.world == "explore_v1"  # the default world
+        assert config["explore"]["world"] == world.world == "explore_v2"  # the default world
         assert config["explore_differences"] == world.differences()
         assert NeedsConfig.from_dict(config["needs"]) == NeedsConfig()
         assert config["explorer_policy"]["name"] == cell.policy

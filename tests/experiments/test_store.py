@@ -141,7 +141,8 @@ def test_the_world_fingerprint_follows_the_simulated_configs() -> None:
     from gutree.domain.explore import ExploreConfig
     from gutree.experiments.sweep import world_fingerprint
 
-    v1 = world_fingerprint([ExploreConfig().to_dict()])
-    assert v1 == world_fingerprint([ExploreConfig.explore_v1().to_dict()])
-    assert v1 != world_fingerprint([ExploreConfig.explore_v0().to_dict()])
-    assert v1 != world_fingerprint([ExploreConfig(step_length=0.1).to_dict()])
+    v2 = world_fingerprint([ExploreConfig().to_dict()])
+    assert v2 == world_fingerprint([ExploreConfig.explore_v2().to_dict()])
+    v1 = world_fingerprint([ExploreConfig.explore_v1().to_dict()])
+    assert v1 != v2 and v1 != world_fingerprint([ExploreConfig.explore_v0().to_dict()])
+    assert v2 != world_fingerprint([ExploreConfig(step_length=0.1).to_dict()])

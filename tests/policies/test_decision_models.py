@@ -14,7 +14,9 @@ from gutree.policies import make_alien_policy, make_explorer_policy
 
 GUT_POLICIES = ("gut-nc", "gut-pc", "gut-fc")
 CLASSES = {"gut-nc": "GutNC", "gut-pc": "GutPC", "gut-fc": "GutFC", "qmix-greedy": "QmixGreedy"}
-SMALL = ExploreConfig.from_dict({"n_explorers": 6, "n_aliens": 6})
+#: explore_v1: at this size and seed explore_v2's gut-fc trial happens to be the same under
+#: both decision models, so the test would not see the model at work.
+SMALL = ExploreConfig.explore_v1(n_explorers=6, n_aliens=6)
 
 
 @pytest.mark.parametrize("name", [*GUT_POLICIES, "qmix-greedy"])

@@ -85,11 +85,11 @@ def spec_config(spec: TrialSpec) -> ExploreConfig:
 
 
 def outgrown_note(config: ExploreConfig) -> str | None:
-    """The line telling that ``config``'s teams outgrew the default map (else None)."""
-    if config.map_scale <= 1.0:
+    """The line telling that ``config``'s teams outgrew its world's map (else None)."""
+    if config.layout_scale <= 1.0:
         return None
     return (f"note: {config.n_explorers} explorers vs {config.n_aliens} aliens outgrow the "
-            f"default map: ExploreConfig.for_teams scales it by {config.map_scale:.2f} "
+            f"default map: ExploreConfig.for_teams scales it by {config.layout_scale:.2f} "
             "with Patrol arrows of ten")  # fmt: skip
 
 

@@ -103,7 +103,11 @@ def _check_explorer_orders(view: ExplorerView, orders: object, k: int) -> None:
     except ValueError as exc:
         raise PolicyCheckError(f"{where}: {exc}") from exc
     engaged = view.alive & (orders.target >= 0)
-    bad = np.flatnonzero(engaged & ~np.asarray(view.alien_alive)[np.maximum(orders.target, 0)])
+    dead = ~np.asarray(view.alien_alive)[np.maximum(orders.target, 0)]
+    if view.retreating is not None:  # a retreat that is not over holds the orders it began
+        held = np.asarray(view.retreating, dtype=bool) & (orders.target == view.target)
+        dead &= ~held  # with, its target included, though that alien may have died since
+    bad = np.flatnonzero(engaged & dead)
     if bad.size:
         i = int(bad[0])
         raise PolicyCheckError(f"{where}: explorer {i} targets alien {int(orders.target[i])}, "

@@ -47,7 +47,7 @@ def test_unknown_key_is_an_error() -> None:
         ("step_length", float("nan"), r"step_length: must be finite, got nan"),
         ("communication_range", 10.0, r"communication_range: must be > explorer_sensing_range"),
         ("attack_period", 0, r"attack_period: must be >= 1, got 0"),
-        ("treasure_x", 1000.0, r"treasure_x: must be in \[0, map_width = 240.0\]"),
+        ("treasure_x", 1000.0, r"treasure_x: must be in \[0, map_width = 330.0\]"),
         ("n_mountains", 3, r"n_mountains: must be 0, 1 or 2"),
         ("mountain_position", 1.0, r"mountain_position: must be in \(0, 1\)"),
         ("min_defence_fraction", 0.0, r"min_defence_fraction: must be in \(0, 1\]"),

@@ -64,7 +64,7 @@ def test_no_trial_of_any_policy_starts_won(world: str, policy: str) -> None:
 def test_the_paper_cells_keep_the_default_map() -> None:
     for n_e, n_a in ((20, 30), (20, 25), (25, 25), (25, 20), (30, 20)):
         cfg = ExploreConfig.for_teams(n_e, n_a)
-        assert cfg.map_scale == 1.0 and cfg == ExploreConfig(n_explorers=n_e, n_aliens=n_a)
+        assert cfg.layout_scale == 1.0 and cfg == ExploreConfig(n_explorers=n_e, n_aliens=n_a)
 
 
 @pytest.mark.parametrize(
@@ -97,7 +97,7 @@ def test_the_largest_teams_get_a_valid_layout_quickly_built() -> None:
     cfg = ExploreConfig.for_teams(MAX_EXPLORERS, MAX_ALIENS)
     assert (cfg.n_explorers, cfg.n_aliens) == (5000, 5000)
     assert layout_problem(cfg) is None
-    assert cfg.map_scale == pytest.approx(np.sqrt(5000 / 25))
+    assert cfg.layout_scale == pytest.approx(np.sqrt(5000 / 25))
     pos = start_positions(cfg)
     assert pos.shape == (5000, 2) and pos[:, 0].max() < cfg.alien_zone_x_min
     assert (pos >= 0).all() and (pos[:, 1] <= cfg.map_height).all()

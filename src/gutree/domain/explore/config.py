@@ -159,6 +159,12 @@ class ExploreConfig(ConfigFields):
         return self.map_width / _UNITY_MAP_WIDTH
 
     @property
+    def layout_scale(self) -> float:
+        """The map's width against its world's (1 unless :meth:`for_teams` or a changed
+        ``map_width`` scaled it)."""
+        return self.map_width / float(self.registry.values(self.world)["map_width"])
+
+    @property
     def n_agents(self) -> int:
         """Explorers plus aliens (explorers are indices ``0 .. n_explorers - 1``)."""
         return self.n_explorers + self.n_aliens

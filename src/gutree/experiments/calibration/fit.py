@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
+from gutree.domain.explore.registry import REGISTRY
 from gutree.errors import ConfigError
 from gutree.experiments.calibration.evaluate import (
     DEFAULT_SEED,
@@ -42,7 +43,7 @@ class CalibrationResult:
     table: FitTable
     evaluations: tuple[Evaluation, ...]
     decision_model: str = "paper"
-    world: str = "explore_v1"
+    world: str = REGISTRY.default_world
     #: the objective of the world's fit (``sum-z2`` or ``count``)
     objective: str = "sum-z2"
     #: per policy, our mean orders a trial (attack + defend), reported beside the 18
@@ -52,7 +53,7 @@ class CalibrationResult:
 
 
 #: The world a fit is for when none is named.
-DEFAULT_WORLD = FITTED_WORLDS["explore_v1"]
+DEFAULT_WORLD = FITTED_WORLDS[REGISTRY.default_world]
 
 
 def check_run(trials: int, seed: int, workers: int) -> None:
@@ -75,12 +76,13 @@ def evaluate_scales(
     world: FittedWorld = DEFAULT_WORLD,
 ) -> CalibrationResult:
     """The fit table of the given scales (no fit) in ``world``, the GUT policies reading
-    their tree with ``decision_model``."""
+    their tree with ``decision_model``. The policies play the world's own readings (its
+    frozen picks); only a fit chooses among ``world.readings``."""
     check_run(trials, seed, workers)
     scales = world.scales if scales is None else scales
     with TrialPool(workers, trial_fn) as pool:
         evaluator = CandidateEvaluator(pool, trials, seed, scales, decision_model, world.fields,
-                                       world.objective, world.readings)  # fmt: skip
+                                       world.objective)  # fmt: skip
         table = evaluator.table(values)
         orders = evaluator.orders_of(values)
         picks = evaluator.picks_of(values)

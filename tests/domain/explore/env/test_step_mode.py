@@ -114,7 +114,12 @@ def test_step_mode_is_checked() -> None:
 
 @pytest.mark.parametrize(
     ("config", "world"),
-    [(None, "explore_v1"), (ExploreConfig.explore_v0(), "explore_v0"), (SMALL, "explore_v1")],
+    [
+        (None, "explore_v2"),
+        (ExploreConfig.explore_v0(), "explore_v0"),
+        (ExploreConfig.explore_v1(), "explore_v1"),
+        (SMALL, "explore_v2"),
+    ],
 )
 def test_the_env_has_its_own_name_and_says_which_world_it_plays(config: object, world: str) -> None:
     env = parallel_env(config=config)

@@ -177,7 +177,7 @@ def test_crowded_bodies_equal_the_all_pairs_passes(k: int) -> None:
     w, h = (float(pos[:, a].max() * rng.choice([1.0, 1.5])) for a in (0, 1))  # on the edge too
     wd = {"pos": pos, "w": w, "h": h, "n_e": n_e, "alive": rng.random(n) < 0.95,
           "mountains": int(k % 3)}  # fmt: skip
-    p = pack_params(ExploreConfig())
+    p = pack_params(ExploreConfig.explore_v1())  # bodies pass until settled (body_passes 0)
     p[INDEX.map_width], p[INDEX.map_height] = w, h
     polys_e, polys_a = _polygons(wd, p[INDEX.explorer_body_radius]), _polygons(wd, 5.0)
     got, want = pos.copy(), pos.copy()

@@ -97,7 +97,7 @@ def test_a_v1_layout_in_the_alien_zone_is_refused() -> None:
 
 def test_the_world_is_the_declaration_the_config_was_made_from() -> None:
     assert ExploreConfig.explore_v0().world == "explore_v0"
-    assert ExploreConfig() == ExploreConfig.explore_v1()  # explore_v1 is the default world
+    assert ExploreConfig() == ExploreConfig.explore_v2()  # explore_v2 is the default world
     assert ExploreConfig.explore_v1().world == "explore_v1"
     # rules switched off or on do not relabel a config: it lists what differs instead
     v1_off = ExploreConfig.explore_v1(bodies=False, disengage="never")

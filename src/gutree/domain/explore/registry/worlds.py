@@ -108,7 +108,9 @@ EXPLORE_V2 = World(
 
 #: The declared worlds, in order of versions.
 DECLARED: tuple[World, ...] = (EXPLORE_V0, EXPLORE_V1, EXPLORE_V2)
-#: The world ``ExploreConfig()`` is.
-DEFAULT_WORLD = EXPLORE_V1.name
+#: The world ``ExploreConfig()`` is: explore_v2 since 2026-12-21, when it agreed with more
+#: of the authors' records than explore_v1 (10 of 18 against 6; docs/calibration.md,
+#: "explore_v2: frozen fit").
+DEFAULT_WORLD = EXPLORE_V2.name
 
 __all__ = ["DECLARED", "DEFAULT_WORLD", "EXPLORE_V0", "EXPLORE_V1", "EXPLORE_V2", "MAP_SCALE"]
