@@ -164,3 +164,17 @@ def test_the_figure_marks_rush_na_and_puts_the_authors_beside_ours(tmp_path: Pat
     paths = attack_share_figure(ours, authors, tmp_path)
     png = tmp_path / "attack_share.png"
     assert png in paths and png.read_bytes()[:8] == PNG and png.stat().st_size > 1000
+
+
+def test_the_report_opens_with_its_world_and_the_agreement_with_the_records() -> None:
+    from gutree.experiments.analysis import world_lines
+
+    first, second = world_lines(OURS, "reproduce")
+    assert first == "World: `explore_v0`; its rules and values: docs/explore-domain.md."
+    assert second.endswith(compare(OURS).count_line())
+    assert second.startswith("Against the authors' records of the reference cell (25v25")
+    default = [record(1, world="explore_v2"), record(2, world="explore_v2")]
+    assert world_lines(default, "sweep") == [
+        "World: `explore_v2` (the default world); its rules and values: docs/explore-domain.md."
+    ]
+    assert world_lines([{"cell": "x"}], "reproduce") == []  # records that name no world

@@ -6,6 +6,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from gutree.domain.explore.registry import REGISTRY
 from gutree.experiments import agreement as agr
 from gutree.experiments.authors import authors_share_values, authors_table, compare
 from gutree.experiments.backends import Backend
@@ -72,6 +73,23 @@ def write_authors(records: Sequence[Record], out_dir: Path) -> tuple[Table, list
     return table, notes, [md, csv_path]
 
 
+def world_lines(records: Sequence[Record], kind: str) -> list[str]:
+    """The report's first lines after the run's: the world(s) the trials played and, for a
+    reproduce run, how many of the 18 statistics of the reference cell agree with the
+    authors' records (the report's section has the table)."""
+    worlds = sorted({str(r["world"]) for r in records if "world" in r})
+    if not worlds:
+        return []
+    default = " (the default world)" if worlds == [REGISTRY.default_world] else ""
+    lines = [f"World: `{'`, `'.join(worlds)}`{default}; its rules and values: "
+             "docs/explore-domain.md."]  # fmt: skip
+    if kind == "reproduce":
+        lines.append("Against the authors' records of the reference cell (25v25, GUT (FC), "
+                     "QMIX-greedy, GUT (NC), the paper's decision model): "
+                     f"{compare(records).count_line()}")  # fmt: skip
+    return lines
+
+
 def partial_note(run: dict[str, Any] | None, n_records: int) -> list[str]:
     """A line saying the run is partial, when ``run.json`` expects more trials."""
     if not run or not isinstance(run.get("trials"), int) or not run.get("cells"):
@@ -113,6 +131,7 @@ def analyse(
     intro = [
         f"Run: `{kind}`, root seed {seed}, {len(summaries)} cells, "
         f"{'/'.join(map(str, n))} trials a cell, {len(records)} trials in all.",
+        *world_lines(records, kind),
     ]
     if stats is not None:
         intro.append(f"This invocation: {stats.line()}.")
