@@ -93,7 +93,7 @@ class ExploreConfig(ConfigFields):
 
     @classmethod
     def explore_v1(cls, **changes: Any) -> ExploreConfig:
-        """The explore_v1 world (the default), with ``changes`` applied."""
+        """The explore_v1 world (the default until 2026-12-21), with ``changes`` applied."""
         return cls.from_world("explore_v1", **changes)
 
     @classmethod

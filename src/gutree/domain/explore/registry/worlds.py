@@ -1,11 +1,12 @@
 """The worlds of the Explore domain, one declaration each (:class:`~.world.World`).
 
-explore_v0 is the first world (gutree 0.1) and explore_v1 the default one; each lists the
+explore_v0 is the first world (gutree 0.1), explore_v1 the second and explore_v2, the
+authors' world as their video and dissertation show it, the default one; each lists the
 values it changes from the registry's defaults (``parameters.py``), with one line of
 provenance a change, and its free scales. A new world is one more declaration here, added
 to :data:`DECLARED` (``docs/extending.md``, "Add a world"), e.g.::
 
-    EXPLORE_V2 = World("explore_v2", "explore_v1 plus ...", base=EXPLORE_V1,
+    EXPLORE_V3 = World("explore_v3", "explore_v2 plus ...", base=EXPLORE_V2,
                        rules=(Change("new_rule", True, "why"),), free=(Free("new_scale"),))
 """
 
