@@ -17,38 +17,30 @@ round is spent. Explorers that perceive no alien Patrol (Algorithm 1).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
 
 from gutree.domain.explore.contract import ExplorerOrders, ExplorerView
 from gutree.domain.explore.gut.levels import decide_batch
-from gutree.policies.base import PolicyBase
 from gutree.policies.communication import closed_lists
 from gutree.policies.knowledge import batched_summary, own_rows
 from gutree.policies.orders import OrderBuilder, choice_targets, formation_codes, row_groups
 from gutree.policies.readings import EVENTS, NC_READINGS, known_aliens, member_rows, parts
-from gutree.policies.timing import OwnEvents, deciding
+from gutree.policies.timing import ReadingPolicy, deciding
 
 if TYPE_CHECKING:
-    from gutree.domain.explore.config import ExploreConfig
+    pass
 
 
 @dataclass
-class GutNC(PolicyBase):
+class GutNC(ReadingPolicy):
     """GUT (NC): one GUT per explorer on its own perception (module docstring); its
     knowledge reading is the world's (``ExploreConfig.nc_reading``, set at ``reset``)."""
 
-    reading: str = field(default=NC_READINGS[0], init=False)
-    events: str = field(default=EVENTS[0], init=False)
-    memory: OwnEvents = field(default_factory=OwnEvents, init=False, repr=False)
-
-    def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
-        """Reset the information model; take the world's knowledge reading and timing."""
-        super().reset(config, rng)
-        self.reading, self.events = config.nc_reading, config.nc_events
-        self.memory.reset(config.n_explorers, config.n_aliens)
+    READS = ("nc_reading", "nc_events")
+    FIRST = (NC_READINGS[0], EVENTS[0])
 
     @property
     def name(self) -> str:

@@ -20,7 +20,7 @@ as under ``qmix-greedy``); an isolated explorer pays none.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -28,7 +28,6 @@ import numpy as np
 from gutree._jit import compiled
 from gutree.domain.explore.contract import ExplorerOrders, ExplorerView
 from gutree.domain.explore.gut.levels import decide_batch
-from gutree.policies.base import PolicyBase
 from gutree.policies.communication import (
     agreement_rounds,
     closed_lists,
@@ -37,27 +36,17 @@ from gutree.policies.communication import (
 )
 from gutree.policies.knowledge import batched_summary
 from gutree.policies.orders import OrderBuilder, formation_codes
-from gutree.policies.readings import EVENTS, LOCAL_READINGS, known_aliens, member_rows, parts
-from gutree.policies.timing import OwnEvents, deciding
+from gutree.policies.readings import known_aliens, member_rows, parts
+from gutree.policies.timing import ReadingPolicy, deciding
 
 if TYPE_CHECKING:
-    from gutree.domain.explore.config import ExploreConfig
+    pass
 
 
 @dataclass
-class GutPC(PolicyBase):
+class GutPC(ReadingPolicy):
     """GUT (PC): local GUTs, component-wide lowest-HP targets (module docstring); its
     knowledge reading is QMIX-greedy's, the world's ``ExploreConfig.local_reading``."""
-
-    reading: str = field(default=LOCAL_READINGS[0], init=False)
-    events: str = field(default=EVENTS[0], init=False)
-    memory: OwnEvents = field(default_factory=OwnEvents, init=False, repr=False)
-
-    def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
-        """Reset the information model; take the world's knowledge reading and timing."""
-        super().reset(config, rng)
-        self.reading, self.events = config.local_reading, config.local_events
-        self.memory.reset(config.n_explorers, config.n_aliens)
 
     @property
     def name(self) -> str:

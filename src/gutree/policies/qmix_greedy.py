@@ -21,7 +21,7 @@ one unmodulated W with a threshold, and ``int(1000 W) >= 500`` exactly when ``W 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -36,11 +36,11 @@ from gutree.policies.communication import Lists, closed_lists
 from gutree.policies.info import AlienEstimates
 from gutree.policies.knowledge import ENERGY_FLOOR, estimates_for, member_sums
 from gutree.policies.orders import OrderBuilder
-from gutree.policies.readings import EVENTS, LOCAL_READINGS, known_aliens, member_rows, parts
-from gutree.policies.timing import OwnEvents, deciding
+from gutree.policies.readings import known_aliens, member_rows, parts
+from gutree.policies.timing import ReadingPolicy, deciding
 
 if TYPE_CHECKING:
-    from gutree.domain.explore.config import ExploreConfig
+    pass
 
 BoolArray = npt.NDArray[np.bool_]
 FloatArray = npt.NDArray[np.float64]
@@ -49,20 +49,11 @@ ATTACK_THRESHOLD = 0.5
 
 
 @dataclass
-class QmixGreedy(PolicyBase):
+class QmixGreedy(ReadingPolicy):
     """The paper's QMIX baseline as a greedy rule (module docstring)."""
 
     attack_threshold: float = ATTACK_THRESHOLD
     #: the world's knowledge reading (``ExploreConfig.local_reading``, set at ``reset``)
-    reading: str = field(default=LOCAL_READINGS[0], init=False)
-    events: str = field(default=EVENTS[0], init=False)
-    memory: OwnEvents = field(default_factory=OwnEvents, init=False, repr=False)
-
-    def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
-        """Reset the information model; take the world's knowledge reading and timing."""
-        super().reset(config, rng)
-        self.reading, self.events = config.local_reading, config.local_events
-        self.memory.reset(config.n_explorers, config.n_aliens)
 
     def __post_init__(self) -> None:
         super().__post_init__()

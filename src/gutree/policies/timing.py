@@ -24,14 +24,20 @@ explorer decides at every event.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 import numpy.typing as npt
 
 from gutree.domain.explore.codes import RETREAT
+from gutree.domain.explore.config import EVENTS, LOCAL_READINGS
 from gutree.domain.explore.contract import ExplorerView
 from gutree.needs.config import NeedsConfig
 from gutree.needs.hierarchy import MET, needs_levels
+from gutree.policies.base import PolicyBase
+
+if TYPE_CHECKING:
+    from gutree.domain.explore.config import ExploreConfig
 
 BoolArray = npt.NDArray[np.bool_]
 IntArray = npt.NDArray[np.int64]
@@ -83,4 +89,30 @@ def deciding(
     return memory.changed(view, known, needs)
 
 
-__all__ = ["OwnEvents", "deciding"]
+@dataclass
+class ReadingPolicy(PolicyBase):
+    """A policy whose knowledge reading and timing are its world's: the fields named by
+    :attr:`READS` (reading, events) are read from the config at every ``reset``."""
+
+    #: the ``ExploreConfig`` fields of the reading and of the events (GUT (NC)'s, or
+    #: QMIX-greedy's and GUT (PC)'s), and their values before the first ``reset``
+    READS: ClassVar[tuple[str, str]] = ("local_reading", "local_events")
+    FIRST: ClassVar[tuple[str, str]] = (LOCAL_READINGS[0], EVENTS[0])
+
+    reading: str = field(default="", init=False)
+    events: str = field(default="", init=False)
+    memory: OwnEvents = field(default_factory=OwnEvents, init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        self.reading, self.events = self.FIRST
+
+    def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
+        """Reset the information model; take the world's knowledge reading and timing."""
+        super().reset(config, rng)
+        reading, events = self.READS
+        self.reading, self.events = getattr(config, reading), getattr(config, events)
+        self.memory.reset(config.n_explorers, config.n_aliens)
+
+
+__all__ = ["OwnEvents", "ReadingPolicy", "deciding"]
