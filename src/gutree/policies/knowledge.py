@@ -123,38 +123,39 @@ def estimates_for(
 
 @compiled
 def _gather(indptr, indices, cols, known, cost, energy, floor, a_cols):  # type: ignore[no-untyped-def]
-    """Left-aligned ``(B, K, 5)`` explorer and ``(B, M, 5)`` alien columns (x, y, hp,
-    energy, cost), their masks and the aliens' ids (-1 padding)."""
+    """Left-aligned explorer ``(B, K)`` and alien ``(B, M)`` columns (xy ``(., ., 2)``,
+    hp, energy, cost), their masks and the aliens' ids (-1 padding), each its own
+    C-contiguous array (slices of one packed array were contiguous or not depending on
+    whether B, K or M was 1, so the features kernel was compiled for four layouts)."""
     b_rows, n_a = known.shape
     k_max, m_max = 1, 1
     for b in range(b_rows):
         k_max = max(k_max, indptr[b + 1] - indptr[b])
         m_max = max(m_max, known[b].sum())
-    ex = np.zeros((b_rows, k_max, 5))
-    al = np.zeros((b_rows, m_max, 5))
+    e_xy, a_xy = np.zeros((b_rows, k_max, 2)), np.zeros((b_rows, m_max, 2))
+    e_col, a_col = np.zeros((3, b_rows, k_max)), np.zeros((3, b_rows, m_max))
     emask = np.zeros((b_rows, k_max), dtype=np.bool_)
     amask = np.zeros((b_rows, m_max), dtype=np.bool_)
     ids = np.full((b_rows, m_max), -1, dtype=np.int64)
     for b in range(b_rows):
         for p in range(indptr[b], indptr[b + 1]):
-            s = p - indptr[b]
-            for c in range(5):
-                ex[b, s, c] = cols[indices[p], c]
+            s, k = p - indptr[b], indices[p]
+            e_xy[b, s, 0], e_xy[b, s, 1] = cols[k, 0], cols[k, 1]
+            for c in range(3):
+                e_col[c, b, s] = cols[k, c + 2]
             emask[b, s] = True
         s = 0
         for j in range(n_a):
             if known[b, j]:
-                al[b, s, 0], al[b, s, 1], al[b, s, 2] = a_cols[j, 0], a_cols[j, 1], a_cols[j, 2]
-                al[b, s, 3] = max(energy[b, j], floor)
-                al[b, s, 4] = cost[b, j]
+                a_xy[b, s, 0], a_xy[b, s, 1] = a_cols[j, 0], a_cols[j, 1]
+                a_col[0, b, s] = a_cols[j, 2]
+                a_col[1, b, s] = max(energy[b, j], floor)
+                a_col[2, b, s] = cost[b, j]
                 amask[b, s] = True
                 ids[b, s] = j
                 s += 1
-    return ex, emask, al, amask, ids
-
-
-def _side(packed: FloatArray, mask: BoolArray) -> BatchedSide:
-    return BatchedSide(packed[:, :, 0:2], packed[:, :, 2], packed[:, :, 3], packed[:, :, 4], mask)
+    explorers = (e_xy, e_col[0], e_col[1], e_col[2], emask)
+    return explorers, (a_xy, a_col[0], a_col[1], a_col[2], amask), ids
 
 
 def batched_summary(
@@ -179,12 +180,12 @@ def batched_summary(
     a_cols = np.column_stack(
         [np.asarray(view.alien_positions, dtype=np.float64).reshape(-1, 2), view.alien_hp]
     ).astype(np.float64)
-    ex, emask, al, amask, ids = _gather(
+    explorers, aliens_side, ids = _gather(
         members.indptr, members.indices, cols, np.asarray(aliens, dtype=np.bool_),
         np.asarray(est.attack_cost, dtype=np.float64), np.asarray(est.energy, dtype=np.float64),
         ENERGY_FLOOR, a_cols,
     )  # fmt: skip
-    return BatchedSummary(_side(ex, emask), _side(al, amask)), ids
+    return BatchedSummary(BatchedSide(*explorers), BatchedSide(*aliens_side)), ids
 
 
 def summary_row(
