@@ -33,7 +33,7 @@ from gutree._jit import compiled
 from gutree.domain.explore.codes import RETREAT, BoolArray, FloatArray
 from gutree.domain.explore.config import ExploreConfig
 from gutree.domain.explore.contract import Adjacency, AlienView, ExplorerView
-from gutree.domain.explore.sim.grid import build, span
+from gutree.domain.explore.sim.grid import MARGIN, build, span
 from gutree.domain.explore.sim.params import alien_engage_range, retreat_clear_ticks
 from gutree.domain.explore.sim.state import ExploreState
 
@@ -89,8 +89,38 @@ def contacts(pos, alive, n_e, e_range2, a_range2, seen, sees, now):  # type: ign
     now[:] = False
     if n_e * (pos.shape[0] - n_e) <= SMALL_PAIRS:
         _contacts_pairs(pos, alive, n_e, e_range2, a_range2, seen, sees, now)
+    elif _apart(pos, alive, n_e, math.sqrt(max(e_range2, a_range2))):
+        seen[:] = False  # no pair within range: a large world walking to the aliens
+        sees[:] = False
     else:
         _contacts_grid(pos, alive, n_e, e_range2, a_range2, seen, sees, now)
+
+
+@compiled
+def _apart(pos, alive, n_e, reach):  # type: ignore[no-untyped-def]
+    """Whether the bounding boxes of the living explorers and the living aliens are more
+    than ``reach`` apart along an axis (widened by the grid's margin, more than the
+    test's rounding error), so that no pair is within ``reach``: one pass over the agents
+    instead of a grid and a query an alien (5,000 a side before the first contacts: 149
+    -> about 20 us, measured on issue-22's base)."""
+    ex0, ey0, ex1, ey1 = _box(pos, alive, 0, n_e)
+    ax0, ay0, ax1, ay1 = _box(pos, alive, n_e, pos.shape[0])
+    if ex0 > ex1 or ax0 > ax1:
+        return True  # a side has nobody alive
+    size = max(abs(ex0), abs(ey0), abs(ex1), abs(ey1), abs(ax0), abs(ay0), abs(ax1), abs(ay1))
+    m = reach * (1.0 + MARGIN) + MARGIN * 4.0 * size
+    return max(ax0 - ex1, ex0 - ax1) > m or max(ay0 - ey1, ey0 - ay1) > m
+
+
+@compiled(inline="always")
+def _box(pos, alive, lo, hi):  # type: ignore[no-untyped-def]
+    """``(x0, y0, x1, y1)`` of the living agents ``lo <= k < hi`` (empty: x0 > x1)."""
+    x0, y0, x1, y1 = np.inf, np.inf, -np.inf, -np.inf
+    for k in range(lo, hi):
+        if alive[k]:
+            x0, x1 = min(x0, pos[k, 0]), max(x1, pos[k, 0])
+            y0, y1 = min(y0, pos[k, 1]), max(y1, pos[k, 1])
+    return x0, y0, x1, y1
 
 
 @compiled
