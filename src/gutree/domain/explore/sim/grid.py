@@ -48,6 +48,8 @@ from gutree._jit import compiled
 ONE_CELL = 48
 #: Relative widening of a query's radius (more than the test's rounding error).
 MARGIN = 1e-9
+#: Rows longer than this are sorted by numpy (:func:`sort_row`), shorter ones by insertion.
+SHORT_ROW = 32
 
 
 @compiled
@@ -182,6 +184,21 @@ def gather(grid, qx, qy, r, out):  # type: ignore[no-untyped-def]
     return out[: _merge(items, heads, ends, runs, out)]
 
 
+@compiled
+def sort_row(row):  # type: ignore[no-untyped-def]
+    """Sort ``row`` (agent indices, distinct) ascending in place: a list gathered from a
+    row of cells at once (:func:`span`) in the order of the query's index loop."""
+    if row.shape[0] > SHORT_ROW:
+        row[:] = np.sort(row)
+        return
+    for w in range(1, row.shape[0]):  # insertion: a few agents
+        j, v = row[w], w
+        while v > 0 and row[v - 1] > j:
+            row[v] = row[v - 1]
+            v -= 1
+        row[v] = j
+
+
 @compiled(inline="always")
 def _merge(items, heads, ends, runs, out):  # type: ignore[no-untyped-def]
     """Merge the ascending runs ``items[heads[t]:ends[t]]`` into ``out``."""
@@ -206,4 +223,15 @@ def _merge(items, heads, ends, runs, out):  # type: ignore[no-untyped-def]
     return m
 
 
-__all__ = ["MARGIN", "ONE_CELL", "build", "cell_at", "gather", "one_cell", "scratch", "span"]
+__all__ = [
+    "MARGIN",
+    "ONE_CELL",
+    "SHORT_ROW",
+    "build",
+    "cell_at",
+    "gather",
+    "one_cell",
+    "scratch",
+    "sort_row",
+    "span",
+]

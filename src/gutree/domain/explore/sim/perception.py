@@ -38,13 +38,15 @@ from gutree.domain.explore.sim.params import alien_engage_range, retreat_clear_t
 from gutree.domain.explore.sim.state import ExploreState
 
 
-@compiled
+@compiled(inline="always")
 def dist2(ax: float, ay: float, bx: float, by: float) -> float:
-    """Squared Euclidean distance (the one metric of every range rule)."""
+    """Squared Euclidean distance (the one metric of every range rule). Inlined (it and
+    :func:`in_range`): a compiled function called from another is a call, about 3 ns,
+    paid for every candidate pair of every query."""
     return (ax - bx) ** 2 + (ay - by) ** 2
 
 
-@compiled
+@compiled(inline="always")
 def in_range(ax: float, ay: float, bx: float, by: float, range2: float) -> bool:
     """The perception predicate: squared distance ``<= range2`` (inclusive)."""
     near: bool = dist2(ax, ay, bx, by) <= range2
@@ -245,34 +247,44 @@ def neighbour_lists(pos, alive, range2):  # type: ignore[no-untyped-def]
     starts, items, geom = grid[0], grid[1], grid[2]  # (once: see grid.span)
     nx = int(geom[3])
     indptr = np.zeros(n + 1, dtype=np.int64)
-    indices = np.empty(max(8 * n, 16), dtype=np.int64)
+    found = np.empty(max(8 * n, 16), dtype=np.int64)  # each row as the query finds it
+    m = 0
     for i in range(n):
-        indptr[i + 1] = indptr[i]
+        indptr[i] = m
         if not alive[i]:
             continue
-        xa, xb, ya, yb = span(geom, pos[i, 0], pos[i, 1], reach)
-        for cy in range(ya, yb + 1):  # a row's cells at once; the row is sorted below
+        xi, yi = pos[i, 0], pos[i, 1]
+        xa, xb, ya, yb = span(geom, xi, yi, reach)
+        for cy in range(ya, yb + 1):  # a row's cells at once: not in index order
             for t in range(starts[cy * nx + xa], starts[cy * nx + xb + 1]):
                 k = items[t]
-                if k == i or not in_range(pos[i, 0], pos[i, 1], pos[k, 0], pos[k, 1], range2):
+                if k == i or not in_range(xi, yi, pos[k, 0], pos[k, 1], range2):
                     continue
-                if indptr[i + 1] == indices.shape[0]:
-                    grown = np.empty(2 * indices.shape[0], dtype=np.int64)
-                    grown[: indices.shape[0]] = indices
-                    indices = grown
-                w = indptr[i + 1]  # insertion into the ascending row: the neighbours are
-                while w > indptr[i] and indices[w - 1] > k:  # a set, so sorted they are
-                    indices[w] = indices[w - 1]  # what the ordered query gave
-                    w -= 1
-                indices[w] = k
-                indptr[i + 1] += 1
-    return indptr, indices[: indptr[n]].copy()
+                if m == found.shape[0]:
+                    grown = np.empty(2 * m, dtype=np.int64)
+                    grown[:m] = found
+                    found = grown
+                found[m] = k
+                m += 1
+    indptr[n] = m
+    # The graph is symmetric (the test is), so row k holds the i whose rows hold k:
+    # writing each i into the rows of its neighbours, i ascending, gives every row
+    # ascending, what the ordered query gave (sorting each row instead cost 1.3 ms for
+    # the communication graph of 1,000 explorers in their arrows, 35 neighbours each)
+    indices = np.empty(m, dtype=np.int64)
+    cursor = indptr[:n].copy()
+    for i in range(n):
+        for q in range(indptr[i], indptr[i + 1]):
+            k = found[q]
+            indices[cursor[k]] = i
+            cursor[k] += 1
+    return indptr, indices
 
 
 def graph(pos: FloatArray, alive: BoolArray, radius: float) -> Adjacency:
     """Symmetric proximity graph of living agents, no self loops, as CSR arrays."""
     indptr, indices = neighbour_lists(pos, alive, float(radius) * float(radius))
-    return Adjacency(_ro(indptr), _ro(indices))
+    return Adjacency(_frozen(indptr), _frozen(indices))  # (made for the view alone)
 
 
 def _ro(a: np.ndarray) -> np.ndarray:
@@ -283,7 +295,8 @@ def _ro(a: np.ndarray) -> np.ndarray:
 
 def _frozen(a: np.ndarray) -> np.ndarray:
     """``a`` itself, read-only: for an array made for the view alone (no copy; the
-    deciders x other side ``perceived`` matrix is the view's largest array)."""
+    deciders x other side ``perceived`` matrix is the view's largest array). Only the
+    views' fields that are the state's own arrays are copied (:func:`_ro`)."""
     a.setflags(write=False)
     return a
 
@@ -310,32 +323,32 @@ def explorer_view(s: ExploreState, c: ExploreConfig) -> ExplorerView:
     hp_lost = c.initial_hp - s.hp[e]
     return ExplorerView(
         **_own(s, e),
-        unit_attack_cost=_ro(np.full(n_e, c.explorer_attack_cost)),
-        attack_ability=_ro(c.explorer_gamma * s.energy[e]),
-        defence_ability=_ro(c.explorer_delta * s.energy[e]),
+        unit_attack_cost=_frozen(np.full(n_e, c.explorer_attack_cost)),
+        attack_ability=_frozen(c.explorer_gamma * s.energy[e]),
+        defence_ability=_frozen(c.explorer_delta * s.energy[e]),
         formation=_ro(s.formation[e]),
         group=_ro(s.group[e]),
         target=_ro(s.target[e]),
         move=_ro(s.move[e]),
         perceived=_frozen(perceived),
-        alien_perceived=_ro(seen),
-        alien_positions=_ro(s.pos[a] * mask[:, None]),
-        alien_hp=_ro(s.hp[a] * mask),
-        alien_energy=_ro(s.energy[a] * mask),
-        alien_alive=_ro(seen & s.alive[a]),
-        alien_unit_attack_cost=_ro(c.alien_attack_cost * mask),
-        alien_attack_ability=_ro(c.alien_gamma * s.energy[a] * mask),
-        alien_defence_ability=_ro(c.alien_delta * s.energy[a] * mask),
+        alien_perceived=_frozen(seen),
+        alien_positions=_frozen(s.pos[a] * mask[:, None]),
+        alien_hp=_frozen(s.hp[a] * mask),
+        alien_energy=_frozen(s.energy[a] * mask),
+        alien_alive=_frozen(seen & s.alive[a]),
+        alien_unit_attack_cost=_frozen(c.alien_attack_cost * mask),
+        alien_attack_ability=_frozen(c.alien_gamma * s.energy[a] * mask),
+        alien_defence_ability=_frozen(c.alien_delta * s.energy[a] * mask),
         new_aliens=_ro(s.new_pending),
         died=_ro(s.died_pending),
         hp_uc=_ro(s.hp_uc),
         hp_asc=float(hp_lost.mean()) if n_e else 0.0,
         observation_graph=graph(s.pos[e], s.alive[e], c.explorer_sensing_range),
         communication_graph=graph(s.pos[e], s.alive[e], c.communication_range),
-        treasure=_ro(np.array([c.treasure_x, c.treasure_y])),
-        alien_target=_ro(np.where(seen, s.target[a], -1)),
-        alien_mode=_ro(np.where(seen, s.mode[a], 0)),
-        retreating=_ro((s.move[e] == RETREAT) & (s.unseen < retreat_clear_ticks(c))),
+        treasure=_frozen(np.array([c.treasure_x, c.treasure_y])),
+        alien_target=_frozen(np.where(seen, s.target[a], -1)),
+        alien_mode=_frozen(np.where(seen, s.mode[a], 0)),
+        retreating=_frozen((s.move[e] == RETREAT) & (s.unseen < retreat_clear_ticks(c))),
     )
 
 
@@ -348,16 +361,16 @@ def alien_view(s: ExploreState, c: ExploreConfig) -> AlienView:
     valid = (tgt >= 0) & perceived[np.arange(tgt.size), np.maximum(tgt, 0)]
     return AlienView(
         **_own(s, a),
-        unit_attack_cost=_ro(np.full(s.n_aliens, c.alien_attack_cost)),
-        attack_ability=_ro(c.alien_gamma * s.energy[a]),
+        unit_attack_cost=_frozen(np.full(s.n_aliens, c.alien_attack_cost)),
+        attack_ability=_frozen(c.alien_gamma * s.energy[a]),
         target=_ro(tgt),
         mode=_ro(s.mode[a]),
         perceived=_frozen(perceived),
         explorer_positions=_ro(s.pos[e]),
         explorer_hp=_ro(s.hp[e]),
         explorer_energy=_ro(s.energy[e]),
-        explorer_attack_ability=_ro(c.explorer_gamma * s.energy[e]),
+        explorer_attack_ability=_frozen(c.explorer_gamma * s.energy[e]),
         explorer_alive=_ro(s.alive[e]),
         neighbour_graph=graph(s.pos[a], s.alive[a], c.alien_sensing_range),
-        needs_target=_ro(s.alive[a] & ~valid),
+        needs_target=_frozen(s.alive[a] & ~valid),
     )

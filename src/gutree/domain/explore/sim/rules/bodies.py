@@ -57,7 +57,7 @@ import math
 import numpy as np
 
 from gutree._jit import compiled
-from gutree.domain.explore.sim.grid import build, span
+from gutree.domain.explore.sim.grid import build, sort_row, span
 from gutree.domain.explore.sim.params import INDEX as I
 from gutree.domain.explore.sim.rules.edge import push_out
 
@@ -80,9 +80,6 @@ STATED_MEAN_OVERLAP_FRACTION = 0.01
 #: they are made again, with twice the margin, once two agents may have closed the gap
 #: (one has moved half the margin).
 SKIN = 2.0
-#: Rows of the contact lists longer than this are sorted by numpy, shorter ones by
-#: insertion.
-SHORT_ROW = 32
 
 
 @compiled(inline="always")
@@ -188,16 +185,7 @@ def _contact_lists(pos, alive, n_e, e_body, a_body, skin, first, others):  # typ
                     others = _grown(others)
                 others[m] = j
                 m += 1
-        row = others[first[i] : m]
-        if row.shape[0] > SHORT_ROW:
-            row[:] = np.sort(row)
-        else:
-            for w in range(1, row.shape[0]):  # insertion: a row is a few bodies in contact
-                j, v = row[w], w
-                while v > 0 and row[v - 1] > j:
-                    row[v] = row[v - 1]
-                    v -= 1
-                row[v] = j
+        sort_row(others[first[i] : m])
     first[n] = m
     return others
 
