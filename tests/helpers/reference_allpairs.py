@@ -168,6 +168,13 @@ def separate(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-d
     return limit
 
 
+@compiled
+def separate_listed(pos, alive, p, polys_e, polys_a, n_e, first, others, home, meta):  # type: ignore[no-untyped-def]
+    """:func:`separate` in the place of the tick loop's ``bodies.separate_listed`` (the
+    kept contact lists are not read: every pass goes over every pair)."""
+    return separate(pos, alive, p, polys_e, polys_a, n_e), others
+
+
 def _with_phases(function: Any, **phases: Any) -> Any:
     """The source of ``function`` (a compiled ``src`` function, or a plain one) run with
     ``phases`` in place of the functions of those names it calls: compiled anew (not
@@ -181,8 +188,8 @@ def _with_phases(function: Any, **phases: Any) -> Any:
 
 #: The sense phase with the all-pairs perception (:func:`contacts`).
 sense = _with_phases(rules_sense.sense, contacts=contacts)
-#: One tick with the all-pairs body separation (:func:`separate`).
-tick = _with_phases(loop.tick, separate=separate)
+#: One tick with the all-pairs body separation (:func:`separate_listed`).
+tick = _with_phases(loop.tick, separate_listed=separate_listed)
 #: The tick loop of ``src`` over those two.
 run_ticks = _with_phases(loop.run_ticks, sense=sense, tick=tick)
 #: ``loop.run_state`` over that loop (what the simulator calls).

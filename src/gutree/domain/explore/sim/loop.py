@@ -28,7 +28,7 @@ from gutree._jit import compiled
 from gutree.domain.explore.codes import FloatArray
 from gutree.domain.explore.sim.params import EV_ALIEN, EV_DONE, EV_EXPLORER
 from gutree.domain.explore.sim.params import INDEX as I
-from gutree.domain.explore.sim.rules.bodies import separate
+from gutree.domain.explore.sim.rules.bodies import contact_scratch, separate_listed
 from gutree.domain.explore.sim.rules.combat import fight
 from gutree.domain.explore.sim.rules.disengage import disengage
 from gutree.domain.explore.sim.rules.movement import move_aliens, move_explorers, pay_moves
@@ -41,11 +41,13 @@ from gutree.domain.explore.sim.state import C_DONE, C_TICK, ExploreState
 def tick(  # type: ignore[no-untyped-def]
     pos, heading, hp, energy, alive, unit, target, formation, slot, move, cooldown,
     edge_dir, edge_wait, moves, hits, attacks, died_pending, hp_uc, counters, p,
-    polys_e, polys_a, post, n_e, start,
+    polys_e, polys_a, post, n_e, start, first, others, home, meta,
 ):  # fmt: skip
     """One tick after sensing: the phases in order (``start``: a scratch buffer for the
-    positions before the moves, used with bodies only; ``post``: the aliens' posts, their
-    start positions, read by guarding aliens)."""
+    positions before the moves; ``first, others, home, meta``: the bodies' contact lists,
+    kept from tick to tick, :func:`~.rules.bodies.contact_scratch`; with bodies only;
+    ``post``: the aliens' posts, their start positions, read by guarding aliens).
+    Returns ``others`` (grown when the lists needed more room)."""
     bodies = p[I.bodies] > 0
     disengage(alive, target, counters, p, n_e)
     if bodies:
@@ -54,12 +56,14 @@ def tick(  # type: ignore[no-untyped-def]
                    edge_dir, edge_wait, moves, counters, p, polys_e, n_e)  # fmt: skip
     move_aliens(pos, heading, energy, alive, target, moves, counters, p, polys_a, post, n_e)
     if bodies:
-        separate(pos, alive, p, polys_e, polys_a, n_e)
+        _, others = separate_listed(pos, alive, p, polys_e, polys_a, n_e, first, others, home,
+                                    meta)  # fmt: skip
         pay_moves(start, pos, energy, moves, counters, p, n_e)
     fight(pos, hp, energy, alive, target, formation, move, cooldown, hits, attacks,
           died_pending, hp_uc, counters, p, n_e)  # fmt: skip
     counters[C_TICK] += 1
     outcome(pos, energy, alive, formation, counters, p, n_e)
+    return others
 
 
 @compiled
@@ -76,6 +80,7 @@ def run_ticks(  # type: ignore[no-untyped-def]
     n_a = pos.shape[0] - n_e  # scratch buffers, allocated once a call
     seen, sees = np.zeros(n_a, dtype=np.bool_), np.zeros(n_a, dtype=np.bool_)
     now, start = np.zeros(max(n_e, 1), dtype=np.bool_), np.empty_like(pos)
+    first, others, home, meta = contact_scratch(pos.shape[0])
     while ran < max_ticks:
         if counters[C_DONE] > 0:
             return EV_DONE, ran
@@ -85,9 +90,10 @@ def run_ticks(  # type: ignore[no-untyped-def]
             if ev & stop_mask:
                 return ev, ran
         skip = False
-        tick(pos, heading, hp, energy, alive, unit, target, formation, slot, move, cooldown,
-             edge_dir, edge_wait, moves, hits, attacks, died_pending, hp_uc, counters, p,
-             polys_e, polys_a, post, n_e, start)  # fmt: skip
+        others = tick(pos, heading, hp, energy, alive, unit, target, formation, slot, move,
+                      cooldown, edge_dir, edge_wait, moves, hits, attacks, died_pending, hp_uc,
+                      counters, p, polys_e, polys_a, post, n_e, start, first, others, home,
+                      meta)  # fmt: skip
         ran += 1
     if counters[C_DONE] > 0:
         return EV_DONE, ran

@@ -17,24 +17,33 @@ overlap above 1e-9 and so ran all 64 passes in every crowded tick: a GUT (FC) tr
 then. So a crowd limits who can reach a target, as colliders do: around an alien, only
 the explorers of the ring of bodies within attack range can hit it.
 
-A pass is the loop over every pair ``i < j`` in index order; it reads only the tick's
+A pass is the loop over every pair ``i < j`` in index order; it reads only the
 **contact lists**: for each living ``i``, the living ``j > i`` within ``r_i + r_j +``
-:data:`SKIN` of it, ascending, made once at the start of the tick from a uniform grid
-(:mod:`..grid`; one cell, every pair in index order, for a few agents). A pair that is
-not listed was at least ``SKIN`` from touching, so it cannot overlap while no agent has
-moved more than ``SKIN / 2`` since; once one has (``drift``), the lists are made again
-where the agents are, with twice the margin (so a tick makes only a few, even where
-bodies start on one point), and the pass goes on from the pair it stopped at. So the
-passes push the same pairs in the same order as the loop over all pairs, bit for bit
-(tested against it on random worlds and crowds). From the second pass on, a pair of
-which neither agent has moved since the pass before is skipped (that pass tested the
-same two positions and moved neither). A pass counts as made when it moves a body; a
-push that the map's edge or the mountains cancel for both agents moves nothing (the
-positions are the same as when such pushes counted: a pass that moves nothing is
-followed by identical passes). Before the first pass, :func:`_any_overlap` looks for one
-pair that overlaps by more than :data:`SLOP`; when there is none the first pass would
-push nothing, so no pass runs (the result is the same; the test costs less than making
-the lists).
+:data:`SKIN` of it, ascending, made from a uniform grid (:mod:`..grid`; one cell, every
+pair in index order, for a few agents). A pair that is not listed was at least ``SKIN``
+from touching, so it cannot overlap while no agent has moved more than ``SKIN / 2``
+since. The tick loop keeps the lists from tick to tick (:func:`separate_listed`): a tick
+reuses them while no agent has died and none is more than ``SKIN / 2`` from where they
+were made (a walking team moves ``step_length`` a tick, so lists last a few ticks), and
+makes them again otherwise. Once a push takes an agent that far within a tick
+(``drift``), the lists are made again where the agents are, with twice the margin (so a
+tick makes only a few, even where bodies start on one point), and the pass goes on from
+the pair it stopped at. A listed pair that does not overlap is not pushed, so lists made
+some ticks ago push the same pairs in the same order as the loop over all pairs, bit
+for bit (tested against it on random worlds, crowds and walks of many ticks). From the
+second pass on, a pair of which neither agent has moved since the pass before is skipped
+(that pass tested the same two positions and moved neither). A pass counts as made when
+it moves a body; a push that the map's edge or the mountains cancel for both agents
+moves nothing (the positions are the same as when such pushes counted: a pass that moves
+nothing is followed by identical passes). Before the first pass, :func:`_any_overlap`
+looks in the lists for one pair that overlaps by more than :data:`SLOP`; when there is
+none the first pass would push nothing, so no pass runs (the result is the same).
+
+Kept lists (2026-12-21; the inputs below, ticks in order, CPU time of the phase, A/B in
+one process on the shared machine): 0.71x the time of lists made every tick at 1,000 a
+side, 0.48x at 5,000 (ticks 5-25, before the first fights: the overlap test over a grid
+of each tick cost 57 ns a body there), the same within noise from 25 to 250 a side,
+where the passes are the cost.
 
 Cost (measured 2026-12-19, explore_v1; this phase's inputs recorded from
 NearestExplorers trials of seed 1: whole trials at 25 and 50 a side, ticks 5-505 at 100,
@@ -80,6 +89,9 @@ STATED_MEAN_OVERLAP_FRACTION = 0.01
 #: they are made again, with twice the margin, once two agents may have closed the gap
 #: (one has moved half the margin).
 SKIN = 2.0
+#: Slots of the contact lists' ``meta`` (:func:`contact_scratch`): made or not, their
+#: margin, the living agents they were made over.
+M_MADE, M_SKIN, M_LIVING = 0, 1, 2
 
 
 @compiled(inline="always")
@@ -89,25 +101,60 @@ def _radius(k: int, n_e: int, e_body: float, a_body: float) -> float:
 
 @compiled
 def separate(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
-    """Push overlapping bodies apart (module docstring; the loop calls it with bodies
-    on only); returns the passes that moved a body.
+    """Push overlapping bodies apart (module docstring); returns the passes that moved a
+    body. One tick's separation with lists of its own (:func:`separate_listed` with
+    fresh :func:`contact_scratch`)."""
+    first, others, home, meta = contact_scratch(pos.shape[0])
+    passes, _ = separate_listed(pos, alive, p, polys_e, polys_a, n_e, first, others, home, meta)
+    return passes
+
+
+@compiled
+def contact_scratch(n):  # type: ignore[no-untyped-def]
+    """Empty contact lists for ``n`` agents, ``(first, others, home, meta)``: row ``i`` is
+    ``others[first[i]:first[i + 1]]``, made at the positions ``home`` with the margin
+    ``meta[M_SKIN]`` over ``meta[M_LIVING]`` living agents; ``meta[M_MADE]`` is 0 until
+    they are made (:func:`separate_listed` makes them)."""
+    first, others = np.empty(n + 1, dtype=np.int64), np.empty(8 * n + 16, dtype=np.int64)
+    return first, others, np.empty((n, 2)), np.zeros(3)
+
+
+@compiled
+def separate_listed(pos, alive, p, polys_e, polys_a, n_e, first, others, home, meta):  # type: ignore[no-untyped-def]
+    """:func:`separate` on contact lists that stay valid over several ticks (the tick
+    loop keeps them, :func:`contact_scratch`); returns ``(passes, others)`` (``others``
+    is grown when a longer list is made: keep the returned array).
+
+    The lists are reused while they hold every pair that may overlap: no agent has died
+    since they were made (deaths are the only change of ``alive`` inside the tick loop;
+    a dead body is never pushed), and no agent is more than half their margin from
+    where they were made, so a pair not listed is still at least the sum of its radii
+    apart. Otherwise they are made again here, with the margin :data:`SKIN`. The test
+    for an overlap above :data:`SLOP` and the passes then read the lists only.
 
     Each pass pushes what a loop over every pair ``i < j`` in index order pushes, bit
-    for bit, by reading only the tick's contact lists (module docstring).
-    ``before[k]``: agent k moved in the pass before (all True at first); ``now[k]``: it
-    has moved in this one. A pair of which neither agent has moved since the pass before
-    is skipped: its test in that pass saw the same two positions and moved neither, so
-    it would move neither again."""
-    if not _any_overlap(pos, alive, p, n_e):
-        return 0  # the first pass would push nothing: it is not needed
+    for bit (a listed pair that does not overlap is not pushed, so a longer list pushes
+    the same pairs). ``before[k]``: agent k moved in the pass before (all True at
+    first); ``now[k]``: it has moved in this one. A pair of which neither agent has
+    moved since the pass before is skipped: its test in that pass saw the same two
+    positions and moved neither, so it would move neither again."""
     e_body, a_body = p[I.explorer_body_radius], p[I.alien_body_radius]
     n = pos.shape[0]
-    first = np.empty(n + 1, dtype=np.int64)  # row i of the lists: others[first[i]:first[i + 1]]
-    skin = SKIN
-    others = _contact_lists(pos, alive, n_e, e_body, a_body, skin, first,
-                            np.empty(8 * n + 16, dtype=np.int64))  # fmt: skip
-    home = pos.copy()  # the positions the lists were made at
-    drift = 0.0  # at least the square of the farthest any agent is from its home
+    living, drift = 0, 0.0  # drift: the square of the farthest any agent is from home
+    for k in range(n):
+        if alive[k]:
+            living += 1
+            dx, dy = pos[k, 0] - home[k, 0], pos[k, 1] - home[k, 1]
+            drift = max(drift, dx * dx + dy * dy)
+    skin = SKIN  # (lists a tick widened are made again: longer lists, slower passes)
+    made = meta[M_MADE] > 0.0 and meta[M_SKIN] == skin and meta[M_LIVING] == living
+    if not made or drift > 0.25 * skin * skin:
+        others = _contact_lists(pos, alive, n_e, e_body, a_body, skin, first, others)
+        home[:] = pos
+        drift = 0.0
+        meta[M_MADE], meta[M_SKIN], meta[M_LIVING] = 1.0, skin, living
+    if not _any_overlap(pos, n, n_e, e_body, a_body, first, others):
+        return 0, others  # the first pass would push nothing: it is not needed
     before = np.ones(n, dtype=np.bool_)
     now = np.zeros(n, dtype=np.bool_)
     limit = pass_limit(p)
@@ -139,14 +186,15 @@ def separate(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-d
                                             others)  # fmt: skip
                     home[:] = pos
                     drift = 0.0
+                    meta[M_SKIN] = skin
                     q = first[i]  # the rest of row i: its agents after j
                     while q < first[i + 1] and others[q] <= j:
                         q += 1
         if not moved:
-            return k
+            return k, others
         before, now = now, before
         now[:] = False
-    return limit
+    return limit, others
 
 
 @compiled(inline="always")
@@ -207,28 +255,18 @@ def _grown(a):  # type: ignore[no-untyped-def]
 
 
 @compiled
-def _any_overlap(pos, alive, p, n_e):  # type: ignore[no-untyped-def]
-    """Whether any pair of living bodies overlaps by more than SLOP (the passes' test).
-    If none does, a pass pushes nothing, so :func:`separate` runs none: in open ground
-    most ticks of a large world are such ticks, and this test costs less than half an
-    ordered pass (cells one body diameter wide, rows tested unordered, the first overlap
-    ends it; 2,000 settled bodies: separate 217 -> 94 us)."""
-    e_body, a_body = p[I.explorer_body_radius], p[I.alien_body_radius]
-    n = pos.shape[0]
-    reach_max = 2.0 * max(e_body, a_body)
-    grid = build(pos, alive, 0, n, reach_max)
-    starts, items, geom = grid[0], grid[1], grid[2]
-    nx = int(geom[3])
+def _any_overlap(pos, n, n_e, e_body, a_body, first, others):  # type: ignore[no-untyped-def]
+    """Whether a listed pair overlaps by more than SLOP (the passes' test; the lists hold
+    every pair that may). If none does, a pass pushes nothing, so :func:`separate_listed`
+    runs none: in open ground most ticks of a large world are such ticks. Reading the
+    lists kept over several ticks costs a few nanoseconds a body (the grid of each tick
+    it replaced: 57 ns a body at 5,000 a side)."""
     for i in range(n):
-        if not alive[i]:
-            continue
         r_i = _radius(i, n_e, e_body, a_body)
-        xa, xb, ya, yb = span(geom, pos[i, 0], pos[i, 1], reach_max)
-        for cy in range(ya, yb + 1):  # a row's cells at once (grid.span)
-            for t in range(starts[cy * nx + xa], starts[cy * nx + xb + 1]):
-                j = items[t]
-                if j > i and _overlapping(i, j, r_i + _radius(j, n_e, e_body, a_body), pos):
-                    return True
+        for q in range(first[i], first[i + 1]):
+            j = others[q]
+            if _overlapping(i, j, r_i + _radius(j, n_e, e_body, a_body), pos):
+                return True
     return False
 
 
