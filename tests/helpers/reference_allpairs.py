@@ -10,6 +10,7 @@ rule is imported from ``src`` unchanged, and the tick loop is the simulator's ow
 
 from __future__ import annotations
 
+import math
 import types
 from typing import Any
 
@@ -42,12 +43,8 @@ from gutree.domain.explore.sim import loop
 from gutree.domain.explore.sim.params import INDEX as I
 from gutree.domain.explore.sim.perception import _contacts_pairs, dist2, in_range
 from gutree.domain.explore.sim.rules import sense as rules_sense
-from gutree.domain.explore.sim.rules.bodies import (
-    _overlapping,
-    _push,
-    _radius,
-    pass_limit,
-)
+from gutree.domain.explore.sim.rules.bodies import SLOP, TOLERANCE, _radius, pass_limit
+from gutree.domain.explore.sim.rules.edge import push_out
 from gutree.domain.explore.sim.rules.units import _root
 from gutree.domain.explore.targeting import NEAREST, pick, rule_key
 
@@ -137,9 +134,60 @@ def formation_units(  # type: ignore[no-untyped-def]
 
 
 @compiled
+def _pair_within(i, j, r, pos):  # type: ignore[no-untyped-def]
+    dx = pos[j, 0] - pos[i, 0]
+    dy = pos[j, 1] - pos[i, 1]
+    return dx * dx + dy * dy < r * r
+
+
+@compiled
+def _overlapping(i, j, reach, pos):  # type: ignore[no-untyped-def]
+    return _pair_within(i, j, reach - SLOP, pos)
+
+
+@compiled
+def _push(i, j, reach, pos, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
+    """The simulator's push of an overlapping pair as it was written before the passes
+    inlined it (2026-12-21); which moved: bit 1 for i, bit 2 for j."""
+    xi, yi, xj, yj = pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1]
+    dx, dy = xj - xi, yj - yi
+    d = math.sqrt(dx * dx + dy * dy)
+    ux, uy = (dx / d, dy / d) if d > 1e-12 else (1.0, 0.0)
+    half = 0.5 * (reach - d) + TOLERANCE
+    _place(i, pos[i, 0] - ux * half, pos[i, 1] - uy * half, pos, p, polys_e, polys_a, n_e)
+    _place(j, pos[j, 0] + ux * half, pos[j, 1] + uy * half, pos, p, polys_e, polys_a, n_e)
+    _finish(i, j, reach, ux, uy, pos, p, polys_e, polys_a, n_e)
+    return int(pos[i, 0] != xi or pos[i, 1] != yi) + 2 * int(pos[j, 0] != xj or pos[j, 1] != yj)
+
+
+@compiled
+def _finish(i, j, reach, ux, uy, pos, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
+    for k, sign in ((j, 1.0), (i, -1.0)):
+        dx, dy = pos[j, 0] - pos[i, 0], pos[j, 1] - pos[i, 1]
+        if dx * dx + dy * dy >= reach * reach * (1.0 + 1e-12):
+            return
+        d = math.hypot(dx, dy)
+        rest = reach - d + TOLERANCE
+        if rest <= TOLERANCE:
+            return
+        _place(k, pos[k, 0] + sign * ux * rest, pos[k, 1] + sign * uy * rest, pos, p,
+               polys_e, polys_a, n_e)  # fmt: skip
+
+
+@compiled
+def _place(k, x, y, pos, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
+    polys = polys_e if k < n_e else polys_a
+    if polys.shape[0] > 0:
+        x, y = push_out(x, y, polys)
+    pos[k, 0] = min(max(x, 0.0), p[I.map_width])
+    pos[k, 1] = min(max(y, 0.0), p[I.map_height])
+
+
+@compiled
 def _one_pass_all(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
     """One pass over every pair, in index order (the simulator's pass before its contact
-    lists); whether it moved a body. A pair's test and push are the simulator's."""
+    lists); whether it moved a body. A pair's test and push are the simulator's as they
+    were before the passes inlined them (above)."""
     e_body, a_body = p[I.explorer_body_radius], p[I.alien_body_radius]
     n = pos.shape[0]
     moved = False

@@ -136,14 +136,28 @@ def span(geom, qx, qy, r):  # type: ignore[no-untyped-def]
     cell ``(cx, cy)`` holds ``items[starts[cy * nx + cx]:starts[cy * nx + cx + 1]]``.
     Loops that run many queries take ``starts``, ``items`` and ``geom`` out of the grid
     once: a look into the grid's tuple costs reference counts, about 40 ns, more than a
-    query of a sparse grid. The cells ``xa..xb`` of a row ``cy`` are
-    consecutive, so their agents are the one run ``items[starts[cy * nx + xa]:starts[cy *
-    nx + xb + 1]]`` (ascending within each cell, not across cells): a loop whose result
-    does not depend on the order of the candidates (flags, counts) reads a row at once."""
-    x0, y0, c = geom[0], geom[1], geom[2]
+    query of a sparse grid (and so does every inlined call of a helper given an array:
+    the hottest loops unpack ``geom`` once, :func:`geometry`, and call :func:`span_of`).
+    The cells ``xa..xb`` of a row ``cy`` are consecutive, so their agents are the one
+    run ``items[starts[cy * nx + xa]:starts[cy * nx + xb + 1]]`` (ascending within each
+    cell, not across cells): a loop whose result does not depend on the order of the
+    candidates (flags, counts) reads a row at once."""
+    x0, y0, c, nx, ny = geometry(geom)
+    return span_of(x0, y0, c, nx, ny, qx, qy, r)
+
+
+@compiled(inline="always")
+def geometry(geom):  # type: ignore[no-untyped-def]
+    """``(x0, y0, cell, nx, ny)`` of a grid's ``geom``, the counts as ints."""
+    return geom[0], geom[1], geom[2], int(geom[3]), int(geom[4])
+
+
+@compiled(inline="always")
+def span_of(x0, y0, c, nx, ny, qx, qy, r):  # type: ignore[no-untyped-def]
+    """:func:`span` from the grid's geometry as scalars (:func:`geometry`)."""
     m = r * (1.0 + MARGIN) + MARGIN * (abs(qx) + abs(qy) + abs(x0) + abs(y0))
-    xa, xb = _span(qx, m, x0, c, int(geom[3]))
-    ya, yb = _span(qy, m, y0, c, int(geom[4]))
+    xa, xb = _span(qx, m, x0, c, nx)
+    ya, yb = _span(qy, m, y0, c, ny)
     return xa, xb, ya, yb
 
 
@@ -230,8 +244,10 @@ __all__ = [
     "build",
     "cell_at",
     "gather",
+    "geometry",
     "one_cell",
     "scratch",
     "sort_row",
     "span",
+    "span_of",
 ]

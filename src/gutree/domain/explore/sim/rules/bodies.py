@@ -43,7 +43,11 @@ Kept lists (2026-12-21; the inputs below, ticks in order, CPU time of the phase,
 one process on the shared machine): 0.71x the time of lists made every tick at 1,000 a
 side, 0.48x at 5,000 (ticks 5-25, before the first fights: the overlap test over a grid
 of each tick cost 57 ns a body there), the same within noise from 25 to 250 a side,
-where the passes are the cost.
+where the passes are the cost. Then the push written out in the pass loop, with helpers
+of scalars only (numba reference-counts the array arguments of an inlined helper at
+every call: the push had cost 66 ns, 25 ns now): 0.55x at 25, 50 and 100 a side, 0.70x at
+250, against the lists made every tick (the same positions bit for bit; the all-pairs
+reference keeps the push as it was written before, as an oracle).
 
 Cost (measured 2026-12-19, explore_v1; this phase's inputs recorded from
 NearestExplorers trials of seed 1: whole trials at 25 and 50 a side, ticks 5-505 at 100,
@@ -66,7 +70,7 @@ import math
 import numpy as np
 
 from gutree._jit import compiled
-from gutree.domain.explore.sim.grid import build, sort_row, span
+from gutree.domain.explore.sim.grid import build, geometry, sort_row, span_of
 from gutree.domain.explore.sim.params import INDEX as I
 from gutree.domain.explore.sim.rules.edge import push_out
 
@@ -155,6 +159,8 @@ def separate_listed(pos, alive, p, polys_e, polys_a, n_e, first, others, home, m
         meta[M_MADE], meta[M_SKIN], meta[M_LIVING] = 1.0, skin, living
     if not _any_overlap(pos, n, n_e, e_body, a_body, first, others):
         return 0, others  # the first pass would push nothing: it is not needed
+    w, h = p[I.map_width], p[I.map_height]
+    mountains = polys_e.shape[0] > 0 or polys_a.shape[0] > 0
     before = np.ones(n, dtype=np.bool_)
     now = np.zeros(n, dtype=np.bool_)
     limit = pass_limit(p)
@@ -169,17 +175,42 @@ def separate_listed(pos, alive, p, polys_e, polys_a, n_e, first, others, home, m
                 if not (before[i] or now[i] or before[j] or now[j]):
                     continue
                 reach = r_i + _radius(j, n_e, e_body, a_body)
-                if not _overlapping(i, j, reach, pos):
+                xi, yi, xj, yj = pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1]
+                if not _overlap(xi, yi, xj, yj, reach):
                     continue
-                change = _push(i, j, reach, pos, p, polys_e, polys_a, n_e)
-                if not change:
+                # The push (module docstring), written out here: as inlined helpers of the
+                # arrays it cost 66 ns a push, 25 ns like this (their arrays were reference-
+                # counted at every call; measured 2026-12-21).
+                ux, uy, half = _apart(xi, yi, xj, yj, reach)
+                ax, ay, bx, by = xi - ux * half, yi - uy * half, xj + ux * half, yj + uy * half
+                if mountains:
+                    ax, ay = _out_of_mountains(i, ax, ay, polys_e, polys_a, n_e)
+                    bx, by = _out_of_mountains(j, bx, by, polys_e, polys_a, n_e)
+                ax, ay = _on_map(ax, ay, w, h)
+                bx, by = _on_map(bx, by, w, h)
+                rest = _rest(ax, ay, bx, by, reach)  # the edge or a mountain held one of the
+                if rest > TOLERANCE:  # pair: the other takes the rest (first j, then i)
+                    bx, by = bx + ux * rest, by + uy * rest
+                    if mountains:
+                        bx, by = _out_of_mountains(j, bx, by, polys_e, polys_a, n_e)
+                    bx, by = _on_map(bx, by, w, h)
+                    rest = _rest(ax, ay, bx, by, reach)
+                    if rest > TOLERANCE:
+                        ax, ay = ax - ux * rest, ay - uy * rest
+                        if mountains:
+                            ax, ay = _out_of_mountains(i, ax, ay, polys_e, polys_a, n_e)
+                        ax, ay = _on_map(ax, ay, w, h)
+                pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1] = ax, ay, bx, by
+                moved_i, moved_j = ax != xi or ay != yi, bx != xj or by != yj
+                if not (moved_i or moved_j):
                     continue
                 moved = True
-                for m, bit in ((i, 1), (j, 2)):
-                    if change & bit:
-                        now[m] = True
-                        dx, dy = pos[m, 0] - home[m, 0], pos[m, 1] - home[m, 1]
-                        drift = max(drift, dx * dx + dy * dy)
+                if moved_i:
+                    now[i] = True
+                    drift = max(drift, _d2(ax, ay, home[i, 0], home[i, 1]))
+                if moved_j:
+                    now[j] = True
+                    drift = max(drift, _d2(bx, by, home[j, 0], home[j, 1]))
                 if drift > 0.25 * skin * skin:  # a pair not listed may overlap: list again
                     skin *= 2.0  # (with a wider margin: a few lists a tick, at most)
                     others = _contact_lists(pos, alive, n_e, e_body, a_body, skin, first,
@@ -215,19 +246,20 @@ def _contact_lists(pos, alive, n_e, e_body, a_body, skin, first, others):  # typ
     m = 0
     reach_max = 2.0 * max(e_body, a_body) + skin
     grid = build(pos, alive, 0, n, reach_max)
-    starts, items, geom = grid[0], grid[1], grid[2]  # (once: a look into the tuple costs)
-    nx = int(geom[3])
+    starts, items = grid[0], grid[1]  # (once: a look into the tuple costs)
+    x0, y0, c, nx, ny = geometry(grid[2])
     for i in range(n):
         first[i] = m
         if not alive[i]:
             continue
         r_i = _radius(i, n_e, e_body, a_body)
-        xa, xb, ya, yb = span(geom, pos[i, 0], pos[i, 1], reach_max)
+        xi, yi = pos[i, 0], pos[i, 1]
+        xa, xb, ya, yb = span_of(x0, y0, c, nx, ny, xi, yi, reach_max)
         for cy in range(ya, yb + 1):  # a row's cells at once (grid.span): sorted below
             for t in range(starts[cy * nx + xa], starts[cy * nx + xb + 1]):
                 j = items[t]
-                if j <= i or not _within(i, j, r_i + _radius(j, n_e, e_body, a_body) + skin,
-                                         pos):  # fmt: skip
+                if j <= i or not _near(xi, yi, pos[j, 0], pos[j, 1],
+                                       r_i + _radius(j, n_e, e_body, a_body) + skin):  # fmt: skip
                     continue
                 if m == others.shape[0]:
                     others = _grown(others)
@@ -239,11 +271,18 @@ def _contact_lists(pos, alive, n_e, e_body, a_body, skin, first, others):  # typ
 
 
 @compiled(inline="always")
-def _within(i, j, r, pos):  # type: ignore[no-untyped-def]
-    """Whether agents i and j are nearer than ``r``."""
-    dx = pos[j, 0] - pos[i, 0]
-    dy = pos[j, 1] - pos[i, 1]
-    return dx * dx + dy * dy < r * r
+def _d2(ax, ay, bx, by):  # type: ignore[no-untyped-def]
+    """Squared distance of two points (helpers of scalars only: an inlined helper's array
+    arguments are reference-counted at every call)."""
+    dx = bx - ax
+    dy = by - ay
+    return dx * dx + dy * dy
+
+
+@compiled(inline="always")
+def _near(ax, ay, bx, by, r):  # type: ignore[no-untyped-def]
+    """Whether the points are nearer than ``r``."""
+    return _d2(ax, ay, bx, by) < r * r
 
 
 @compiled
@@ -263,59 +302,50 @@ def _any_overlap(pos, n, n_e, e_body, a_body, first, others):  # type: ignore[no
     it replaced: 57 ns a body at 5,000 a side)."""
     for i in range(n):
         r_i = _radius(i, n_e, e_body, a_body)
+        xi, yi = pos[i, 0], pos[i, 1]
         for q in range(first[i], first[i + 1]):
             j = others[q]
-            if _overlapping(i, j, r_i + _radius(j, n_e, e_body, a_body), pos):
+            if _overlap(xi, yi, pos[j, 0], pos[j, 1], r_i + _radius(j, n_e, e_body, a_body)):
                 return True
     return False
 
 
 @compiled(inline="always")
-def _overlapping(i, j, reach, pos):  # type: ignore[no-untyped-def]
-    """Whether bodies i and j (radii summing to ``reach``) overlap by more than SLOP.
-
-    Inlined into the passes' loops: tested by a call to :func:`_push` instead, a pair cost
-    about 50 ns (the call), 30x the test itself (2,000 agents, one all-pairs pass: 103 ms
-    against 3.5 ms)."""
-    return _within(i, j, reach - SLOP, pos)
+def _overlap(xi, yi, xj, yj, reach):  # type: ignore[no-untyped-def]
+    """Whether bodies at ``(xi, yi)`` and ``(xj, yj)`` (radii summing to ``reach``) overlap
+    by more than SLOP. (Inlined: tested by a call instead, a pair cost about 50 ns, 30x
+    the test itself.)"""
+    return _near(xi, yi, xj, yj, reach - SLOP)
 
 
 @compiled(inline="always")
-def _push(i, j, reach, pos, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
-    """Push the overlapping pair (i, j) apart (:func:`_overlapping` said they overlap);
-    return which moved: bit 1 for i, bit 2 for j (0 if the edge or mountains held both)."""
-    xi, yi, xj, yj = pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1]
+def _apart(xi, yi, xj, yj, reach):  # type: ignore[no-untyped-def]
+    """The unit vector from i to j (``(1, 0)`` on one point) and half the overlap (plus
+    TOLERANCE): each body of an overlapping pair moves that far along it."""
     dx, dy = xj - xi, yj - yi
     d = math.sqrt(dx * dx + dy * dy)
     ux, uy = (dx / d, dy / d) if d > 1e-12 else (1.0, 0.0)
-    half = 0.5 * (reach - d) + TOLERANCE
-    _place(i, pos[i, 0] - ux * half, pos[i, 1] - uy * half, pos, p, polys_e, polys_a, n_e)
-    _place(j, pos[j, 0] + ux * half, pos[j, 1] + uy * half, pos, p, polys_e, polys_a, n_e)
-    _finish(i, j, reach, ux, uy, pos, p, polys_e, polys_a, n_e)
-    return int(pos[i, 0] != xi or pos[i, 1] != yi) + 2 * int(pos[j, 0] != xj or pos[j, 1] != yj)
+    return ux, uy, 0.5 * (reach - d) + TOLERANCE
 
 
 @compiled(inline="always")
-def _finish(i, j, reach, ux, uy, pos, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
-    """If the map's edge or a mountain held one of the pair, the other takes the rest of
-    the overlap (first j, then i)."""
-    for k, sign in ((j, 1.0), (i, -1.0)):
-        dx, dy = pos[j, 0] - pos[i, 0], pos[j, 1] - pos[i, 1]
-        if dx * dx + dy * dy >= reach * reach * (1.0 + 1e-12):
-            return  # d >= reach for sure, so rest <= TOLERANCE below: no hypot needed
-        d = math.hypot(dx, dy)
-        rest = reach - d + TOLERANCE
-        if rest <= TOLERANCE:
-            return
-        _place(k, pos[k, 0] + sign * ux * rest, pos[k, 1] + sign * uy * rest, pos, p,
-               polys_e, polys_a, n_e)  # fmt: skip
+def _rest(ax, ay, bx, by, reach):  # type: ignore[no-untyped-def]
+    """What is left of the overlap once both bodies are placed (plus TOLERANCE; at most
+    TOLERANCE when nothing is)."""
+    dx, dy = bx - ax, by - ay
+    if dx * dx + dy * dy >= reach * reach * (1.0 + 1e-12):
+        return 0.0  # d >= reach for sure, so the rest <= TOLERANCE: no hypot needed
+    return reach - math.hypot(dx, dy) + TOLERANCE
 
 
 @compiled(inline="always")
-def _place(k, x, y, pos, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
-    """Put agent k at (x, y), out of the mountains and on the map."""
-    polys = polys_e if k < n_e else polys_a
-    if polys.shape[0] > 0:  # (no call without mountains)
-        x, y = push_out(x, y, polys)
-    pos[k, 0] = min(max(x, 0.0), p[I.map_width])
-    pos[k, 1] = min(max(y, 0.0), p[I.map_height])
+def _on_map(x, y, w, h):  # type: ignore[no-untyped-def]
+    """``(x, y)`` clamped onto the map ``[0, w] x [0, h]``."""
+    return min(max(x, 0.0), w), min(max(y, 0.0), h)
+
+
+@compiled
+def _out_of_mountains(k, x, y, polys_e, polys_a, n_e):  # type: ignore[no-untyped-def]
+    """``(x, y)`` pushed out of the mountains of agent k's side (called with mountains
+    only)."""
+    return push_out(x, y, polys_e if k < n_e else polys_a)
