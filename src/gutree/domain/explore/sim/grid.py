@@ -48,6 +48,8 @@ from gutree._jit import compiled
 ONE_CELL = 48
 #: Relative widening of a query's radius (more than the test's rounding error).
 MARGIN = 1e-9
+#: Rows longer than this are sorted by numpy (:func:`sort_row`), shorter ones by insertion.
+SHORT_ROW = 32
 
 
 @compiled
@@ -134,14 +136,28 @@ def span(geom, qx, qy, r):  # type: ignore[no-untyped-def]
     cell ``(cx, cy)`` holds ``items[starts[cy * nx + cx]:starts[cy * nx + cx + 1]]``.
     Loops that run many queries take ``starts``, ``items`` and ``geom`` out of the grid
     once: a look into the grid's tuple costs reference counts, about 40 ns, more than a
-    query of a sparse grid. The cells ``xa..xb`` of a row ``cy`` are
-    consecutive, so their agents are the one run ``items[starts[cy * nx + xa]:starts[cy *
-    nx + xb + 1]]`` (ascending within each cell, not across cells): a loop whose result
-    does not depend on the order of the candidates (flags, counts) reads a row at once."""
-    x0, y0, c = geom[0], geom[1], geom[2]
+    query of a sparse grid (and so does every inlined call of a helper given an array:
+    the hottest loops unpack ``geom`` once, :func:`geometry`, and call :func:`span_of`).
+    The cells ``xa..xb`` of a row ``cy`` are consecutive, so their agents are the one
+    run ``items[starts[cy * nx + xa]:starts[cy * nx + xb + 1]]`` (ascending within each
+    cell, not across cells): a loop whose result does not depend on the order of the
+    candidates (flags, counts) reads a row at once."""
+    x0, y0, c, nx, ny = geometry(geom)
+    return span_of(x0, y0, c, nx, ny, qx, qy, r)
+
+
+@compiled(inline="always")
+def geometry(geom):  # type: ignore[no-untyped-def]
+    """``(x0, y0, cell, nx, ny)`` of a grid's ``geom``, the counts as ints."""
+    return geom[0], geom[1], geom[2], int(geom[3]), int(geom[4])
+
+
+@compiled(inline="always")
+def span_of(x0, y0, c, nx, ny, qx, qy, r):  # type: ignore[no-untyped-def]
+    """:func:`span` from the grid's geometry as scalars (:func:`geometry`)."""
     m = r * (1.0 + MARGIN) + MARGIN * (abs(qx) + abs(qy) + abs(x0) + abs(y0))
-    xa, xb = _span(qx, m, x0, c, int(geom[3]))
-    ya, yb = _span(qy, m, y0, c, int(geom[4]))
+    xa, xb = _span(qx, m, x0, c, nx)
+    ya, yb = _span(qy, m, y0, c, ny)
     return xa, xb, ya, yb
 
 
@@ -182,6 +198,21 @@ def gather(grid, qx, qy, r, out):  # type: ignore[no-untyped-def]
     return out[: _merge(items, heads, ends, runs, out)]
 
 
+@compiled
+def sort_row(row):  # type: ignore[no-untyped-def]
+    """Sort ``row`` (agent indices, distinct) ascending in place: a list gathered from a
+    row of cells at once (:func:`span`) in the order of the query's index loop."""
+    if row.shape[0] > SHORT_ROW:
+        row[:] = np.sort(row)
+        return
+    for w in range(1, row.shape[0]):  # insertion: a few agents
+        j, v = row[w], w
+        while v > 0 and row[v - 1] > j:
+            row[v] = row[v - 1]
+            v -= 1
+        row[v] = j
+
+
 @compiled(inline="always")
 def _merge(items, heads, ends, runs, out):  # type: ignore[no-untyped-def]
     """Merge the ascending runs ``items[heads[t]:ends[t]]`` into ``out``."""
@@ -206,4 +237,17 @@ def _merge(items, heads, ends, runs, out):  # type: ignore[no-untyped-def]
     return m
 
 
-__all__ = ["MARGIN", "ONE_CELL", "build", "cell_at", "gather", "one_cell", "scratch", "span"]
+__all__ = [
+    "MARGIN",
+    "ONE_CELL",
+    "SHORT_ROW",
+    "build",
+    "cell_at",
+    "gather",
+    "geometry",
+    "one_cell",
+    "scratch",
+    "sort_row",
+    "span",
+    "span_of",
+]
