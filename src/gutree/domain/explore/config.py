@@ -3,7 +3,7 @@
 The fields are made from the parameter registry (``registry/parameters.py``: one record
 per parameter, with its type, bounds, unit and source) and a config is made from a world
 declared over it (``registry/worlds.py``): ``ExploreConfig()`` is the default world
-(explore_v1), ``ExploreConfig.from_world("explore_v0", ...)`` or ``from_dict({"world":
+(explore_v2), ``ExploreConfig.from_world("explore_v0", ...)`` or ``from_dict({"world":
 "explore_v0", ...})`` another. A field not given takes its world's value; the config
 knows its world by name (:attr:`ExploreConfig.world`) and lists what differs from it
 (:meth:`ExploreConfig.differences`). Every field, its source and every choice made where
@@ -74,7 +74,7 @@ class ExploreConfig(ConfigFields):
         Parameters
         ----------
         mapping
-            Field names to values; ``world`` names the world (default: explore_v1) whose
+            Field names to values; ``world`` names the world (default: explore_v2) whose
             values the missing fields take.
 
         Raises
