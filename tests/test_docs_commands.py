@@ -9,6 +9,7 @@ from pathlib import Path
 
 import pytest
 
+from gutree.domain.explore.registry import REGISTRY
 from gutree.experiments.calibration.scales import fitted_world, parse_scales
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -25,7 +26,8 @@ def calibrate_values(path: Path) -> list[tuple[int, str, str, str]]:
             if "..." in m.group(2):
                 continue
             world = WORLD.search(line)
-            out.append((n, m.group(1), m.group(2), world.group(1) if world else "explore_v1"))
+            default = REGISTRY.default_world  # what calibrate plays without --world
+            out.append((n, m.group(1), m.group(2), world.group(1) if world else default))
     return out
 
 
