@@ -27,8 +27,8 @@ from gutree.domain.explore.gut.levels import decide_batch
 from gutree.policies.communication import closed_lists
 from gutree.policies.knowledge import batched_summary, own_rows
 from gutree.policies.orders import OrderBuilder, choice_targets, formation_codes, row_groups
-from gutree.policies.readings import EVENTS, NC_READINGS, known_aliens, member_rows, parts
-from gutree.policies.timing import ReadingPolicy, deciding
+from gutree.policies.readings import EVENTS, NC_READINGS, member_rows, parts
+from gutree.policies.timing import ReadingPolicy
 
 if TYPE_CHECKING:
     pass
@@ -53,14 +53,9 @@ class GutNC(ReadingPolicy):
         self.info.observe(view)
         out = OrderBuilder(view)
         alive = np.asarray(view.alive, dtype=bool)
-        n_part, m_part = parts(self.reading)
+        n_part = parts(self.reading)[0]
         local = closed_lists(view.observation_graph, alive)
-        known = known_aliens(view, local, m_part)
-        decided = deciding(self.events, self.memory, view, known, self.needs_config)
-        now = alive if decided is None else decided
-        if decided is not None:
-            out.keep(alive & ~decided)
-        deciders = np.flatnonzero(now & known.any(axis=1))
+        known, decided, deciders = self.who_decides(view, local, out)
         if deciders.size == 0:
             return out.build(self.needs_config, decided)
         members = member_rows(local, n_part, deciders, view.n_explorers)

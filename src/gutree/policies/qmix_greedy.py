@@ -36,8 +36,8 @@ from gutree.policies.communication import Lists, closed_lists
 from gutree.policies.info import AlienEstimates
 from gutree.policies.knowledge import ENERGY_FLOOR, estimates_for, member_sums
 from gutree.policies.orders import OrderBuilder
-from gutree.policies.readings import known_aliens, member_rows, parts
-from gutree.policies.timing import ReadingPolicy, deciding
+from gutree.policies.readings import member_rows, parts
+from gutree.policies.timing import ReadingPolicy
 
 if TYPE_CHECKING:
     pass
@@ -74,13 +74,8 @@ class QmixGreedy(ReadingPolicy):
         alive = np.asarray(view.alive, dtype=bool)
         local = closed_lists(view.observation_graph, alive)
         out.comm[:] = (local.sizes > 1).astype(np.int64)
-        n_part, m_part = parts(self.reading)
-        known = known_aliens(view, local, m_part)
-        decided = deciding(self.events, self.memory, view, known, self.needs_config)
-        now = alive if decided is None else decided
-        if decided is not None:
-            out.keep(alive & ~decided)
-        deciders = np.flatnonzero(now & known.any(axis=1))
+        n_part = parts(self.reading)[0]
+        known, decided, deciders = self.who_decides(view, local, out)
         if deciders.size == 0:
             return out.build(self.needs_config, decided)
         mem, kn = member_rows(local, n_part, deciders, view.n_explorers), known[deciders]

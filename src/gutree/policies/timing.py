@@ -35,9 +35,12 @@ from gutree.domain.explore.contract import ExplorerView
 from gutree.needs.config import NeedsConfig
 from gutree.needs.hierarchy import MET, needs_levels
 from gutree.policies.base import PolicyBase
+from gutree.policies.readings import known_aliens, parts
 
 if TYPE_CHECKING:
     from gutree.domain.explore.config import ExploreConfig
+    from gutree.policies.communication import Lists
+    from gutree.policies.orders import OrderBuilder
 
 BoolArray = npt.NDArray[np.bool_]
 IntArray = npt.NDArray[np.int64]
@@ -106,6 +109,21 @@ class ReadingPolicy(PolicyBase):
     def __post_init__(self) -> None:
         super().__post_init__()
         self.reading, self.events = self.FIRST
+
+    def who_decides(
+        self, view: ExplorerView, local: Lists, out: OrderBuilder
+    ) -> tuple[BoolArray, BoolArray | None, IntArray]:
+        """``(known, decided, deciders)``: the aliens each explorer counts under the
+        reading (``local``: who it observes), who decides now (None: every living
+        explorer) and, of those, the ones that know an alien; an explorer that does not
+        decide now keeps its orders (``out.keep``)."""
+        alive = np.asarray(view.alive, dtype=bool)
+        known = known_aliens(view, local, parts(self.reading)[1])
+        decided = deciding(self.events, self.memory, view, known, self.needs_config)
+        now = alive if decided is None else decided
+        if decided is not None:
+            out.keep(alive & ~decided)
+        return known, decided, np.flatnonzero(now & known.any(axis=1))
 
     def reset(self, config: ExploreConfig, rng: np.random.Generator) -> None:
         """Reset the information model; take the world's knowledge reading and timing."""
