@@ -1,7 +1,7 @@
 """Swarm scale: gutree (raw and gut-fc) vs MAgent2 battle, 25 to 5,000 agents a side.
 
 Run: ``.venv/bin/python benchmarks/bench_scale.py [--sizes 25,100,250,1000,5000]
-[--ticks K] [--rounds 3] [--seconds 1.0] [--trial-seconds 10] [--world explore_v1|explore_v0]
+[--ticks K] [--rounds 3] [--seconds 1.0] [--trial-seconds 10] [--world NAME]
 [--quick] [--out DIR]``
 
 Engines, all at the same agent counts ``n`` per side:
@@ -60,6 +60,9 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from gutree.domain.explore.registry import REGISTRY
+
+WORLDS = tuple(w.name for w in REGISTRY.worlds)
 ENGINES = ("gutree-raw", "gutree-gut-fc", "magent2")
 SIZES = (25, 100, 250, 1000, 5000)
 TICKS = {25: 500, 100: 500, 250: 200, 1000: 50, 5000: 20}  # default K per size
@@ -158,7 +161,7 @@ def _magent_world(n: int, seed: int) -> tuple[Stepper, tuple[float, float]]:
 
 
 def make_world(
-    engine: str, n: int, seed: int, world: str = "explore_v1"
+    engine: str, n: int, seed: int, world: str = REGISTRY.default_world
 ) -> tuple[Stepper, tuple[float, float]]:
     """A fresh world of ``engine`` with ``n`` a side: its stepper and map size."""
     if engine == "magent2":
@@ -354,8 +357,9 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     ap.add_argument("--seconds", type=float, default=1.0, help="timed seconds a round (min)")
     ap.add_argument("--trial-seconds", type=float, default=10.0, help="whole-trial budget")
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--world", choices=("explore_v1", "explore_v0"), default="explore_v1",
-                    help="gutree's world (explore_v0: no bodies, the first world)")  # fmt: skip
+    ap.add_argument("--world", choices=WORLDS, default=REGISTRY.default_world,
+                    help="gutree's world (default: the default world; explore_v0: no bodies, "
+                    "the first world)")  # fmt: skip
     ap.add_argument("--quick", action="store_true", help="smoke test: 25,100, few ticks")
     ap.add_argument("--out", type=Path, default=RESULTS, help="where scale.csv/png go")
     ap.add_argument("--point", nargs=2, metavar=("ENGINE", "N"), help=argparse.SUPPRESS)

@@ -35,7 +35,12 @@ from collections.abc import Callable
 import numpy as np
 
 from gutree.domain.explore import ExploreConfig, NearestExplorers, SelfInterestedAliens, Simulator
+from gutree.domain.explore.config import WORLDS
 from gutree.domain.explore.env.parallel import parallel_env
+from gutree.domain.explore.registry import REGISTRY
+
+#: The world measured unless ``--world`` names another.
+DEFAULT = REGISTRY.default_world
 
 Runner = Callable[[float], tuple[int, float]]  # seconds -> (world steps, elapsed)
 N_SIDE = 25
@@ -43,12 +48,11 @@ MAGENT_MAP = 28
 
 
 def world_config(world: str) -> ExploreConfig:
-    """The 25v25 config of ``world`` (explore_v1 is the default world)."""
-    build = ExploreConfig.explore_v0 if world == "explore_v0" else ExploreConfig.explore_v1
-    return build(n_explorers=N_SIDE, n_aliens=N_SIDE)
+    """The 25v25 config of the declared world ``world``."""
+    return ExploreConfig.from_world(world, n_explorers=N_SIDE, n_aliens=N_SIDE)
 
 
-def gutree_raw(seed: int, world: str = "explore_v1") -> Runner:
+def gutree_raw(seed: int, world: str = DEFAULT) -> Runner:
     config = world_config(world)
     trial = [seed]
 
@@ -91,7 +95,7 @@ def _pz_runner(env, seed: int, ticks: int) -> Runner:  # type: ignore[no-untyped
 
 
 def gutree_env(
-    seed: int, ticks: int = 1, learnable: str = "explorers", world: str = "explore_v1"
+    seed: int, ticks: int = 1, learnable: str = "explorers", world: str = DEFAULT
 ) -> Runner:
     config = world_config(world)
     return _pz_runner(parallel_env(config=config, ticks_per_step=ticks, learnable=learnable),
@@ -154,9 +158,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--check", action="store_true", help="exit 1 if an acceptance ratio < 1")
     ap.add_argument(
         "--world",
-        choices=("explore_v1", "explore_v0"),
-        default="explore_v1",
-        help="the gutree world (explore_v0: the figures of earlier releases)",
+        choices=WORLDS,
+        default=DEFAULT,
+        help="the gutree world (default: the default world; explore_v0: the figures of "
+        "earlier releases)",
     )
     args = ap.parse_args(argv)
     w = args.world

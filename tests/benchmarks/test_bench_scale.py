@@ -18,6 +18,7 @@ from types import ModuleType
 import pytest
 
 from gutree.domain.explore import ExploreConfig
+from gutree.domain.explore.registry import REGISTRY
 
 SCRIPT = Path(__file__).resolve().parents[2] / "benchmarks" / "bench_scale.py"
 COLUMNS = [
@@ -71,7 +72,7 @@ def test_quick_mode_measures_every_engine_it_can(tmp_path: Path) -> None:
     ]
     for row in rows:
         _check_row(row)
-        assert row["world"] == ("" if row["engine"] == "magent2" else "explore_v1")
+        assert row["world"] == ("" if row["engine"] == "magent2" else REGISTRY.default_world)
     if not has_magent:
         assert "MAgent2 is not available" in stdout
         return
