@@ -18,7 +18,6 @@ round is spent. Explorers that perceive no alien Patrol (Algorithm 1).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -29,9 +28,6 @@ from gutree.policies.knowledge import batched_summary, own_rows
 from gutree.policies.orders import OrderBuilder, choice_targets, formation_codes, row_groups
 from gutree.policies.readings import EVENTS, NC_READINGS, member_rows, parts
 from gutree.policies.timing import ReadingPolicy
-
-if TYPE_CHECKING:
-    pass
 
 
 @dataclass

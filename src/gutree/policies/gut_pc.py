@@ -21,7 +21,6 @@ as under ``qmix-greedy``); an isolated explorer pays none.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -38,9 +37,6 @@ from gutree.policies.knowledge import batched_summary
 from gutree.policies.orders import OrderBuilder, formation_codes
 from gutree.policies.readings import known_aliens, member_rows, parts
 from gutree.policies.timing import ReadingPolicy, deciding
-
-if TYPE_CHECKING:
-    pass
 
 
 @dataclass

@@ -22,7 +22,6 @@ one unmodulated W with a threshold, and ``int(1000 W) >= 500`` exactly when ``W 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import numpy as np
 import numpy.typing as npt
@@ -38,9 +37,6 @@ from gutree.policies.knowledge import ENERGY_FLOOR, estimates_for, member_sums
 from gutree.policies.orders import OrderBuilder
 from gutree.policies.readings import member_rows, parts
 from gutree.policies.timing import ReadingPolicy
-
-if TYPE_CHECKING:
-    pass
 
 BoolArray = npt.NDArray[np.bool_]
 FloatArray = npt.NDArray[np.float64]
