@@ -48,9 +48,9 @@ def start_positions(config: ConfigFields) -> FloatArray:
 def layout_problem(config: ConfigFields) -> str | None:
     """Why the start layout makes no sense (None if it does): an explorer would start
     outside the map, inside a mountain, within the treasure's circling radius or inside
-    the alien zone (explore_v0's one arrow excepted: that world is kept as it played, its
-    arrow reaching into the zone from 18 explorers on). The message names the fields
-    involved."""
+    the alien zone (arrows of ten always; one arrow where ``start_outside_zone`` says so:
+    explore_v0, kept as it played, lets its arrow reach into the zone from 18 explorers
+    on). The message names the fields involved."""
     c = config
     pos = start_positions(c)
     body = c.explorer_body_radius
@@ -61,7 +61,7 @@ def layout_problem(config: ConfigFields) -> str | None:
          "inside a mountain"),
         (_near_treasure(pos, c), f"{sizes}, start_x, treasure_x, circling_radius",
          f"within circling_radius = {c.circling_radius} of the treasure (won at tick 0)"),
-        (_in_alien_zone(pos, c) & (c.patrol_arm > 0 or c.world != "explore_v0"),
+        (_in_alien_zone(pos, c) & (c.patrol_arm > 0 or c.start_outside_zone),
          f"{sizes}, start_x, alien_zone_x_min, alien_zone_margin",
          f"inside the alien zone (x in [{c.alien_zone_x_min}, {c.alien_zone_x_max}])"),
     )  # fmt: skip

@@ -257,6 +257,11 @@ PARAMETERS: tuple[Parameter, ...] = (
               "of 1 + 3k abreast (bounded arms, more arrows for larger teams)", RULES, low=0,
               high=10, note="0: one arrow, arms of a third of the team", switch=True,
               vectors=("sim",)),
+    Parameter("start_outside_zone", bool, False, "", "PM (the Unity scenes: the team starts "
+              "away from the aliens): no explorer of one arrow (patrol_arm 0) may start "
+              "inside the alien zone, as none of the arrows of ten ever may; off in "
+              "explore_v0, whose calibrated arrow starts inside it from 18 explorers on",
+              RULES, switch=True, read_by="layout.py"),
     # -------------------------------- explore_v2's rules (docs/explore-domain.md, evidence)
     Parameter("alien_guard", bool, False, "", "Video facts 3, 5, 8 (aliens wait at their "
               "posts, engage one or two at a time, do not join a neighbour's fight, stay as "

@@ -47,6 +47,7 @@ EXPLORE_V1 = World(
         Change("needs_events", True, "P and PM: an unmet need is a decision event"),
         Change("reach", "surface", "PM: Unity's range queries meet a collider's surface"),
         Change("patrol_arm", 3, "PM: patroling.png's arrow of ten (arms of three)"),
+        Change("start_outside_zone", True, "PM: the team starts away from the aliens"),
     ),
     values=(
         Change("formation_spacing", 7.0, "Ours: two explorer bodies (radius 3) and a margin, "
