@@ -31,7 +31,12 @@ from gutree.domain.explore.sim.params import INDEX as I
 from gutree.domain.explore.sim.rules.bodies import contact_scratch, separate_listed
 from gutree.domain.explore.sim.rules.combat import fight
 from gutree.domain.explore.sim.rules.disengage import disengage
-from gutree.domain.explore.sim.rules.movement import move_aliens, move_explorers, pay_moves
+from gutree.domain.explore.sim.rules.movement import (
+    move_aliens,
+    move_explorers,
+    pay_moves,
+    set_headings,
+)
 from gutree.domain.explore.sim.rules.outcome import outcome
 from gutree.domain.explore.sim.rules.sense import sense
 from gutree.domain.explore.sim.state import C_DONE, C_TICK, ExploreState
@@ -39,22 +44,24 @@ from gutree.domain.explore.sim.state import C_DONE, C_TICK, ExploreState
 
 @compiled
 def tick(  # type: ignore[no-untyped-def]
-    pos, heading, hp, energy, alive, unit, target, formation, slot, move, cooldown,
+    pos, turn, turned, hp, energy, alive, unit, target, formation, slot, move, cooldown,
     edge_dir, edge_wait, moves, hits, attacks, died_pending, hp_uc, counters, p,
     polys_e, polys_a, post, n_e, start, first, others, home, meta,
 ):  # fmt: skip
     """One tick after sensing: the phases in order (``start``: a scratch buffer for the
     positions before the moves; ``first, others, home, meta``: the bodies' contact lists,
     kept from tick to tick, :func:`~.rules.bodies.contact_scratch`; with bodies only;
+    ``turn, turned``: the movers' displacements, :func:`~.rules.movement.set_headings`;
     ``post``: the aliens' posts, their start positions, read by guarding aliens).
     Returns ``others`` (grown when the lists needed more room)."""
     bodies = p[I.bodies] > 0
     disengage(alive, target, counters, p, n_e)
     if bodies:
         start[:] = pos
-    move_explorers(pos, heading, energy, alive, unit, target, formation, slot, move,
+    move_explorers(pos, turn, turned, energy, alive, unit, target, formation, slot, move,
                    edge_dir, edge_wait, moves, counters, p, polys_e, n_e)  # fmt: skip
-    move_aliens(pos, heading, energy, alive, target, moves, counters, p, polys_a, post, n_e)
+    move_aliens(pos, turn, turned, energy, alive, target, moves, counters, p, polys_a, post,
+                n_e)  # fmt: skip
     if bodies:
         _, others = separate_listed(pos, alive, p, polys_e, polys_a, n_e, first, others, home,
                                     meta)  # fmt: skip
@@ -81,20 +88,24 @@ def run_ticks(  # type: ignore[no-untyped-def]
     seen, sees = np.zeros(n_a, dtype=np.bool_), np.zeros(n_a, dtype=np.bool_)
     now, start = np.zeros(max(n_e, 1), dtype=np.bool_), np.empty_like(pos)
     first, others, home, meta = contact_scratch(pos.shape[0])
+    turn, turned = np.empty_like(pos), np.zeros(pos.shape[0], dtype=np.bool_)
     while ran < max_ticks:
         if counters[C_DONE] > 0:
+            set_headings(heading, turn, turned)
             return EV_DONE, ran
         if not skip:
             ev = sense(pos, hp, energy, alive, target, move, need, unseen, known, new_pending,
                        counters, p, n_e, seen, sees, now)  # fmt: skip
             if ev & stop_mask:
+                set_headings(heading, turn, turned)
                 return ev, ran
         skip = False
-        others = tick(pos, heading, hp, energy, alive, unit, target, formation, slot, move,
+        others = tick(pos, turn, turned, hp, energy, alive, unit, target, formation, slot, move,
                       cooldown, edge_dir, edge_wait, moves, hits, attacks, died_pending, hp_uc,
                       counters, p, polys_e, polys_a, post, n_e, start, first, others, home,
                       meta)  # fmt: skip
         ran += 1
+    set_headings(heading, turn, turned)
     if counters[C_DONE] > 0:
         return EV_DONE, ran
     return 0, ran

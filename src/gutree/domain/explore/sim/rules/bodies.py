@@ -72,7 +72,7 @@ import numpy as np
 from gutree._jit import compiled
 from gutree.domain.explore.sim.grid import build, geometry, sort_row, span_of
 from gutree.domain.explore.sim.params import INDEX as I
-from gutree.domain.explore.sim.rules.edge import push_out
+from gutree.domain.explore.sim.rules.edge import on_map, push_out
 
 #: Overlap (map units) below which two bodies count as touching, not overlapping.
 TOLERANCE = 1e-9
@@ -186,20 +186,20 @@ def separate_listed(pos, alive, p, polys_e, polys_a, n_e, first, others, home, m
                 if mountains:
                     ax, ay = _out_of_mountains(i, ax, ay, polys_e, polys_a, n_e)
                     bx, by = _out_of_mountains(j, bx, by, polys_e, polys_a, n_e)
-                ax, ay = _on_map(ax, ay, w, h)
-                bx, by = _on_map(bx, by, w, h)
+                ax, ay = on_map(ax, ay, w, h)
+                bx, by = on_map(bx, by, w, h)
                 rest = _rest(ax, ay, bx, by, reach)  # the edge or a mountain held one of the
                 if rest > TOLERANCE:  # pair: the other takes the rest (first j, then i)
                     bx, by = bx + ux * rest, by + uy * rest
                     if mountains:
                         bx, by = _out_of_mountains(j, bx, by, polys_e, polys_a, n_e)
-                    bx, by = _on_map(bx, by, w, h)
+                    bx, by = on_map(bx, by, w, h)
                     rest = _rest(ax, ay, bx, by, reach)
                     if rest > TOLERANCE:
                         ax, ay = ax - ux * rest, ay - uy * rest
                         if mountains:
                             ax, ay = _out_of_mountains(i, ax, ay, polys_e, polys_a, n_e)
-                        ax, ay = _on_map(ax, ay, w, h)
+                        ax, ay = on_map(ax, ay, w, h)
                 pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1] = ax, ay, bx, by
                 moved_i, moved_j = ax != xi or ay != yi, bx != xj or by != yj
                 if not (moved_i or moved_j):
@@ -336,12 +336,6 @@ def _rest(ax, ay, bx, by, reach):  # type: ignore[no-untyped-def]
     if dx * dx + dy * dy >= reach * reach * (1.0 + 1e-12):
         return 0.0  # d >= reach for sure, so the rest <= TOLERANCE: no hypot needed
     return reach - math.hypot(dx, dy) + TOLERANCE
-
-
-@compiled(inline="always")
-def _on_map(x, y, w, h):  # type: ignore[no-untyped-def]
-    """``(x, y)`` clamped onto the map ``[0, w] x [0, h]``."""
-    return min(max(x, 0.0), w), min(max(y, 0.0), h)
 
 
 @compiled

@@ -15,7 +15,8 @@ inflated by the body radius, see :mod:`mountains`):
   to the direction of its goal (the shorter detour), +tangent if both are equally close.
 - Hysteresis (our choice): once a side is chosen the agent keeps it until its route is
   clear, so the group does not oscillate as counts change.
-- :func:`push_out`: a safety projection, so no agent is ever inside a mountain.
+- :func:`push_out`: a safety projection, so no agent is ever inside a mountain; and
+  :func:`on_map`, the clamp that keeps it on the map.
 """
 
 from __future__ import annotations
@@ -103,6 +104,12 @@ def push_out(px: float, py: float, polys: FloatArray) -> tuple[float, float]:
         px += nx * (best + 1e-7)
         py += ny * (best + 1e-7)
     return px, py
+
+
+@compiled(inline="always")
+def on_map(x: float, y: float, w: float, h: float) -> tuple[float, float]:
+    """``(x, y)`` clamped onto the map ``[0, w] x [0, h]`` (every move and push ends so)."""
+    return min(max(x, 0.0), w), min(max(y, 0.0), h)
 
 
 @compiled

@@ -38,7 +38,7 @@ import numpy as np
 from gutree._jit import compiled
 from gutree.domain.explore.codes import ATTACK, DEFEND, HOLD, RETREAT
 from gutree.domain.explore.sim.params import INDEX as I
-from gutree.domain.explore.sim.rules.edge import edge_side, push_out, ray_hit, tie_break
+from gutree.domain.explore.sim.rules.edge import edge_side, on_map, push_out, ray_hit, tie_break
 from gutree.domain.explore.sim.rules.formations import slot_offset
 from gutree.domain.explore.sim.state import (
     C_A_ENERGY,
@@ -89,117 +89,78 @@ def _mean_offset(formation: int, n: int, spacing: float, arm: int) -> tuple[floa
     return mx / max(n, 1), my / max(n, 1)
 
 
-@compiled(inline="always")
+@compiled
 def _unit_frame(mean, g, formation, n, spacing, arm, cx, cy, tx, ty):  # type: ignore[no-untyped-def]
     """:func:`_mean_offset` of unit ``g`` and the unit direction from its centroid
     ``(cx, cy)`` to the treasure ``(tx, ty)``, computed once a tick per unit and formation
-    (``mean[g] = (formation, mx, my, fx, fy)``, formation -1 when not yet computed): the
-    same floats as computing them for every member, without the cost of the unit's size
-    (the direction's ``hypot`` was a fifth of an explorer's move)."""
-    if mean[g, 0] != formation:
-        mean[g, 1], mean[g, 2] = _mean_offset(formation, n, spacing, arm)
-        fx, fy, d = _unit(tx - cx, ty - cy)
-        if d == 0.0:
-            fx, fy = 1.0, 0.0
-        mean[g, 3], mean[g, 4] = fx, fy
-        mean[g, 0] = formation
-    return mean[g, 1], mean[g, 2], mean[g, 3], mean[g, 4]
+    into ``mean[g] = (formation, mx, my, fx, fy)`` (formation -1 when not yet computed):
+    the same floats as computing them for every member, without the cost of the unit's
+    size (the direction's ``hypot`` was a fifth of an explorer's move)."""
+    mean[g, 1], mean[g, 2] = _mean_offset(formation, n, spacing, arm)
+    fx, fy, d = _unit(tx - cx, ty - cy)
+    if d == 0.0:
+        fx, fy = 1.0, 0.0
+    mean[g, 3], mean[g, 4] = fx, fy
+    mean[g, 0] = formation
 
 
 @compiled(inline="always")
-def _desired(i, pos, alive, unit, target, formation, slot, move, cnt, cen, p, n_e, free, mean):  # type: ignore[no-untyped-def]
-    """Point explorer i heads for and the route length checked for mountains; ``free``:
-    the team has disengaged (every moving explorer heads for the treasure); ``mean``:
-    the units' mean slot offsets and directions (:func:`_unit_frame`)."""
-    if move[i] == HOLD:
-        return pos[i, 0], pos[i, 1], 0.0
-    if move[i] == RETREAT and not free:
-        return p[I.start_x], p[I.start_y], p[I.explorer_sensing_range]
-    g = unit[i]
-    if g < 0 and free:
-        return p[I.treasure_x], p[I.treasure_y], p[I.explorer_sensing_range]
-    if g < 0:
-        return pos[i, 0], pos[i, 1], 0.0
-    sp = p[I.formation_spacing]
-    arm = int(p[I.patrol_arm])
-    ox, oy = slot_offset(formation[i], slot[i], cnt[g], sp, arm)
-    t = target[i]
-    if t >= 0 and alive[t + n_e] and not free:
-        tx, ty = pos[t + n_e, 0], pos[t + n_e, 1]
-        if formation[i] == DEFEND and p[I.defend_away] > 0:
-            return _defend_away(i, pos, formation, slot, cnt, cen, p, g, tx, ty, mean)
-        if (tx - pos[i, 0]) ** 2 + (ty - pos[i, 1]) ** 2 <= p[I.explorer_reach] ** 2:
-            return pos[i, 0], pos[i, 1], 0.0
-        if formation[i] == ATTACK and p[I.attack_band] > 0:
-            return _band_point(i, pos, p, tx, ty, cen[g, 0], cen[g, 1])
-        fx, fy, d = _unit(tx - cen[g, 0], ty - cen[g, 1])
-        if d == 0.0:
-            fx, fy, d = _unit(tx - pos[i, 0], ty - pos[i, 1])
-        if d == 0.0:
-            fx, fy = 1.0, 0.0
-        stand = p[I.formation_stand_off] * p[I.explorer_reach]
-        dx = tx - fx * stand + ox * fx - oy * fy
-        dy = ty - fy * stand + ox * fy + oy * fx
-        vx, vy, r = _unit(dx - tx, dy - ty)
-        rmax = p[I.slot_reach] * p[I.explorer_reach]
-        rmin = p[I.explorer_body_radius] + p[I.alien_body_radius]
-        if r == 0.0:
-            vx, vy = -fx, -fy
-        if r > rmax:
-            r = rmax
-        if r < rmin:
-            r = rmin
-        dx = tx + vx * r
-        dy = ty + vy * r
-        route = math.hypot(dx - pos[i, 0], dy - pos[i, 1])
-        return dx, dy, min(p[I.explorer_sensing_range], route)
-    mx, my, fx, fy = _unit_frame(mean, g, formation[i], cnt[g], sp, arm, cen[g, 0], cen[g, 1],
-                                p[I.treasure_x], p[I.treasure_y])  # fmt: skip
-    ox -= mx
-    oy -= my
-    dx = cen[g, 0] + ox * fx - oy * fy + fx * sp
-    dy = cen[g, 1] + ox * fy + oy * fx + fy * sp
-    return dx, dy, p[I.explorer_sensing_range]
+def _attack_point(x, y, tx, ty, cx, cy, ox, oy, stand, rmax, rmin, sense):  # type: ignore[no-untyped-def]
+    """The slot of an explorer at ``(x, y)`` in its unit's formation laid out towards the
+    target ``(tx, ty)`` (unit centroid ``(cx, cy)``, slot offset ``(ox, oy)``): the front
+    point at ``stand`` from the target, the slot pulled into the disc of radius ``rmax``
+    around it and pushed out of the one of ``rmin``; and the route to check."""
+    fx, fy, d = _unit(tx - cx, ty - cy)
+    if d == 0.0:
+        fx, fy, d = _unit(tx - x, ty - y)
+    if d == 0.0:
+        fx, fy = 1.0, 0.0
+    dx = tx - fx * stand + ox * fx - oy * fy
+    dy = ty - fy * stand + ox * fy + oy * fx
+    vx, vy, r = _unit(dx - tx, dy - ty)
+    if r == 0.0:
+        vx, vy = -fx, -fy
+    if r > rmax:
+        r = rmax
+    if r < rmin:
+        r = rmin
+    dx = tx + vx * r
+    dy = ty + vy * r
+    route = math.hypot(dx - x, dy - y)
+    return dx, dy, min(sense, route)
 
 
 @compiled(inline="always")
-def _band_point(i, pos, p, tx, ty, cx, cy):  # type: ignore[no-untyped-def]
+def _band_point(x, y, tx, ty, cx, cy, stand, sense):  # type: ignore[no-untyped-def]
     """Attack toward, as a band (``attack_band``, explore_v2): an attacking explorer out of
     reach of its target closes in along the line from the target to itself, to
-    ``slot_reach * explorer_reach`` from it; the unit's members arrive side by side on
-    the near side, the bodies keeping them apart, and none waits in a rear slot."""
-    vx, vy, r = _unit(pos[i, 0] - tx, pos[i, 1] - ty)
+    ``stand = max(slot_reach * explorer_reach, both body radii)`` from it; the unit's
+    members arrive side by side on the near side, the bodies keeping them apart, and none
+    waits in a rear slot."""
+    vx, vy, r = _unit(x - tx, y - ty)
     if r == 0.0:
         vx, vy, r = _unit(cx - tx, cy - ty)
     if r == 0.0:
         vx, vy = -1.0, 0.0
-    stand = max(
-        p[I.slot_reach] * p[I.explorer_reach], p[I.explorer_body_radius] + p[I.alien_body_radius]
-    )
     dx, dy = tx + vx * stand, ty + vy * stand
-    route = math.hypot(dx - pos[i, 0], dy - pos[i, 1])
-    return dx, dy, min(p[I.explorer_sensing_range], route)
+    route = math.hypot(dx - x, dy - y)
+    return dx, dy, min(sense, route)
 
 
 @compiled(inline="always")
-def _defend_away(i, pos, formation, slot, cnt, cen, p, g, ax, ay, mean):  # type: ignore[no-untyped-def]
-    """Defend away (``defend_away``, explore_v2): a defending unit keeps its polygon and
-    moves straight away from the alien it defends against (its target) until the whole
-    polygon is out of that alien's reach (``alien_reach``), then heads for the treasure
-    again, sliding along the edge of the alien's reach (its tangent) while the treasure
-    lies behind the alien."""
-    sp = p[I.formation_spacing]
-    arm = int(p[I.patrol_arm])
-    n = cnt[g]
-    cx, cy = cen[g, 0], cen[g, 1]
-    mx, my, fx, fy = _unit_frame(mean, g, formation[i], n, sp, arm, cx, cy,
-                                p[I.treasure_x], p[I.treasure_y])  # fmt: skip
+def _away_point(cx, cy, ax, ay, ox, oy, fx, fy, n, sp, alien_reach):  # type: ignore[no-untyped-def]
+    """Defend away (``defend_away``, explore_v2): a defending unit (centroid ``(cx, cy)``,
+    ``n`` members, the slot's offset ``(ox, oy)`` less the unit's mean, ``(fx, fy)`` the
+    direction to the treasure) keeps its polygon and moves straight away from the alien
+    ``(ax, ay)`` it defends against until the whole polygon is out of that alien's reach
+    (``alien_reach``), then heads for the treasure again, sliding along the edge of the
+    alien's reach (its tangent) while the treasure lies behind the alien."""
     radius = 0.0
     if n == 2:
         radius = 0.5 * sp
     elif n > 2:
         radius = sp / (2.0 * math.sin(math.pi / n))
-    safe = p[I.alien_reach] + radius
+    safe = alien_reach + radius
     vx, vy, d = _unit(cx - ax, cy - ay)
     if d == 0.0:
         vx, vy = -fx, -fy
@@ -210,49 +171,101 @@ def _defend_away(i, pos, formation, slot, cnt, cen, p, g, ax, ay, mean):  # type
         fx, fy, k = _unit(fx - along * vx, fy - along * vy)
         if k == 0.0:
             fx, fy = -vy, vx
-    ox, oy = slot_offset(formation[i], slot[i], n, sp, arm)
-    ox -= mx
-    oy -= my
     dx = cx + ox * fx - oy * fy + fx * sp
     dy = cy + ox * fy + oy * fx + fy * sp
-    return dx, dy, p[I.explorer_sensing_range]
+    return dx, dy
 
 
 @compiled
 def move_explorers(  # type: ignore[no-untyped-def]
-    pos, heading, energy, alive, unit, target, formation, slot, move, edge_dir, edge_wait,
+    pos, turn, turned, energy, alive, unit, target, formation, slot, move, edge_dir, edge_wait,
     moves, counters, p, polys, n_e,
 ):  # fmt: skip
-    """Move every living explorer with energy one tick (Adapting The Edge included)."""
+    """Move every living explorer with energy one tick (Adapting The Edge included); a
+    mover's displacement goes to ``turn`` (``turned`` set), whose angle
+    :func:`set_headings` writes to the headings when the loop returns.
+
+    The point each heads for (module docstring) is written in the loop, with its geometry
+    in helpers of scalars only: numba reference-counts the arrays handed to an inlined
+    helper at every call and passes a called one their structs (the same arithmetic as a
+    helper of eleven arrays cost about 40 ns more an explorer, 5,000 a side)."""
     cnt, cen = _group_stats(pos, alive, energy, unit, slot, n_e)
     step = p[I.step_length]
     pay = p[I.bodies] <= 0  # with bodies the net displacement is paid after separation
     free = counters[C_DISENGAGED] > 0
+    mountains = polys.shape[0] > 0
     want = np.zeros(n_e, dtype=np.bool_)
     clear = np.zeros(n_e, dtype=np.bool_)
     u = np.zeros((n_e, 2))
     dist = np.zeros(n_e)
     hit = np.full((n_e, 3), np.inf)
-    mean = np.full((max(n_e, 1), 5), -1.0)
+    mean = np.full((max(n_e, 1), 5), -1.0)  # the units' frames (_unit_frame)
+    sense, sp, arm = p[I.explorer_sensing_range], p[I.formation_spacing], int(p[I.patrol_arm])
+    reach = p[I.explorer_reach]
+    reach2 = reach**2
+    stand = p[I.formation_stand_off] * p[I.explorer_reach]
+    rmax = p[I.slot_reach] * p[I.explorer_reach]
+    rmin = p[I.explorer_body_radius] + p[I.alien_body_radius]
+    band, away = p[I.attack_band] > 0, p[I.defend_away] > 0
+    band_stand = max(rmax, rmin)
+    tx0, ty0 = p[I.treasure_x], p[I.treasure_y]
     for i in range(n_e):
         if not alive[i]:
             continue
         clear[i] = True
         if energy[i] <= 0.0:
             continue
-        dx, dy, route = _desired(i, pos, alive, unit, target, formation, slot, move, cnt,
-                                 cen, p, n_e, free, mean)  # fmt: skip
-        ux, uy, d = _unit(dx - pos[i, 0], dy - pos[i, 1])
+        x, y, m, g = pos[i, 0], pos[i, 1], move[i], unit[i]
+        dx, dy, route = x, y, 0.0  # HOLD, or no formation unit before disengaging
+        if m == HOLD:
+            pass
+        elif m == RETREAT and not free:
+            dx, dy, route = p[I.start_x], p[I.start_y], sense
+        elif g < 0:
+            if free:
+                dx, dy, route = tx0, ty0, sense
+        else:
+            f = formation[i]
+            ox, oy = slot_offset(f, slot[i], cnt[g], sp, arm)
+            cx, cy = cen[g, 0], cen[g, 1]
+            t = target[i]
+            if t >= 0 and alive[t + n_e] and not free:
+                tx, ty = pos[t + n_e, 0], pos[t + n_e, 1]
+                if f == DEFEND and away:
+                    if mean[g, 0] != f:
+                        _unit_frame(mean, g, f, cnt[g], sp, arm, cx, cy, tx0, ty0)
+                    dx, dy = _away_point(cx, cy, tx, ty, ox - mean[g, 1], oy - mean[g, 2],
+                                         mean[g, 3], mean[g, 4], cnt[g], sp,
+                                         p[I.alien_reach])  # fmt: skip
+                    route = sense
+                elif (tx - x) ** 2 + (ty - y) ** 2 <= reach2:
+                    pass  # within reach: hold and fight
+                elif f == ATTACK and band:
+                    dx, dy, route = _band_point(x, y, tx, ty, cx, cy, band_stand, sense)
+                else:
+                    dx, dy, route = _attack_point(x, y, tx, ty, cx, cy, ox, oy, stand, rmax,
+                                                  rmin, sense)  # fmt: skip
+            else:
+                if mean[g, 0] != f:
+                    _unit_frame(mean, g, f, cnt[g], sp, arm, cx, cy, tx0, ty0)
+                ox -= mean[g, 1]
+                oy -= mean[g, 2]
+                fx, fy = mean[g, 3], mean[g, 4]
+                dx = cx + ox * fx - oy * fy + fx * sp
+                dy = cy + ox * fy + oy * fx + fy * sp
+                route = sense
+        ux, uy, d = _unit(dx - x, dy - y)
         if d < 1e-9:
             continue
         want[i] = True
         u[i, 0], u[i, 1], dist[i] = ux, uy, d
-        if polys.shape[0] > 0 and route > 0.0:
-            t, ex, ey = ray_hit(pos[i, 0], pos[i, 1], ux, uy, max(route, step), polys)
+        if mountains and route > 0.0:
+            t, ex, ey = ray_hit(x, y, ux, uy, max(route, step), polys)
             if t < np.inf:
                 clear[i] = False
                 hit[i, 0], hit[i, 1], hit[i, 2] = t, ex, ey
     new = pos[:n_e].copy()
+    w, h = p[I.map_width], p[I.map_height]
     for i in range(n_e):
         if not want[i]:
             continue
@@ -274,88 +287,134 @@ def move_explorers(  # type: ignore[no-untyped-def]
                 edge_dir[i] = side
                 edge_wait[i] = 0
             mx, my, length = edge_dir[i] * ex, edge_dir[i] * ey, step
-        nx, ny = push_out(pos[i, 0] + mx * length, pos[i, 1] + my * length, polys)
-        new[i, 0] = min(max(nx, 0.0), p[I.map_width])
-        new[i, 1] = min(max(ny, 0.0), p[I.map_height])
-    for i in range(n_e):
-        if want[i]:
-            _commit(i, new[i, 0], new[i, 1], pos, heading, energy, moves, counters, step,
-                    p[I.explorer_move_cost], C_E_ENERGY, C_E_MOVES, pay)  # fmt: skip
+        nx, ny = pos[i, 0] + mx * length, pos[i, 1] + my * length
+        if mountains:
+            nx, ny = push_out(nx, ny, polys)
+        new[i, 0], new[i, 1] = on_map(nx, ny, w, h)
+    cost = p[I.explorer_move_cost]
+    for i in range(n_e):  # the moves, all at once (simultaneous), each paid unless bodies
+        if not want[i]:
+            continue
+        x, y, nx, ny = pos[i, 0], pos[i, 1], new[i, 0], new[i, 1]
+        if pay:
+            length, frac, new_e, spent = _commit(x, y, nx, ny, energy[i], cost, step)
+            if length <= 1e-12:
+                continue
+            counters[C_E_ENERGY] += spent
+            energy[i] = new_e
+            moves[i] += frac
+            counters[C_E_MOVES] += frac
+        elif not _moved(x, y, nx, ny):
+            continue
+        turn[i, 0], turn[i, 1], turned[i] = nx - x, ny - y, True
+        pos[i, 0], pos[i, 1] = nx, ny
 
 
-@compiled
-def _commit(i, nx, ny, pos, heading, energy, moves, counters, step, cost, c_energy, c_moves, pay):  # type: ignore[no-untyped-def]
-    """Move agent i to (nx, ny), and pay for it if ``pay``; with bodies the tick's net
-    displacement is paid after the bodies are separated instead (:func:`pay_moves`)."""
-    dx = nx - pos[i, 0]
-    dy = ny - pos[i, 1]
-    length = math.hypot(dx, dy)
-    if length <= 1e-12:
-        return
-    if not pay:
-        heading[i] = math.atan2(dy, dx)
-        pos[i, 0] = nx
-        pos[i, 1] = ny
-        return
+@compiled(inline="always")
+def _commit(x, y, nx, ny, energy, cost, step):  # type: ignore[no-untyped-def]
+    """A move from ``(x, y)`` to ``(nx, ny)``: its length (none at most 1e-12), its
+    fraction of a ``step_length``, the energy left after paying ``cost`` per step (floored
+    at 0) and the energy spent. The caller moves the agent and, unless bodies are on
+    (their tick's net displacement is paid after the separation, :func:`pay_moves`), pays.
+    (Helpers of scalars only: as a call given the six arrays, a move cost about 40 ns
+    more.)"""
+    length = math.hypot(nx - x, ny - y)
     frac = length / step
-    new_e = max(0.0, energy[i] - cost * frac)
-    counters[c_energy] += energy[i] - new_e
-    energy[i] = new_e
-    moves[i] += frac
-    counters[c_moves] += frac
-    heading[i] = math.atan2(dy, dx)
-    pos[i, 0] = nx
-    pos[i, 1] = ny
+    new_e = max(0.0, energy - cost * frac)
+    return length, frac, new_e, energy - new_e
+
+
+@compiled(inline="always")
+def _moved(x, y, nx, ny):  # type: ignore[no-untyped-def]
+    """Whether a move from ``(x, y)`` to ``(nx, ny)`` is longer than 1e-12, as
+    :func:`_commit`'s length says, with no ``hypot`` unless both legs are that small (a
+    hypotenuse is never shorter than either leg)."""
+    dx, dy = nx - x, ny - y
+    if abs(dx) > 1e-12 or abs(dy) > 1e-12:
+        return True
+    return math.hypot(dx, dy) > 1e-12
 
 
 @compiled
-def move_aliens(pos, heading, energy, alive, target, moves, counters, p, polys, post, n_e):  # type: ignore[no-untyped-def]
+def set_headings(heading, turn, turned):  # type: ignore[no-untyped-def]
+    """Every agent that moved since the last call faces its last move: ``heading =
+    atan2(dy, dx)`` of ``turn``, ``turned`` cleared. Only the last move of a run of ticks
+    is seen from outside the loop (the rules never read a heading), so the loop calls this
+    when it returns: the same floats as after every move, without an ``atan2`` a move
+    (about 25 ns)."""
+    for k in range(heading.shape[0]):
+        if turned[k]:
+            heading[k] = math.atan2(turn[k, 1], turn[k, 0])
+            turned[k] = False
+
+
+@compiled
+def move_aliens(pos, turn, turned, energy, alive, target, moves, counters, p, polys, post, n_e):  # type: ignore[no-untyped-def]
     """Aliens close in on their target to ``alien_stand_off * alien_reach``; else stay.
     Guarding aliens (``alien_guard``, explore_v2) never leave the disc of radius
-    ``alien_leash`` around their post, and one without a target walks back to its post."""
+    ``alien_leash`` around their post, and one without a target walks back to its post.
+    A mover's displacement goes to ``turn`` (``turned`` set), as for explorers."""
     n = pos.shape[0]
     step = p[I.step_length]
     pay = p[I.bodies] <= 0
     stop = p[I.alien_stand_off] * p[I.alien_reach]
     guard = p[I.alien_guard] > 0
+    leash, cost = p[I.alien_leash], p[I.alien_move_cost]
+    mountains = polys.shape[0] > 0
+    w, h = p[I.map_width], p[I.map_height]
     for j in range(n_e, n):
         t = target[j]
         if not alive[j] or energy[j] <= 0.0:
             continue
+        x, y = pos[j, 0], pos[j, 1]
+        has = t >= 0 and alive[t]
+        tx, ty = (pos[t, 0], pos[t, 1]) if has else (x, y)
         if guard:
-            gx, gy = _guarded_point(j, t, pos, alive, post, step, stop, p[I.alien_leash], n_e)
-            ux, uy, d = _unit(gx - pos[j, 0], gy - pos[j, 1])
+            gx, gy = _guarded_point(x, y, tx, ty, has, post[j - n_e, 0], post[j - n_e, 1],
+                                    step, stop, leash)  # fmt: skip
+            ux, uy, d = _unit(gx - x, gy - y)
             if d <= 1e-9:
                 continue
             length = min(step, d)
         else:
-            if t < 0 or not alive[t]:
+            if not has:
                 continue
-            ux, uy, d = _unit(pos[t, 0] - pos[j, 0], pos[t, 1] - pos[j, 1])
+            ux, uy, d = _unit(tx - x, ty - y)
             if d <= stop:
                 continue
             length = min(step, d - stop)
-        nx, ny = push_out(pos[j, 0] + ux * length, pos[j, 1] + uy * length, polys)
-        nx = min(max(nx, 0.0), p[I.map_width])
-        ny = min(max(ny, 0.0), p[I.map_height])
-        _commit(j, nx, ny, pos, heading, energy, moves, counters, step,
-                p[I.alien_move_cost], C_A_ENERGY, C_A_MOVES, pay)  # fmt: skip
+        nx, ny = x + ux * length, y + uy * length
+        if mountains:
+            nx, ny = push_out(nx, ny, polys)
+        nx, ny = on_map(nx, ny, w, h)
+        if pay:
+            length, frac, new_e, spent = _commit(x, y, nx, ny, energy[j], cost, step)
+            if length <= 1e-12:
+                continue
+            counters[C_A_ENERGY] += spent
+            energy[j] = new_e
+            moves[j] += frac
+            counters[C_A_MOVES] += frac
+        elif not _moved(x, y, nx, ny):
+            continue
+        turn[j, 0], turn[j, 1], turned[j] = nx - x, ny - y, True
+        pos[j, 0], pos[j, 1] = nx, ny
 
 
 @compiled(inline="always")
-def _guarded_point(j, t, pos, alive, post, step, stop, leash, n_e):  # type: ignore[no-untyped-def]
-    """Where guarding alien j heads this tick: one step towards its living target (to
-    ``stop`` from it) but never beyond ``leash`` from its post, or its post when it has
-    no living target (``docs/explore-domain.md``, "The rules of explore_v2")."""
-    hx, hy = post[j - n_e, 0], post[j - n_e, 1]
-    if t < 0 or not alive[t]:
+def _guarded_point(x, y, tx, ty, has, hx, hy, step, stop, leash):  # type: ignore[no-untyped-def]
+    """Where a guarding alien at ``(x, y)`` heads this tick: one step towards its living
+    target ``(tx, ty)`` (``has``; to ``stop`` from it) but never beyond ``leash`` from its
+    post ``(hx, hy)``, or its post when it has no living target (``docs/explore-domain.md``,
+    "The rules of explore_v2")."""
+    if not has:
         return hx, hy
-    ux, uy, d = _unit(pos[t, 0] - pos[j, 0], pos[t, 1] - pos[j, 1])
+    ux, uy, d = _unit(tx - x, ty - y)
     if d <= stop:
-        qx, qy = pos[j, 0], pos[j, 1]
+        qx, qy = x, y
     else:
         length = min(step, d - stop)
-        qx, qy = pos[j, 0] + ux * length, pos[j, 1] + uy * length
+        qx, qy = x + ux * length, y + uy * length
     vx, vy, r = _unit(qx - hx, qy - hy)
     if r > leash:
         qx, qy = hx + vx * leash, hy + vy * leash
@@ -368,14 +427,16 @@ def pay_moves(start, pos, energy, moves, counters, p, n_e):  # type: ignore[no-u
     displacement this tick (its own move, then the pushes of the crowd), energy floored
     at 0; jostling in place costs nothing."""
     step = p[I.step_length]
+    cost_e, cost_a = p[I.explorer_move_cost], p[I.alien_move_cost]
     for k in range(pos.shape[0]):
-        length = math.hypot(pos[k, 0] - start[k, 0], pos[k, 1] - start[k, 1])
-        if length <= 1e-12 or energy[k] <= 0.0:
+        if energy[k] <= 0.0:
             continue
-        frac = length / step
-        cost = p[I.explorer_move_cost] if k < n_e else p[I.alien_move_cost]
-        new_e = max(0.0, energy[k] - cost * frac)
-        counters[C_E_ENERGY if k < n_e else C_A_ENERGY] += energy[k] - new_e
+        cost = cost_e if k < n_e else cost_a
+        length, frac, new_e, spent = _commit(start[k, 0], start[k, 1], pos[k, 0], pos[k, 1],
+                                             energy[k], cost, step)  # fmt: skip
+        if length <= 1e-12:
+            continue
+        counters[C_E_ENERGY if k < n_e else C_A_ENERGY] += spent
         energy[k] = new_e
         moves[k] += frac
         counters[C_E_MOVES if k < n_e else C_A_MOVES] += frac
