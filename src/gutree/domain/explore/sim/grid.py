@@ -23,7 +23,8 @@ exactly, agents on cell borders, on the map's border or on the same point includ
 
 Sizes: the grid covers the bounding box of the included agents, so maps of any size and
 agents anywhere are fine; when that box would need more than ``4 n + 16`` cells (a huge
-map, a tiny radius) the cells are doubled until it does not, which only adds candidates.
+map, a tiny radius; ``spread n + 16`` for a caller that says so) the cells are doubled
+until it does not, which only adds candidates.
 Few agents (at most :data:`ONE_CELL`) get one cell: a query then returns every included
 agent in index order, exactly the all-pairs loop, without the cost of the cells.
 Excluded agents (``include[k]`` False: dead, or outside the query's set) are never
@@ -53,9 +54,12 @@ SHORT_ROW = 32
 
 
 @compiled
-def build(pos, include, lo, hi, cell):  # type: ignore[no-untyped-def]
+def build(pos, include, lo, hi, cell, spread=4.0):  # type: ignore[no-untyped-def]
     """The grid of the agents ``lo <= k < hi`` with ``include[k]``, cells of side
-    ``cell`` (module docstring)."""
+    ``cell`` (module docstring), at most ``spread`` cells an agent (plus 16) before the
+    cells are doubled: a caller whose agents stand in a few dense clusters on a large map
+    (the bodies' contact lists) passes more, so a cluster is not swept in cells much
+    wider than its queries."""
     count = 0
     x0, y0, x1, y1 = np.inf, np.inf, -np.inf, -np.inf
     for k in range(lo, hi):
@@ -69,7 +73,7 @@ def build(pos, include, lo, hi, cell):  # type: ignore[no-untyped-def]
     c = max(cell, 1e-300)
     if count <= ONE_CELL:
         c = max(c, 2.0 * (w + h) + 1.0)
-    cap = 4.0 * count + 16.0
+    cap = spread * count + 16.0
     while (w / c + 1.0) * (h / c + 1.0) > cap:
         c *= 2.0
     nx, ny = int(w / c) + 1, int(h / c) + 1
