@@ -61,9 +61,14 @@ def _unit(x: float, y: float) -> tuple[float, float, float]:
 def _group_stats(pos, alive, energy, unit, slot, n_e):  # type: ignore[no-untyped-def]
     """Members, slots and centroid of every formation unit, counting only explorers that
     can still move (alive, energy left, in a unit): a stalled member neither holds a slot
-    nor drags the centre, so the others never wait for it."""
-    cnt = np.zeros(max(n_e, 1), dtype=np.int64)
-    cen = np.zeros((max(n_e, 1), 2))
+    nor drags the centre, so the others never wait for it. The arrays hold one row a unit
+    number up to the largest in use (not one an explorer: at 5,000 a side a tick's
+    scratch had been some 700 kB)."""
+    units = 1
+    for i in range(n_e):
+        units = max(units, unit[i] + 1)
+    cnt = np.zeros(units, dtype=np.int64)
+    cen = np.zeros((units, 2))
     for i in range(n_e):
         u = unit[i]
         if alive[i] and energy[i] > 0.0 and u >= 0:
@@ -90,18 +95,33 @@ def _mean_offset(formation: int, n: int, spacing: float, arm: int) -> tuple[floa
 
 
 @compiled
-def _unit_frame(mean, g, formation, n, spacing, arm, cx, cy, tx, ty):  # type: ignore[no-untyped-def]
+def _unit_frame(mean, offsets, g, formation, n, spacing, arm, cx, cy, tx, ty):  # type: ignore[no-untyped-def]
     """:func:`_mean_offset` of unit ``g`` and the unit direction from its centroid
     ``(cx, cy)`` to the treasure ``(tx, ty)``, computed once a tick per unit and formation
     into ``mean[g] = (formation, mx, my, fx, fy)`` (formation -1 when not yet computed):
     the same floats as computing them for every member, without the cost of the unit's
-    size (the direction's ``hypot`` was a fifth of an explorer's move)."""
-    mean[g, 1], mean[g, 2] = _mean_offset(formation, n, spacing, arm)
+    size (the direction's ``hypot`` was a fifth of an explorer's move). The mean offset
+    depends on the formation and the unit's size only (spacing and arms are constants of
+    the world), so ``offsets[g] = (formation, n, mx, my)`` keeps it from tick to tick
+    (the tick loop's scratch, :func:`offsets_scratch`): it is computed again only when
+    unit ``g``'s formation or size changes (a slot offset costs some 20 ns, so a tick had
+    spent that much again an explorer on the means)."""
+    if offsets[g, 0] != formation or offsets[g, 1] != n:
+        offsets[g, 2], offsets[g, 3] = _mean_offset(formation, n, spacing, arm)
+        offsets[g, 0], offsets[g, 1] = formation, n
+    mean[g, 1], mean[g, 2] = offsets[g, 2], offsets[g, 3]
     fx, fy, d = _unit(tx - cx, ty - cy)
     if d == 0.0:
         fx, fy = 1.0, 0.0
     mean[g, 3], mean[g, 4] = fx, fy
     mean[g, 0] = formation
+
+
+@compiled
+def offsets_scratch(n_e):  # type: ignore[no-untyped-def]
+    """The units' mean slot offsets kept over the ticks of a loop (:func:`_unit_frame`):
+    one row a possible unit, none computed yet."""
+    return np.full((max(n_e, 1), 4), -1.0)
 
 
 @compiled(inline="always")
@@ -179,11 +199,12 @@ def _away_point(cx, cy, ax, ay, ox, oy, fx, fy, n, sp, alien_reach):  # type: ig
 @compiled
 def move_explorers(  # type: ignore[no-untyped-def]
     pos, turn, turned, energy, alive, unit, target, formation, slot, move, edge_dir, edge_wait,
-    moves, counters, p, polys, n_e,
+    moves, counters, p, polys, n_e, offsets,
 ):  # fmt: skip
     """Move every living explorer with energy one tick (Adapting The Edge included); a
     mover's displacement goes to ``turn`` (``turned`` set), whose angle
-    :func:`set_headings` writes to the headings when the loop returns.
+    :func:`set_headings` writes to the headings when the loop returns; ``offsets``: the
+    units' mean slot offsets, kept by the loop (:func:`offsets_scratch`).
 
     The point each heads for (module docstring) is written in the loop, with its geometry
     in helpers of scalars only: numba reference-counts the arrays handed to an inlined
@@ -196,10 +217,11 @@ def move_explorers(  # type: ignore[no-untyped-def]
     mountains = polys.shape[0] > 0
     want = np.zeros(n_e, dtype=np.bool_)
     clear = np.zeros(n_e, dtype=np.bool_)
-    u = np.zeros((n_e, 2))
-    dist = np.zeros(n_e)
-    hit = np.full((n_e, 3), np.inf)
-    mean = np.full((max(n_e, 1), 5), -1.0)  # the units' frames (_unit_frame)
+    # A mover's row (written before it is read, so not cleared): its unit direction and
+    # distance to its point, where its route meets a mountain (t, edge direction), and
+    # where it ends the tick.
+    row = np.empty((n_e, 8))
+    mean = np.full((cnt.shape[0], 5), -1.0)  # the units' frames (_unit_frame)
     sense, sp, arm = p[I.explorer_sensing_range], p[I.formation_spacing], int(p[I.patrol_arm])
     reach = p[I.explorer_reach]
     reach2 = reach**2
@@ -233,7 +255,7 @@ def move_explorers(  # type: ignore[no-untyped-def]
                 tx, ty = pos[t + n_e, 0], pos[t + n_e, 1]
                 if f == DEFEND and away:
                     if mean[g, 0] != f:
-                        _unit_frame(mean, g, f, cnt[g], sp, arm, cx, cy, tx0, ty0)
+                        _unit_frame(mean, offsets, g, f, cnt[g], sp, arm, cx, cy, tx0, ty0)
                     dx, dy = _away_point(cx, cy, tx, ty, ox - mean[g, 1], oy - mean[g, 2],
                                          mean[g, 3], mean[g, 4], cnt[g], sp,
                                          p[I.alien_reach])  # fmt: skip
@@ -247,7 +269,7 @@ def move_explorers(  # type: ignore[no-untyped-def]
                                                   rmin, sense)  # fmt: skip
             else:
                 if mean[g, 0] != f:
-                    _unit_frame(mean, g, f, cnt[g], sp, arm, cx, cy, tx0, ty0)
+                    _unit_frame(mean, offsets, g, f, cnt[g], sp, arm, cx, cy, tx0, ty0)
                 ox -= mean[g, 1]
                 oy -= mean[g, 2]
                 fx, fy = mean[g, 3], mean[g, 4]
@@ -258,44 +280,45 @@ def move_explorers(  # type: ignore[no-untyped-def]
         if d < 1e-9:
             continue
         want[i] = True
-        u[i, 0], u[i, 1], dist[i] = ux, uy, d
+        row[i, 0], row[i, 1], row[i, 2] = ux, uy, d
         if mountains and route > 0.0:
             t, ex, ey = ray_hit(x, y, ux, uy, max(route, step), polys)
             if t < np.inf:
                 clear[i] = False
-                hit[i, 0], hit[i, 1], hit[i, 2] = t, ex, ey
-    new = pos[:n_e].copy()
+                row[i, 3], row[i, 4], row[i, 5] = t, ex, ey
     w, h = p[I.map_width], p[I.map_height]
     for i in range(n_e):
         if not want[i]:
             continue
+        x, y, ux, uy = pos[i, 0], pos[i, 1], row[i, 0], row[i, 1]
         if clear[i]:
             edge_dir[i] = 0
             edge_wait[i] = 0
-            mx, my, length = u[i, 0], u[i, 1], min(step, dist[i])
+            mx, my, length = ux, uy, min(step, row[i, 2])
         else:
-            ex, ey = hit[i, 1], hit[i, 2]
+            ex, ey = row[i, 4], row[i, 5]
             if edge_dir[i] == 0:
-                cx = pos[i, 0] + u[i, 0] * hit[i, 0]
-                cy = pos[i, 1] + u[i, 1] * hit[i, 0]
+                cx = x + ux * row[i, 3]
+                cy = y + uy * row[i, 3]
                 side = edge_side(cx, cy, ex, ey, pos[:n_e], clear, i)
                 if side == 0:
                     edge_wait[i] += 1
                     if edge_wait[i] <= p[I.edge_tie_wait]:
+                        row[i, 6], row[i, 7] = x, y  # waits: no move
                         continue
-                    side = tie_break(ex, ey, u[i, 0], u[i, 1])
+                    side = tie_break(ex, ey, ux, uy)
                 edge_dir[i] = side
                 edge_wait[i] = 0
             mx, my, length = edge_dir[i] * ex, edge_dir[i] * ey, step
-        nx, ny = pos[i, 0] + mx * length, pos[i, 1] + my * length
+        nx, ny = x + mx * length, y + my * length
         if mountains:
             nx, ny = push_out(nx, ny, polys)
-        new[i, 0], new[i, 1] = on_map(nx, ny, w, h)
+        row[i, 6], row[i, 7] = on_map(nx, ny, w, h)
     cost = p[I.explorer_move_cost]
     for i in range(n_e):  # the moves, all at once (simultaneous), each paid unless bodies
         if not want[i]:
             continue
-        x, y, nx, ny = pos[i, 0], pos[i, 1], new[i, 0], new[i, 1]
+        x, y, nx, ny = pos[i, 0], pos[i, 1], row[i, 6], row[i, 7]
         if pay:
             length, frac, new_e, spent = _commit(x, y, nx, ny, energy[i], cost, step)
             if length <= 1e-12:
