@@ -78,3 +78,36 @@ def test_a_death_makes_the_lists_again_and_the_dead_are_never_pushed() -> None:
     k1, others = separate_listed(pos, alive, p, none, none, 2, first, others, home, meta)
     assert k1 == ref.separate(want, alive, p, none, none, 2) == 0
     assert np.array_equal(pos, want)
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_a_team_walking_as_one_keeps_its_lists_and_meets_the_other_side_as_all_pairs(
+    seed: int,
+) -> None:
+    """Explorers packed in a block walk as one (the same step every tick, a little jitter)
+    into a block of aliens that stand still: the lists are kept over the walk (moves
+    measured against each side's first agent) and every tick still pushes what the
+    all-pairs passes push, the meeting of the two sides included."""
+    rng = np.random.default_rng(np.random.SeedSequence([29, seed]))
+    n_e, n_a = int(rng.integers(20, 80)), int(rng.integers(10, 40))
+    p = pack_params(ExploreConfig())
+    p[INDEX.map_width] = p[INDEX.map_height] = 400.0
+    spacing = 2.0 * p[INDEX.explorer_body_radius] + 0.5
+    team = np.array([[40.0 + spacing * (k % 8), 100.0 + spacing * (k // 8)] for k in range(n_e)])
+    guards = np.array([[130.0 + 11.0 * (k % 5), 100.0 + 11.0 * (k // 5)] for k in range(n_a)])
+    pos = np.vstack([team, guards])
+    alive = np.ones(n_e + n_a, dtype=bool)
+    none = np.zeros((0, 6, 2))
+    first, others, home, meta = contact_scratch(n_e + n_a)
+    kept = across = 0
+    for _ in range(160):
+        pos[:n_e] += np.array([0.6, 0.0]) + rng.normal(0.0, 0.002, (n_e, 2))
+        made, before = meta[0] > 0, home.copy()
+        got, want = pos.copy(), pos.copy()
+        k1, others = separate_listed(got, alive, p, none, none, n_e, first, others, home, meta)
+        k2 = ref.separate(want, alive, p, none, none, n_e)
+        assert k1 == k2 and np.array_equal(got, want)
+        kept += int(made and np.array_equal(before, home))
+        across += int(not np.array_equal(got[n_e:], pos[n_e:]))  # an alien was pushed
+        pos = got
+    assert kept >= 40 and across >= 5  # long-kept lists on the walk, and the meeting

@@ -19,16 +19,18 @@ the explorers of the ring of bodies within attack range can hit it.
 
 A pass is the loop over every pair ``i < j`` in index order; it reads only the
 **contact lists**: for each living ``i``, the living ``j > i`` within ``r_i + r_j +``
-:data:`SKIN` of it, ascending, made from a uniform grid (:mod:`..grid`; one cell, every
-pair in index order, for a few agents). A pair that is not listed was at least ``SKIN``
-from touching, so it cannot overlap while no agent has moved more than ``SKIN / 2``
-since. The tick loop keeps the lists from tick to tick (:func:`separate_listed`): a tick
-reuses them while no agent has died and none is more than ``SKIN / 2`` from where they
-were made (a walking team moves ``step_length`` a tick, so lists last a few ticks), and
-makes them again otherwise. Once a push takes an agent that far within a tick
-(``drift``), the lists are made again where the agents are, with twice the margin (so a
-tick makes only a few, even where bodies start on one point), and the pass goes on from
-the pair it stopped at. A listed pair that does not overlap is not pushed, so lists made
+:data:`SKIN` of it (``2 SKIN`` for an explorer and an alien), ascending, made from a
+uniform grid (:mod:`..grid`; one cell, every pair in index order, for a few agents). A
+pair that is not listed was at least its margin from touching, so it cannot overlap
+while the two have not closed that much. The tick loop keeps the lists from tick to tick
+(:func:`separate_listed`): a tick reuses them while no agent has died and no unlisted pair
+can have closed its margin (:func:`_lists_hold`: each side's moves since are measured
+against the move of its first living agent, so a team walking as one, which moves
+``step_length`` a tick, keeps its lists while it walks, until it has come ``2 SKIN``
+nearer the other side), and makes them again otherwise. Once a push breaks that within
+a tick, the lists are made again where the agents are, with twice the margin (so a tick
+makes only a few, even where bodies start on one point), and the pass goes on from the
+pair it stopped at. A listed pair that does not overlap is not pushed, so lists made
 some ticks ago push the same pairs in the same order as the loop over all pairs, bit
 for bit (tested against it on random worlds, crowds and walks of many ticks). From the
 second pass on, a pair of which neither agent has moved since the pass before is skipped
@@ -133,10 +135,11 @@ def separate_listed(pos, alive, p, polys_e, polys_a, n_e, first, others, home, m
 
     The lists are reused while they hold every pair that may overlap: no agent has died
     since they were made (deaths are the only change of ``alive`` inside the tick loop;
-    a dead body is never pushed), and no agent is more than half their margin from
-    where they were made, so a pair not listed is still at least the sum of its radii
-    apart. Otherwise they are made again here, with the margin :data:`SKIN`. The test
-    for an overlap above :data:`SLOP` and the passes then read the lists only.
+    a dead body is never pushed), and no pair not listed can have closed its margin
+    (:func:`_lists_hold`: the agents' moves since, each side's measured against the move
+    of its first living agent, so a team that walks as one keeps its lists). Otherwise
+    they are made again here, with the margin :data:`SKIN`. The test for an overlap above
+    :data:`SLOP` and the passes then read the lists only.
 
     Each pass pushes what a loop over every pair ``i < j`` in index order pushes, bit
     for bit (a listed pair that does not overlap is not pushed, so a longer list pushes
@@ -146,18 +149,27 @@ def separate_listed(pos, alive, p, polys_e, polys_a, n_e, first, others, home, m
     positions and moved neither, so it would move neither again."""
     e_body, a_body = p[I.explorer_body_radius], p[I.alien_body_radius]
     n = pos.shape[0]
-    living, drift = 0, 0.0  # drift: the square of the farthest any agent is from home
+    # Moves since the lists were made: each side's reference move (its first living
+    # agent's, ``ref[side]``) and the square of the farthest any of its agents is from
+    # home plus that move (``far[side]``); see _lists_hold.
+    ref, far = np.zeros((2, 2)), np.zeros(2)
+    seen = np.zeros(2, dtype=np.bool_)
+    living = 0
     for k in range(n):
         if alive[k]:
             living += 1
+            side = 0 if k < n_e else 1
             dx, dy = pos[k, 0] - home[k, 0], pos[k, 1] - home[k, 1]
-            drift = max(drift, dx * dx + dy * dy)
+            if not seen[side]:
+                seen[side] = True
+                ref[side, 0], ref[side, 1] = dx, dy
+            far[side] = max(far[side], _d2(dx, dy, ref[side, 0], ref[side, 1]))
     skin = SKIN  # (lists a tick widened are made again: longer lists, slower passes)
     made = meta[M_MADE] > 0.0 and meta[M_SKIN] == skin and meta[M_LIVING] == living
-    if not made or drift > 0.25 * skin * skin:
+    if not made or not _lists_hold(far, ref, skin):
         others = _contact_lists(pos, alive, n_e, e_body, a_body, skin, first, others)
         home[:] = pos
-        drift = 0.0
+        ref[:], far[:] = 0.0, 0.0
         meta[M_MADE], meta[M_SKIN], meta[M_LIVING] = 1.0, skin, living
     if not _any_overlap(pos, n, n_e, e_body, a_body, first, others):
         return 0, others  # the first pass would push nothing: it is not needed
@@ -209,16 +221,20 @@ def separate_listed(pos, alive, p, polys_e, polys_a, n_e, first, others, home, m
                 moved = True
                 if moved_i:
                     now[i] = True
-                    drift = max(drift, _d2(ax, ay, home[i, 0], home[i, 1]))
+                    si = 0 if i < n_e else 1
+                    far[si] = max(far[si], _d2(ax - home[i, 0], ay - home[i, 1], ref[si, 0],
+                                               ref[si, 1]))  # fmt: skip
                 if moved_j:
                     now[j] = True
-                    drift = max(drift, _d2(bx, by, home[j, 0], home[j, 1]))
-                if drift > 0.25 * skin * skin:  # a pair not listed may overlap: list again
+                    sj = 0 if j < n_e else 1
+                    far[sj] = max(far[sj], _d2(bx - home[j, 0], by - home[j, 1], ref[sj, 0],
+                                               ref[sj, 1]))  # fmt: skip
+                if not _lists_hold(far, ref, skin):  # a pair not listed may overlap: again
                     skin *= 2.0  # (with a wider margin: a few lists a tick, at most)
                     others = _contact_lists(pos, alive, n_e, e_body, a_body, skin, first,
                                             others)  # fmt: skip
                     home[:] = pos
-                    drift = 0.0
+                    ref[:], far[:] = 0.0, 0.0
                     meta[M_SKIN] = skin
                     q = first[i]  # the rest of row i: its agents after j
                     while q < first[i + 1] and others[q] <= j:
@@ -238,19 +254,40 @@ def pass_limit(p):  # type: ignore[no-untyped-def]
     return MAX_PASSES if k <= 0 else k
 
 
+@compiled(inline="always")
+def _lists_hold(far, ref, skin):  # type: ignore[no-untyped-def]
+    """Whether lists made with the margin ``skin`` (:func:`_contact_lists`: ``skin`` for
+    two agents of one side, ``2 * skin`` for an explorer and an alien) still hold every
+    pair that may overlap. Each side's agents have moved by ``d_k`` since; ``ref[side]``
+    is the move of its first living agent and ``far[side]`` the square of the largest
+    ``|d_k - ref[side]|``. A pair not listed was at least the sum of its radii plus its
+    margin apart and has closed by at most ``|d_i - d_j|``, which is at most
+    ``2 sqrt(far[side])`` for one side and ``sqrt(far[0]) + |ref[0] - ref[1]| +
+    sqrt(far[1])`` across: while those are within the margins, it cannot touch. (With
+    ``ref = 0`` this is the usual test, no agent more than half the margin from home; a
+    team that walks as one keeps its lists for as long as it walks, and its gap to the
+    other side is the margin of the pairs across.)"""
+    quarter = 0.25 * skin * skin
+    if far[0] > quarter or far[1] > quarter:
+        return False
+    gap = math.sqrt(_d2(ref[0, 0], ref[0, 1], ref[1, 0], ref[1, 1]))
+    return math.sqrt(far[0]) + gap + math.sqrt(far[1]) <= 2.0 * skin
+
+
 @compiled
 def _contact_lists(pos, alive, n_e, e_body, a_body, skin, first, others):  # type: ignore[no-untyped-def]
-    """Row by row, the living ``j > i`` within ``r_i + r_j + skin`` of each living ``i``,
-    ascending, into ``others`` (grown if it is too short: the array is returned) with
-    row ``i`` at ``others[first[i]:first[i + 1]]``, from a grid of cells ``2 * max radius
-    + skin`` wide (one cell, in index order, for a few agents), at most
+    """Row by row, the living ``j > i`` within ``r_i + r_j + skin`` of each living ``i``
+    (``2 * skin`` for an explorer and an alien: see :func:`_lists_hold`), ascending, into
+    ``others`` (grown if it is too short: the array is returned) with row ``i`` at
+    ``others[first[i]:first[i + 1]]``, from a grid of cells as wide as the longest such
+    reach (one cell, in index order, for a few agents), at most
     :data:`LIST_SPREAD` cells an agent. The candidates' coordinates are read from a copy
     in the grid's order (``gx, gy``: a cell's agents side by side in memory), and a row
     is sorted in place (:func:`_sort_run`): 0.75x the time of reading them from ``pos``
     and sorting a view by a call, 1,000 a side (measured 2026-12-21)."""
     n = pos.shape[0]
     m = 0
-    reach_max = 2.0 * max(e_body, a_body) + skin
+    reach_max = max(2.0 * max(e_body, a_body) + skin, e_body + a_body + 2.0 * skin)
     grid = build(pos, alive, 0, n, reach_max, LIST_SPREAD)
     starts, items = grid[0], grid[1]  # (once: a look into the tuple costs)
     x0, y0, c, nx, ny = geometry(grid[2])
@@ -267,8 +304,10 @@ def _contact_lists(pos, alive, n_e, e_body, a_body, skin, first, others):  # typ
         for cy in range(ya, yb + 1):  # a row's cells at once (grid.span): sorted below
             for t in range(starts[cy * nx + xa], starts[cy * nx + xb + 1]):
                 j = items[t]
-                if j <= i or not _near(xi, yi, gx[t], gy[t],
-                                       r_i + _radius(j, n_e, e_body, a_body) + skin):  # fmt: skip
+                if j <= i:
+                    continue
+                margin = skin if (i < n_e) == (j < n_e) else 2.0 * skin
+                if not _near(xi, yi, gx[t], gy[t], r_i + _radius(j, n_e, e_body, a_body) + margin):
                     continue
                 if m == others.shape[0]:
                     others = _grown(others)
