@@ -47,13 +47,13 @@ from gutree.domain.explore.sim.state import C_DONE, C_TICK, ExploreState
 def tick(  # type: ignore[no-untyped-def]
     pos, turn, turned, hp, energy, alive, unit, target, formation, slot, move, cooldown,
     edge_dir, edge_wait, moves, hits, attacks, died_pending, hp_uc, counters, p,
-    polys_e, polys_a, post, n_e, start, first, others, home, meta, offsets,
+    polys_e, polys_a, post, n_e, start, first, others, home, meta, offsets, table,
 ):  # fmt: skip
     """One tick after sensing: the phases in order (``start``: a scratch buffer for the
     positions before the moves; ``first, others, home, meta``: the bodies' contact lists,
     kept from tick to tick, :func:`~.rules.bodies.contact_scratch`; with bodies only;
     ``turn, turned``: the movers' displacements, :func:`~.rules.movement.set_headings`;
-    ``offsets``: the units' mean slot offsets, :func:`~.rules.movement.offsets_scratch`;
+    ``offsets, table``: the units' slot offsets, :func:`~.rules.movement.offsets_scratch`;
     ``post``: the aliens' posts, their start positions, read by guarding aliens).
     Returns ``others`` (grown when the lists needed more room)."""
     bodies = p[I.bodies] > 0
@@ -61,7 +61,8 @@ def tick(  # type: ignore[no-untyped-def]
     if bodies:
         start[:] = pos
     move_explorers(pos, turn, turned, energy, alive, unit, target, formation, slot, move,
-                   edge_dir, edge_wait, moves, counters, p, polys_e, n_e, offsets)  # fmt: skip
+                   edge_dir, edge_wait, moves, counters, p, polys_e, n_e, offsets,
+                   table)  # fmt: skip
     move_aliens(pos, turn, turned, energy, alive, target, moves, counters, p, polys_a, post,
                 n_e)  # fmt: skip
     if bodies:
@@ -91,7 +92,7 @@ def run_ticks(  # type: ignore[no-untyped-def]
     now, start = np.zeros(max(n_e, 1), dtype=np.bool_), np.empty_like(pos)
     first, others, home, meta = contact_scratch(pos.shape[0])
     turn, turned = np.empty_like(pos), np.zeros(pos.shape[0], dtype=np.bool_)
-    offsets = offsets_scratch(n_e)
+    offsets, table = offsets_scratch(n_e)
     while ran < max_ticks:
         if counters[C_DONE] > 0:
             set_headings(heading, turn, turned)
@@ -106,7 +107,7 @@ def run_ticks(  # type: ignore[no-untyped-def]
         others = tick(pos, turn, turned, hp, energy, alive, unit, target, formation, slot, move,
                       cooldown, edge_dir, edge_wait, moves, hits, attacks, died_pending, hp_uc,
                       counters, p, polys_e, polys_a, post, n_e, start, first, others, home,
-                      meta, offsets)  # fmt: skip
+                      meta, offsets, table)  # fmt: skip
         ran += 1
     set_headings(heading, turn, turned)
     if counters[C_DONE] > 0:

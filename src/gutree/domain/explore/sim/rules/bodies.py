@@ -365,9 +365,12 @@ def _any_overlap(pos, n, n_e, e_body, a_body, first, others):  # type: ignore[no
     lists kept over several ticks costs a few nanoseconds a body (the grid of each tick
     it replaced: 57 ns a body at 5,000 a side)."""
     for i in range(n):
+        a, b = first[i], first[i + 1]
+        if a == b:
+            continue  # (most rows of a world in open ground: no look at the agent)
         r_i = _radius(i, n_e, e_body, a_body)
         xi, yi = pos[i, 0], pos[i, 1]
-        for q in range(first[i], first[i + 1]):
+        for q in range(a, b):
             j = others[q]
             if _overlap(xi, yi, pos[j, 0], pos[j, 1], r_i + _radius(j, n_e, e_body, a_body)):
                 return True

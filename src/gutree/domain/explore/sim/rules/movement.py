@@ -119,9 +119,23 @@ def _unit_frame(mean, offsets, g, formation, n, spacing, arm, cx, cy, tx, ty):  
 
 @compiled
 def offsets_scratch(n_e):  # type: ignore[no-untyped-def]
-    """The units' mean slot offsets kept over the ticks of a loop (:func:`_unit_frame`):
-    one row a possible unit, none computed yet."""
-    return np.full((max(n_e, 1), 4), -1.0)
+    """The units' slot offsets kept over the ticks of a loop: ``(offsets, table)``.
+    ``offsets[g]`` holds unit ``g``'s mean offset (:func:`_unit_frame`, columns 0-3) and
+    the key of its slots in ``table`` (:func:`_fill_slots`, columns 4-6); none computed yet."""
+    return np.full((max(n_e, 1), 7), -1.0), np.empty((max(n_e, 1), 2))
+
+
+@compiled
+def _fill_slots(offsets, table, g, formation, n, base, spacing, arm):  # type: ignore[no-untyped-def]
+    """Unit ``g``'s ``n`` slot offsets (:func:`~.formations.slot_offset`, ``formation``)
+    written to ``table[base:base + n]`` and its key ``offsets[g, 4:7] = (formation, n,
+    base)`` (``base``: the units before it hold the rows before). The loop reads a slot
+    from the table while its unit's key is the one it has this tick: the same floats as a
+    call a slot; a Patrol slot of ``patrol_arm`` 3 costs about 16 ns, the look-up 1-2
+    (units are stable between decisions)."""
+    for k in range(n):
+        table[base + k, 0], table[base + k, 1] = slot_offset(formation, k, n, spacing, arm)
+    offsets[g, 4], offsets[g, 5], offsets[g, 6] = formation, n, base
 
 
 @compiled(inline="always")
@@ -199,12 +213,12 @@ def _away_point(cx, cy, ax, ay, ox, oy, fx, fy, n, sp, alien_reach):  # type: ig
 @compiled
 def move_explorers(  # type: ignore[no-untyped-def]
     pos, turn, turned, energy, alive, unit, target, formation, slot, move, edge_dir, edge_wait,
-    moves, counters, p, polys, n_e, offsets,
+    moves, counters, p, polys, n_e, offsets, table,
 ):  # fmt: skip
     """Move every living explorer with energy one tick (Adapting The Edge included); a
     mover's displacement goes to ``turn`` (``turned`` set), whose angle
-    :func:`set_headings` writes to the headings when the loop returns; ``offsets``: the
-    units' mean slot offsets, kept by the loop (:func:`offsets_scratch`).
+    :func:`set_headings` writes to the headings when the loop returns; ``offsets,
+    table``: the units' slot offsets, kept by the loop (:func:`offsets_scratch`).
 
     The point each heads for (module docstring) is written in the loop, with its geometry
     in helpers of scalars only: numba reference-counts the arrays handed to an inlined
@@ -222,6 +236,11 @@ def move_explorers(  # type: ignore[no-untyped-def]
     # where it ends the tick.
     row = np.empty((n_e, 8))
     mean = np.full((cnt.shape[0], 5), -1.0)  # the units' frames (_unit_frame)
+    base = np.empty(cnt.shape[0], dtype=np.int64)  # the units' first rows in ``table``
+    rows = 0
+    for g in range(cnt.shape[0]):
+        base[g] = rows
+        rows += cnt[g]
     sense, sp, arm = p[I.explorer_sensing_range], p[I.formation_spacing], int(p[I.patrol_arm])
     reach = p[I.explorer_reach]
     reach2 = reach**2
@@ -247,8 +266,10 @@ def move_explorers(  # type: ignore[no-untyped-def]
             if free:
                 dx, dy, route = tx0, ty0, sense
         else:
-            f = formation[i]
-            ox, oy = slot_offset(f, slot[i], cnt[g], sp, arm)
+            f, n, b = formation[i], cnt[g], base[g]
+            if offsets[g, 4] != f or offsets[g, 5] != n or offsets[g, 6] != b:
+                _fill_slots(offsets, table, g, f, n, b, sp, arm)
+            ox, oy = table[b + slot[i], 0], table[b + slot[i], 1]
             cx, cy = cen[g, 0], cen[g, 1]
             t = target[i]
             if t >= 0 and alive[t + n_e] and not free:
@@ -395,6 +416,8 @@ def move_aliens(pos, turn, turned, energy, alive, target, moves, counters, p, po
         if guard:
             gx, gy = _guarded_point(x, y, tx, ty, has, post[j - n_e, 0], post[j - n_e, 1],
                                     step, stop, leash)  # fmt: skip
+            if gx == x and gy == y:
+                continue  # at its post (or held by its leash): no move, no hypot
             ux, uy, d = _unit(gx - x, gy - y)
             if d <= 1e-9:
                 continue
@@ -452,8 +475,8 @@ def pay_moves(start, pos, energy, moves, counters, p, n_e):  # type: ignore[no-u
     step = p[I.step_length]
     cost_e, cost_a = p[I.explorer_move_cost], p[I.alien_move_cost]
     for k in range(pos.shape[0]):
-        if energy[k] <= 0.0:
-            continue
+        if energy[k] <= 0.0 or (pos[k, 0] == start[k, 0] and pos[k, 1] == start[k, 1]):
+            continue  # (standing still: a length of 0, without its hypot)
         cost = cost_e if k < n_e else cost_a
         length, frac, new_e, spent = _commit(start[k, 0], start[k, 1], pos[k, 0], pos[k, 1],
                                              energy[k], cost, step)  # fmt: skip
