@@ -111,3 +111,19 @@ def test_a_team_walking_as_one_keeps_its_lists_and_meets_the_other_side_as_all_p
         across += int(not np.array_equal(got[n_e:], pos[n_e:]))  # an alien was pushed
         pos = got
     assert kept >= 40 and across >= 5  # long-kept lists on the walk, and the meeting
+
+
+def test_lists_kept_between_calls_are_made_again_when_the_living_change_places() -> None:
+    """The simulator keeps the lists from one run of ticks to the next, so they check the
+    living by count and by the sum of their indices: one revived where another died (the
+    same count) is seen, and the pushes are the all-pairs ones."""
+    pos, alive, p, none = _pair_world(gap=3 * SKIN)  # the explorers: not listed
+    pos = np.vstack([pos, [[50.0, 50.0]]])  # a fourth agent, an alien on the first, dead
+    alive = np.array([True, True, True, False])
+    first, others, home, meta = contact_scratch(4)
+    separate_listed(pos, alive, p, none, none, 2, first, others, home, meta)
+    alive[2], alive[3] = False, True  # the far alien dies, the one on explorer 0 lives
+    want = pos.copy()
+    k1, others = separate_listed(pos, alive, p, none, none, 2, first, others, home, meta)
+    assert k1 == ref.separate(want, alive, p, none, none, 2) > 0
+    assert np.array_equal(pos, want)

@@ -51,3 +51,16 @@ def test_pickle_round_trip_mid_run_gives_the_same_trajectory() -> None:
         twin.step(400)
         assert twin.state.equals(sim.state)
     assert sim.run() == twin.run()
+
+
+def test_a_trial_stepped_a_tick_at_a_time_equals_it_run_at_once() -> None:
+    """The contact lists (and the units' slot tables) are kept from one run of ticks to
+    the next: a trial driven one tick a call ends bit for bit as the one run in long
+    calls."""
+    cfg = ExploreConfig.from_dict({"n_explorers": 25, "n_aliens": 25, "step_limit": 3_000})
+    whole = Simulator(cfg, NearestExplorers(), SelfInterestedAliens(), 8)
+    ticked = Simulator(cfg, NearestExplorers(), SelfInterestedAliens(), 8)
+    while not ticked.done:
+        ticked.step(1)
+    assert whole.run() == ticked.result()
+    assert whole.state.equals(ticked.state)

@@ -22,6 +22,8 @@ commit), so the result does not depend on agent order.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from gutree._jit import compiled
@@ -81,28 +83,32 @@ def run_ticks(  # type: ignore[no-untyped-def]
     pos, heading, hp, energy, alive, unit, target, formation, slot, move, cooldown,
     edge_dir, edge_wait, moves, hits, attacks, need, unseen, known, new_pending, died_pending,
     hp_uc, counters, p, polys_e, polys_a, post, n_e, max_ticks, skip_sense, stop_mask,
+    first, others, home, meta,
 ):  # fmt: skip
     """Run up to ``max_ticks`` ticks; return at an event in ``stop_mask`` (before acting
     on that tick, so the caller decides and resumes with ``skip_sense=True``) or at the
-    end of the trial (EV_DONE). Returns ``(event_bits, ticks_run)``."""
+    end of the trial (EV_DONE). ``first, others, home, meta``: the bodies' contact lists
+    (:func:`~.rules.bodies.contact_scratch`), kept by the caller from call to call (they
+    check themselves against the positions and the living, so a decision between two
+    calls, which moves no one, keeps them). Returns ``(event_bits, ticks_run, others)``
+    (``others`` grown when the lists needed more room)."""
     ran = 0
     skip = skip_sense
     n_a = pos.shape[0] - n_e  # scratch buffers, allocated once a call
     seen, sees = np.zeros(n_a, dtype=np.bool_), np.zeros(n_a, dtype=np.bool_)
     now, start = np.zeros(max(n_e, 1), dtype=np.bool_), np.empty_like(pos)
-    first, others, home, meta = contact_scratch(pos.shape[0])
     turn, turned = np.empty_like(pos), np.zeros(pos.shape[0], dtype=np.bool_)
     offsets, table = offsets_scratch(n_e)
     while ran < max_ticks:
         if counters[C_DONE] > 0:
             set_headings(heading, turn, turned)
-            return EV_DONE, ran
+            return EV_DONE, ran, others
         if not skip:
             ev = sense(pos, hp, energy, alive, target, move, need, unseen, known, new_pending,
                        counters, p, n_e, seen, sees, now)  # fmt: skip
             if ev & stop_mask:
                 set_headings(heading, turn, turned)
-                return ev, ran
+                return ev, ran, others
         skip = False
         others = tick(pos, turn, turned, hp, energy, alive, unit, target, formation, slot, move,
                       cooldown, edge_dir, edge_wait, moves, hits, attacks, died_pending, hp_uc,
@@ -111,8 +117,8 @@ def run_ticks(  # type: ignore[no-untyped-def]
         ran += 1
     set_headings(heading, turn, turned)
     if counters[C_DONE] > 0:
-        return EV_DONE, ran
-    return 0, ran
+        return EV_DONE, ran, others
+    return 0, ran, others
 
 
 def run_state(
@@ -124,15 +130,21 @@ def run_state(
     max_ticks: int,
     skip_sense: bool,
     stop_mask: int,
+    contacts: list[Any] | None = None,
 ) -> tuple[int, int]:
     """:func:`run_ticks` on the arrays of ``s`` (in place); ``post`` holds the aliens'
-    posts (``(n_a, 2)``, their start positions)."""
-    ev, ran = run_ticks(
+    posts (``(n_a, 2)``, their start positions); ``contacts``: the bodies' contact lists
+    kept from call to call, ``[first, others, home, meta]`` of
+    :func:`~.rules.bodies.contact_scratch` (updated in place; fresh ones when None)."""
+    if contacts is None:
+        contacts = list(contact_scratch(s.pos.shape[0]))
+    first, others, home, meta = contacts
+    ev, ran, contacts[1] = run_ticks(
         s.pos, s.heading, s.hp, s.energy, s.alive, s.unit, s.target, s.formation, s.slot,
         s.move, s.cooldown, s.edge_dir, s.edge_wait, s.moves, s.hits_received, s.attacks,
         s.need, s.unseen, s.known, s.new_pending, s.died_pending, s.hp_uc, s.counters, p,
         polys_e, polys_a, post,
-        s.n_explorers, max_ticks, skip_sense, stop_mask,
+        s.n_explorers, max_ticks, skip_sense, stop_mask, first, others, home, meta,
     )  # fmt: skip
     return int(ev), int(ran)
 

@@ -26,6 +26,7 @@ from gutree.domain.explore.sim.params import (
 )
 from gutree.domain.explore.sim.perception import alien_view, explorer_view
 from gutree.domain.explore.sim.result import TrialResult
+from gutree.domain.explore.sim.rules.bodies import contact_scratch
 from gutree.domain.explore.sim.rules.units import engaged_by_formation, formation_units
 from gutree.domain.explore.sim.state import (
     C_A_ATTACKS,
@@ -110,6 +111,8 @@ class Simulator:
         self._polys_a = mountain_polygons(config, config.alien_body_radius)
         #: the aliens' posts: where each stands at the start (guarding aliens return there)
         self._post = self.state.pos[config.n_explorers :].copy()
+        #: the bodies' contact lists, kept from one run of ticks to the next (loop.run_state)
+        self._contacts = list(contact_scratch(config.n_agents))
         self._skip_sense = False
         self.needs_explorer_decision = False
         self.needs_alien_decision = False
@@ -161,7 +164,7 @@ class Simulator:
                 chunk = min(chunk, every - self.tick % every)
             ev, ran = run_state(self.state, self._params, self._polys_e, self._polys_a,
                                 self._post, chunk, self._skip_sense,
-                                EV_EXPLORER | EV_ALIEN)  # fmt: skip
+                                EV_EXPLORER | EV_ALIEN, self._contacts)  # fmt: skip
             done_ticks += ran
             self._skip_sense = False
             if self._trace is not None and (self.tick % self._trace.every == 0 or self.done):
@@ -229,6 +232,7 @@ class Simulator:
                                  f" x [0, {c.map_height}]")  # fmt: skip
             s.pos[rows] = pos
         self._post = s.pos[n_e:].copy()
+        self._contacts = list(contact_scratch(c.n_agents))  # (made again where they stand)
         if self._trace is not None:
             self._trace = TraceRecorder(self._trace.every)
             self._trace.frame(s)

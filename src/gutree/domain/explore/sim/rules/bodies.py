@@ -98,8 +98,10 @@ SKIN = 2.0
 #: Cells an agent the contact lists' grid may use (:func:`..grid.build`'s ``spread``).
 LIST_SPREAD = 16.0
 #: Slots of the contact lists' ``meta`` (:func:`contact_scratch`): made or not, their
-#: margin, the living agents they were made over.
-M_MADE, M_SKIN, M_LIVING = 0, 1, 2
+#: margin, the living agents they were made over (how many, and the sum of their indices:
+#: the lists are kept from one run of ticks to the next, and only deaths change ``alive``
+#: inside a run).
+M_MADE, M_SKIN, M_LIVING, M_NAMES = 0, 1, 2, 3
 
 
 @compiled(inline="always")
@@ -120,11 +122,13 @@ def separate(pos, alive, p, polys_e, polys_a, n_e):  # type: ignore[no-untyped-d
 @compiled
 def contact_scratch(n):  # type: ignore[no-untyped-def]
     """Empty contact lists for ``n`` agents, ``(first, others, home, meta)``: row ``i`` is
-    ``others[first[i]:first[i + 1]]``, made at the positions ``home`` with the margin
-    ``meta[M_SKIN]`` over ``meta[M_LIVING]`` living agents; ``meta[M_MADE]`` is 0 until
-    they are made (:func:`separate_listed` makes them)."""
-    first, others = np.empty(n + 1, dtype=np.int64), np.empty(8 * n + 16, dtype=np.int64)
-    return first, others, np.empty((n, 2)), np.zeros(3)
+    ``others[0, first[i]:first[i + 1]]`` (``others[1]`` holds each entry's row, ``i``, so
+    a loop over the pairs need not visit the empty rows), made at the positions ``home``
+    with the margin ``meta[M_SKIN]`` over ``meta[M_LIVING]`` living agents (indices
+    summing to ``meta[M_NAMES]``);
+    ``meta[M_MADE]`` is 0 until they are made (:func:`separate_listed` makes them)."""
+    first, others = np.empty(n + 1, dtype=np.int64), np.empty((2, 8 * n + 16), dtype=np.int64)
+    return first, others, np.empty((n, 2)), np.zeros(4)
 
 
 @compiled
@@ -153,24 +157,27 @@ def separate_listed(pos, alive, p, polys_e, polys_a, n_e, first, others, home, m
     # agent's, ``ref[side]``) and the square of the farthest any of its agents is from
     # home plus that move (``far[side]``); see _lists_hold.
     ref, far = np.zeros((2, 2)), np.zeros(2)
-    seen = np.zeros(2, dtype=np.bool_)
-    living = 0
-    for k in range(n):
-        if alive[k]:
-            living += 1
-            side = 0 if k < n_e else 1
-            dx, dy = pos[k, 0] - home[k, 0], pos[k, 1] - home[k, 1]
-            if not seen[side]:
-                seen[side] = True
-                ref[side, 0], ref[side, 1] = dx, dy
-            far[side] = max(far[side], _d2(dx, dy, ref[side, 0], ref[side, 1]))
+    living, names = 0, 0.0  # the living: how many, and the sum of their indices
+    for side in range(2):
+        lo, hi = (0, n_e) if side == 0 else (n_e, n)
+        rx, ry, f, seen = 0.0, 0.0, 0.0, False
+        for k in range(lo, hi):
+            if alive[k]:
+                living += 1
+                names += k
+                dx, dy = pos[k, 0] - home[k, 0], pos[k, 1] - home[k, 1]
+                if not seen:
+                    seen, rx, ry = True, dx, dy
+                f = max(f, _d2(dx, dy, rx, ry))
+        ref[side, 0], ref[side, 1], far[side] = rx, ry, f
     skin = SKIN  # (lists a tick widened are made again: longer lists, slower passes)
-    made = meta[M_MADE] > 0.0 and meta[M_SKIN] == skin and meta[M_LIVING] == living
+    made = meta[M_MADE] > 0.0 and meta[M_SKIN] == skin
+    made = made and meta[M_LIVING] == living and meta[M_NAMES] == names
     if not made or not _lists_hold(far, ref, skin):
         others = _contact_lists(pos, alive, n_e, e_body, a_body, skin, first, others)
         home[:] = pos
         ref[:], far[:] = 0.0, 0.0
-        meta[M_MADE], meta[M_SKIN], meta[M_LIVING] = 1.0, skin, living
+        meta[M_MADE], meta[M_SKIN], meta[M_LIVING], meta[M_NAMES] = 1.0, skin, living, names
     if not _any_overlap(pos, n, n_e, e_body, a_body, first, others):
         return 0, others  # the first pass would push nothing: it is not needed
     w, h = p[I.map_width], p[I.map_height]
@@ -184,7 +191,7 @@ def separate_listed(pos, alive, p, polys_e, polys_a, n_e, first, others, home, m
             r_i = _radius(i, n_e, e_body, a_body)
             q = first[i]
             while q < first[i + 1]:
-                j = others[q]
+                j = others[0, q]
                 q += 1
                 if not (before[i] or now[i] or before[j] or now[j]):
                     continue
@@ -237,7 +244,7 @@ def separate_listed(pos, alive, p, polys_e, polys_a, n_e, first, others, home, m
                     ref[:], far[:] = 0.0, 0.0
                     meta[M_SKIN] = skin
                     q = first[i]  # the rest of row i: its agents after j
-                    while q < first[i + 1] and others[q] <= j:
+                    while q < first[i + 1] and others[0, q] <= j:
                         q += 1
         if not moved:
             return k, others
@@ -279,8 +286,8 @@ def _contact_lists(pos, alive, n_e, e_body, a_body, skin, first, others):  # typ
     """Row by row, the living ``j > i`` within ``r_i + r_j + skin`` of each living ``i``
     (``2 * skin`` for an explorer and an alien: see :func:`_lists_hold`), ascending, into
     ``others`` (grown if it is too short: the array is returned) with row ``i`` at
-    ``others[first[i]:first[i + 1]]``, from a grid of cells as wide as the longest such
-    reach (one cell, in index order, for a few agents), at most
+    ``others[0, first[i]:first[i + 1]]`` (``others[1]``: the entries' rows), from a grid
+    of cells as wide as the longest such reach (one cell, in index order, for a few agents), at most
     :data:`LIST_SPREAD` cells an agent. The candidates' coordinates are read from a copy
     in the grid's order (``gx, gy``: a cell's agents side by side in memory), and a row
     is sorted in place (:func:`_sort_run`): 0.75x the time of reading them from ``pos``
@@ -294,6 +301,7 @@ def _contact_lists(pos, alive, n_e, e_body, a_body, skin, first, others):  # typ
     gx, gy = np.empty(items.shape[0]), np.empty(items.shape[0])
     for t in range(items.shape[0]):
         gx[t], gy[t] = pos[items[t], 0], pos[items[t], 1]
+    js = others[0]  # (a view taken once, again when the lists grow)
     for i in range(n):
         first[i] = m
         if not alive[i]:
@@ -309,11 +317,12 @@ def _contact_lists(pos, alive, n_e, e_body, a_body, skin, first, others):  # typ
                 margin = skin if (i < n_e) == (j < n_e) else 2.0 * skin
                 if not _near(xi, yi, gx[t], gy[t], r_i + _radius(j, n_e, e_body, a_body) + margin):
                     continue
-                if m == others.shape[0]:
+                if m == others.shape[1]:
                     others = _grown(others)
-                others[m] = j
+                    js = others[0]
+                others[0, m], others[1, m] = j, i
                 m += 1
-        _sort_run(others, first[i], m)
+        _sort_run(js, first[i], m)
     first[n] = m
     return others
 
@@ -351,9 +360,9 @@ def _near(ax, ay, bx, by, r):  # type: ignore[no-untyped-def]
 
 @compiled
 def _grown(a):  # type: ignore[no-untyped-def]
-    """``a`` in an array twice as long."""
-    out = np.empty(2 * a.shape[0], dtype=a.dtype)
-    out[: a.shape[0]] = a
+    """``a`` (the lists' two rows) in an array twice as long."""
+    out = np.empty((2, 2 * a.shape[1]), dtype=a.dtype)
+    out[:, : a.shape[1]] = a
     return out
 
 
@@ -361,19 +370,15 @@ def _grown(a):  # type: ignore[no-untyped-def]
 def _any_overlap(pos, n, n_e, e_body, a_body, first, others):  # type: ignore[no-untyped-def]
     """Whether a listed pair overlaps by more than SLOP (the passes' test; the lists hold
     every pair that may). If none does, a pass pushes nothing, so :func:`separate_listed`
-    runs none: in open ground most ticks of a large world are such ticks. Reading the
-    lists kept over several ticks costs a few nanoseconds a body (the grid of each tick
-    it replaced: 57 ns a body at 5,000 a side)."""
-    for i in range(n):
-        a, b = first[i], first[i + 1]
-        if a == b:
-            continue  # (most rows of a world in open ground: no look at the agent)
-        r_i = _radius(i, n_e, e_body, a_body)
-        xi, yi = pos[i, 0], pos[i, 1]
-        for q in range(a, b):
-            j = others[q]
-            if _overlap(xi, yi, pos[j, 0], pos[j, 1], r_i + _radius(j, n_e, e_body, a_body)):
-                return True
+    runs none: in open ground most ticks of a large world are such ticks. The pairs are
+    read in one run (``others[1]``: their rows), not row by row: a world in open ground
+    has more empty rows than pairs (the grid of each tick it replaced had cost 57 ns a
+    body at 5,000 a side)."""
+    for q in range(first[n]):
+        i, j = others[1, q], others[0, q]
+        reach = _radius(i, n_e, e_body, a_body) + _radius(j, n_e, e_body, a_body)
+        if _overlap(pos[i, 0], pos[i, 1], pos[j, 0], pos[j, 1], reach):
+            return True
     return False
 
 
