@@ -226,17 +226,20 @@ def separate_listed(pos, alive, p, polys_e, polys_a, n_e, first, others, home, m
                 if not (moved_i or moved_j):
                     continue
                 moved = True
+                grew = False  # (the lists are tested again only when an agent went farther)
                 if moved_i:
                     now[i] = True
                     si = 0 if i < n_e else 1
-                    far[si] = max(far[si], _d2(ax - home[i, 0], ay - home[i, 1], ref[si, 0],
-                                               ref[si, 1]))  # fmt: skip
+                    d2 = _d2(ax - home[i, 0], ay - home[i, 1], ref[si, 0], ref[si, 1])
+                    if d2 > far[si]:
+                        far[si], grew = d2, True
                 if moved_j:
                     now[j] = True
                     sj = 0 if j < n_e else 1
-                    far[sj] = max(far[sj], _d2(bx - home[j, 0], by - home[j, 1], ref[sj, 0],
-                                               ref[sj, 1]))  # fmt: skip
-                if not _lists_hold(far, ref, skin):  # a pair not listed may overlap: again
+                    d2 = _d2(bx - home[j, 0], by - home[j, 1], ref[sj, 0], ref[sj, 1])
+                    if d2 > far[sj]:
+                        far[sj], grew = d2, True
+                if grew and not _lists_hold(far, ref, skin):  # an unlisted pair may overlap
                     skin *= 2.0  # (with a wider margin: a few lists a tick, at most)
                     others = _contact_lists(pos, alive, n_e, e_body, a_body, skin, first,
                                             others)  # fmt: skip
