@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
+from concurrent.futures import Future, ThreadPoolExecutor
 from pathlib import Path
 from typing import Any
 
@@ -117,6 +118,27 @@ def analyse(
     ``replays``: also a replay page of one trial of each interaction cell (``replays/``,
     linked from the report; a reproduce run of the real simulator asks for them), played
     on ``backend`` (default one local process)."""
+    with ThreadPoolExecutor(max_workers=1) as side:
+        # The replays play their trials again in worker processes: started first, they run
+        # while this process draws the tables and figures (one wait less, measured on the
+        # paper's protocol: ~30 s of analysis, the replays about 10 of them).
+        pending = (
+            side.submit(cell_replays, records, out_dir, backend=backend)
+            if replays and kind == "reproduce"
+            else None
+        )
+        return _analyse(records, out_dir, seed, kind, stats, pending)
+
+
+def _analyse(
+    records: Sequence[Record],
+    out_dir: Path,
+    seed: int,
+    kind: str,
+    stats: RunStats | None,
+    pending: Future[tuple[list[tuple[str, Path]], list[str]]] | None,
+) -> list[Path]:
+    """:func:`analyse` while the replays (``pending``, if any) are being played."""
     summaries = list(summarize(records, seed).values())
     tables = paper_tables(summaries) if kind == "reproduce" else [cells_table(summaries)]
     files: list[Path] = []
@@ -146,8 +168,8 @@ def analyse(
         )
         files += written
         report.agreement_figures = [p for p in written if p.parent.name == "figures"]
-        if replays:
-            report.replays, report.replay_notes = cell_replays(records, out_dir, backend=backend)
+        if pending is not None:
+            report.replays, report.replay_notes = pending.result()
             files += [page for _, page in report.replays]
         report.authors, report.authors_notes, written = write_authors(records, out_dir)
         report.authors_figures = attack_share_figure(records, authors_share_values(), fig_dir)

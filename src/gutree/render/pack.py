@@ -98,9 +98,14 @@ def unpack(data: bytes) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
     return header, arrays
 
 
+#: gzip's level: 6, zlib's default (a 20v30 GUT (FC) trial's 4.0 MB container: 0.06 s and
+#: 317 kB, against 0.26 s and 309 kB at level 9; measured 2026-12-21).
+LEVEL = 6
+
+
 def encode(data: bytes) -> str:
-    """gzip (level 9, no time stamp: the same data gives the same page) then base64."""
-    return base64.b64encode(gzip.compress(data, compresslevel=9, mtime=0)).decode("ascii")
+    """gzip (:data:`LEVEL`, no time stamp: the same data gives the same page) then base64."""
+    return base64.b64encode(gzip.compress(data, compresslevel=LEVEL, mtime=0)).decode("ascii")
 
 
 def decode(text: str) -> bytes:
