@@ -59,7 +59,8 @@ def _unit(x: float, y: float) -> tuple[float, float, float]:
 
 @compiled
 def _group_stats(pos, alive, energy, unit, slot, n_e):  # type: ignore[no-untyped-def]
-    """Members, slots and centroid of every formation unit, counting only explorers that
+    """Members, slots, centroid and first row in the slot table (:func:`_fill_slots`) of
+    every formation unit, counting only explorers that
     can still move (alive, energy left, in a unit): a stalled member neither holds a slot
     nor drags the centre, so the others never wait for it. The arrays hold one row a unit
     number up to the largest in use (not one an explorer: at 5,000 a side a tick's
@@ -76,66 +77,55 @@ def _group_stats(pos, alive, energy, unit, slot, n_e):  # type: ignore[no-untype
             cnt[u] += 1
             cen[u, 0] += pos[i, 0]
             cen[u, 1] += pos[i, 1]
+    base = np.empty(units, dtype=np.int64)  # the units' first rows in the slot table
+    rows = 0
     for u in range(cnt.shape[0]):
+        base[u] = rows
+        rows += cnt[u]
         if cnt[u] > 0:
             cen[u, 0] /= cnt[u]
             cen[u, 1] /= cnt[u]
-    return cnt, cen
+    return cnt, cen, base
 
 
 @compiled
-def _mean_offset(formation: int, n: int, spacing: float, arm: int) -> tuple[float, float]:
-    mx = 0.0
-    my = 0.0
-    for s in range(n):
-        ox, oy = slot_offset(formation, s, n, spacing, arm)
-        mx += ox
-        my += oy
-    return mx / max(n, 1), my / max(n, 1)
-
-
-@compiled
-def _unit_frame(mean, offsets, g, formation, n, spacing, arm, cx, cy, tx, ty):  # type: ignore[no-untyped-def]
-    """:func:`_mean_offset` of unit ``g`` and the unit direction from its centroid
-    ``(cx, cy)`` to the treasure ``(tx, ty)``, computed once a tick per unit and formation
-    into ``mean[g] = (formation, mx, my, fx, fy)`` (formation -1 when not yet computed):
-    the same floats as computing them for every member, without the cost of the unit's
-    size (the direction's ``hypot`` was a fifth of an explorer's move). The mean offset
-    depends on the formation and the unit's size only (spacing and arms are constants of
-    the world), so ``offsets[g] = (formation, n, mx, my)`` keeps it from tick to tick
-    (the tick loop's scratch, :func:`offsets_scratch`): it is computed again only when
-    unit ``g``'s formation or size changes (a slot offset costs some 20 ns, so a tick had
-    spent that much again an explorer on the means)."""
-    if offsets[g, 0] != formation or offsets[g, 1] != n:
-        offsets[g, 2], offsets[g, 3] = _mean_offset(formation, n, spacing, arm)
-        offsets[g, 0], offsets[g, 1] = formation, n
-    mean[g, 1], mean[g, 2] = offsets[g, 2], offsets[g, 3]
+def _heading_to(head, g, cx, cy, tx, ty):  # type: ignore[no-untyped-def]
+    """The unit direction from unit ``g``'s centroid ``(cx, cy)`` to the treasure ``(tx,
+    ty)`` into ``head[g] = (1, fx, fy)`` (``head[g, 0]`` is 0 until computed this tick):
+    once a tick per unit, the same floats as for every member, without the cost of the
+    unit's size (the direction's ``hypot`` was a fifth of an explorer's move)."""
     fx, fy, d = _unit(tx - cx, ty - cy)
     if d == 0.0:
         fx, fy = 1.0, 0.0
-    mean[g, 3], mean[g, 4] = fx, fy
-    mean[g, 0] = formation
+    head[g, 0], head[g, 1], head[g, 2] = 1.0, fx, fy
 
 
 @compiled
 def offsets_scratch(n_e):  # type: ignore[no-untyped-def]
-    """The units' slot offsets kept over the ticks of a loop: ``(offsets, table)``.
-    ``offsets[g]`` holds unit ``g``'s mean offset (:func:`_unit_frame`, columns 0-3) and
-    the key of its slots in ``table`` (:func:`_fill_slots`, columns 4-6); none computed yet."""
-    return np.full((max(n_e, 1), 7), -1.0), np.empty((max(n_e, 1), 2))
+    """The units' slot offsets kept over the ticks of a loop, ``(offsets, table)``:
+    ``offsets[g] = (formation, n, base, mx, my)``, the key of unit ``g``'s slots in
+    ``table`` and their mean (:func:`_fill_slots`); none computed yet."""
+    return np.full((max(n_e, 1), 5), -1.0), np.empty((max(n_e, 1), 2))
 
 
 @compiled
 def _fill_slots(offsets, table, g, formation, n, base, spacing, arm):  # type: ignore[no-untyped-def]
     """Unit ``g``'s ``n`` slot offsets (:func:`~.formations.slot_offset`, ``formation``)
-    written to ``table[base:base + n]`` and its key ``offsets[g, 4:7] = (formation, n,
-    base)`` (``base``: the units before it hold the rows before). The loop reads a slot
-    from the table while its unit's key is the one it has this tick: the same floats as a
-    call a slot; a Patrol slot of ``patrol_arm`` 3 costs about 16 ns, the look-up 1-2
-    (units are stable between decisions)."""
+    written to ``table[base:base + n]`` (``base``: the units before it hold the rows
+    before), their mean to ``offsets[g, 3:5]`` and the key ``offsets[g, :3] = (formation,
+    n, base)``. The loop reads a slot and the mean from here while its unit's key is the
+    one it has this tick: the same floats as a call a slot and a sum over the unit a tick
+    (spacing and arms are constants of the world); a Patrol slot of ``patrol_arm`` 3 costs
+    about 16 ns, the look-up 1-2 (units are stable between decisions)."""
+    mx = 0.0
+    my = 0.0
     for k in range(n):
-        table[base + k, 0], table[base + k, 1] = slot_offset(formation, k, n, spacing, arm)
-    offsets[g, 4], offsets[g, 5], offsets[g, 6] = formation, n, base
+        ox, oy = slot_offset(formation, k, n, spacing, arm)
+        table[base + k, 0], table[base + k, 1] = ox, oy
+        mx += ox
+        my += oy
+    offsets[g, 3], offsets[g, 4] = mx / max(n, 1), my / max(n, 1)
+    offsets[g, 0], offsets[g, 1], offsets[g, 2] = formation, n, base
 
 
 @compiled(inline="always")
@@ -224,7 +214,7 @@ def move_explorers(  # type: ignore[no-untyped-def]
     in helpers of scalars only: numba reference-counts the arrays handed to an inlined
     helper at every call and passes a called one their structs (the same arithmetic as a
     helper of eleven arrays cost about 40 ns more an explorer, 5,000 a side)."""
-    cnt, cen = _group_stats(pos, alive, energy, unit, slot, n_e)
+    cnt, cen, base = _group_stats(pos, alive, energy, unit, slot, n_e)
     step = p[I.step_length]
     pay = p[I.bodies] <= 0  # with bodies the net displacement is paid after separation
     free = counters[C_DISENGAGED] > 0
@@ -235,12 +225,7 @@ def move_explorers(  # type: ignore[no-untyped-def]
     # distance to its point, where its route meets a mountain (t, edge direction), and
     # where it ends the tick.
     row = np.empty((n_e, 8))
-    mean = np.full((cnt.shape[0], 5), -1.0)  # the units' frames (_unit_frame)
-    base = np.empty(cnt.shape[0], dtype=np.int64)  # the units' first rows in ``table``
-    rows = 0
-    for g in range(cnt.shape[0]):
-        base[g] = rows
-        rows += cnt[g]
+    head = np.zeros((cnt.shape[0], 3))  # the units' directions to the treasure (_heading_to)
     sense, sp, arm = p[I.explorer_sensing_range], p[I.formation_spacing], int(p[I.patrol_arm])
     reach = p[I.explorer_reach]
     reach2 = reach**2
@@ -267,7 +252,7 @@ def move_explorers(  # type: ignore[no-untyped-def]
                 dx, dy, route = tx0, ty0, sense
         else:
             f, n, b = formation[i], cnt[g], base[g]
-            if offsets[g, 4] != f or offsets[g, 5] != n or offsets[g, 6] != b:
+            if offsets[g, 0] != f or offsets[g, 1] != n or offsets[g, 2] != b:
                 _fill_slots(offsets, table, g, f, n, b, sp, arm)
             ox, oy = table[b + slot[i], 0], table[b + slot[i], 1]
             cx, cy = cen[g, 0], cen[g, 1]
@@ -275,10 +260,10 @@ def move_explorers(  # type: ignore[no-untyped-def]
             if t >= 0 and alive[t + n_e] and not free:
                 tx, ty = pos[t + n_e, 0], pos[t + n_e, 1]
                 if f == DEFEND and away:
-                    if mean[g, 0] != f:
-                        _unit_frame(mean, offsets, g, f, cnt[g], sp, arm, cx, cy, tx0, ty0)
-                    dx, dy = _away_point(cx, cy, tx, ty, ox - mean[g, 1], oy - mean[g, 2],
-                                         mean[g, 3], mean[g, 4], cnt[g], sp,
+                    if head[g, 0] == 0.0:
+                        _heading_to(head, g, cx, cy, tx0, ty0)
+                    dx, dy = _away_point(cx, cy, tx, ty, ox - offsets[g, 3], oy - offsets[g, 4],
+                                         head[g, 1], head[g, 2], n, sp,
                                          p[I.alien_reach])  # fmt: skip
                     route = sense
                 elif (tx - x) ** 2 + (ty - y) ** 2 <= reach2:
@@ -289,11 +274,11 @@ def move_explorers(  # type: ignore[no-untyped-def]
                     dx, dy, route = _attack_point(x, y, tx, ty, cx, cy, ox, oy, stand, rmax,
                                                   rmin, sense)  # fmt: skip
             else:
-                if mean[g, 0] != f:
-                    _unit_frame(mean, offsets, g, f, cnt[g], sp, arm, cx, cy, tx0, ty0)
-                ox -= mean[g, 1]
-                oy -= mean[g, 2]
-                fx, fy = mean[g, 3], mean[g, 4]
+                if head[g, 0] == 0.0:
+                    _heading_to(head, g, cx, cy, tx0, ty0)
+                ox -= offsets[g, 3]
+                oy -= offsets[g, 4]
+                fx, fy = head[g, 1], head[g, 2]
                 dx = cx + ox * fx - oy * fy + fx * sp
                 dy = cy + ox * fy + oy * fx + fy * sp
                 route = sense
