@@ -99,23 +99,23 @@ def run_ticks(  # type: ignore[no-untyped-def]
     now, start = np.zeros(max(n_e, 1), dtype=np.bool_), np.empty_like(pos)
     turn, turned = np.empty_like(pos), np.zeros(pos.shape[0], dtype=np.bool_)
     offsets, table = offsets_scratch(n_e)
-    while ran < max_ticks:
-        if counters[C_DONE] > 0:
-            set_headings(heading, turn, turned)
-            return EV_DONE, ran, others
+    stop = 0  # the events that end the call before a tick (none: the ticks ran out)
+    while ran < max_ticks and counters[C_DONE] == 0:
         if not skip:
             ev = sense(pos, hp, energy, alive, target, move, need, unseen, known, new_pending,
                        counters, p, n_e, seen, sees, now)  # fmt: skip
             if ev & stop_mask:
-                set_headings(heading, turn, turned)
-                return ev, ran, others
+                stop = ev
+                break
         skip = False
         others = tick(pos, turn, turned, hp, energy, alive, unit, target, formation, slot, move,
                       cooldown, edge_dir, edge_wait, moves, hits, attacks, died_pending, hp_uc,
                       counters, p, polys_e, polys_a, post, n_e, start, first, others, home,
                       meta, offsets, table)  # fmt: skip
         ran += 1
-    set_headings(heading, turn, turned)
+    set_headings(heading, turn, turned)  # (the one way out: the headings seen outside)
+    if stop:
+        return stop, ran, others
     if counters[C_DONE] > 0:
         return EV_DONE, ran, others
     return 0, ran, others
