@@ -202,19 +202,21 @@ def gather(grid, qx, qy, r, out):  # type: ignore[no-untyped-def]
     return out[: _merge(items, heads, ends, runs, out)]
 
 
-@compiled
-def sort_row(row):  # type: ignore[no-untyped-def]
-    """Sort ``row`` (agent indices, distinct) ascending in place: a list gathered from a
-    row of cells at once (:func:`span`) in the order of the query's index loop."""
-    if row.shape[0] > SHORT_ROW:
-        row[:] = np.sort(row)
+@compiled(inline="always")
+def sort_row(a, lo, hi):  # type: ignore[no-untyped-def]
+    """Sort ``a[lo:hi]`` (agent indices, distinct) ascending in place: a list gathered
+    from a row of cells at once (:func:`span`) in the order of the query's index loop. By
+    insertion (a row holds a few agents; no view is made), by numpy when it is longer than
+    :data:`SHORT_ROW`."""
+    if hi - lo > SHORT_ROW:
+        a[lo:hi] = np.sort(a[lo:hi])
         return
-    for w in range(1, row.shape[0]):  # insertion: a few agents
-        j, v = row[w], w
-        while v > 0 and row[v - 1] > j:
-            row[v] = row[v - 1]
+    for w in range(lo + 1, hi):
+        j, v = a[w], w
+        while v > lo and a[v - 1] > j:
+            a[v] = a[v - 1]
             v -= 1
-        row[v] = j
+        a[v] = j
 
 
 @compiled(inline="always")

@@ -72,7 +72,7 @@ import math
 import numpy as np
 
 from gutree._jit import compiled
-from gutree.domain.explore.sim.grid import SHORT_ROW, build, geometry, sort_row, span_of
+from gutree.domain.explore.sim.grid import build, geometry, sort_row, span_of
 from gutree.domain.explore.sim.params import INDEX as I
 from gutree.domain.explore.sim.rules.edge import on_map, push_out
 
@@ -293,8 +293,8 @@ def _contact_lists(pos, alive, n_e, e_body, a_body, skin, first, others):  # typ
     of cells as wide as the longest such reach (one cell, in index order, for a few agents), at most
     :data:`LIST_SPREAD` cells an agent. The candidates' coordinates are read from a copy
     in the grid's order (``gx, gy``: a cell's agents side by side in memory), and a row
-    is sorted in place (:func:`_sort_run`): 0.75x the time of reading them from ``pos``
-    and sorting a view by a call, 1,000 a side (measured 2026-12-21)."""
+    is sorted in place (:func:`..grid.sort_row`, no view made): 0.75x the time of reading
+    them from ``pos`` and sorting a view by a call, 1,000 a side (measured 2026-12-21)."""
     n = pos.shape[0]
     m = 0
     reach_max = max(2.0 * max(e_body, a_body) + skin, e_body + a_body + 2.0 * skin)
@@ -325,25 +325,9 @@ def _contact_lists(pos, alive, n_e, e_body, a_body, skin, first, others):  # typ
                     js = others[0]
                 others[0, m], others[1, m] = j, i
                 m += 1
-        _sort_run(js, first[i], m)
+        sort_row(js, first[i], m)
     first[n] = m
     return others
-
-
-@compiled(inline="always")
-def _sort_run(a, lo, hi):  # type: ignore[no-untyped-def]
-    """Sort ``a[lo:hi]`` (distinct agent indices) ascending in place: by insertion (a row
-    holds a few agents), or by :func:`..grid.sort_row` when it is longer than
-    :data:`..grid.SHORT_ROW` (no view made for the short ones)."""
-    if hi - lo > SHORT_ROW:
-        sort_row(a[lo:hi])
-        return
-    for w in range(lo + 1, hi):
-        j, v = a[w], w
-        while v > lo and a[v - 1] > j:
-            a[v] = a[v - 1]
-            v -= 1
-        a[v] = j
 
 
 @compiled(inline="always")
