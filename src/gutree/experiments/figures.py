@@ -72,14 +72,31 @@ def _order(labels: Sequence[str], name: str) -> tuple[int, str]:
 
 
 def _save(fig: object, out_dir: Path, name: str) -> list[Path]:
-    """PNG and SVG, cut to what is drawn (``bbox_inches="tight"``: no label is clipped,
-    however long)."""
+    """PNG and SVG, cut to what is drawn (the tight box of ``bbox_inches="tight"``, padded
+    0.1 in: no label is clipped, however long). The box is measured once, at the PNG's
+    dpi, and given to both files: ``"tight"`` would lay the figure out again for each."""
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = [out_dir / f"{name}.png", out_dir / f"{name}.svg"]
-    tight = {"bbox_inches": "tight", "pad_inches": 0.1}
-    fig.savefig(paths[0], dpi=110, metadata={"Software": None}, **tight)  # type: ignore[attr-defined]
-    fig.savefig(paths[1], metadata={"Date": None}, **tight)  # type: ignore[attr-defined]
+    box = _tight_box(fig, PNG_DPI)
+    fig.savefig(paths[0], dpi=PNG_DPI, metadata={"Software": None}, bbox_inches=box)  # type: ignore[attr-defined]
+    fig.savefig(paths[1], metadata={"Date": None}, bbox_inches=box)  # type: ignore[attr-defined]
     return paths
+
+
+#: Resolution of the PNG figures.
+PNG_DPI = 110
+
+
+def _tight_box(fig: Any, dpi: float) -> Any:
+    """The figure's drawn extent in inches at ``dpi``, padded 0.1 in (what savefig's
+    ``bbox_inches="tight", pad_inches=0.1`` computes), from one layout pass."""
+    own = fig.get_dpi()
+    fig.set_dpi(dpi)
+    try:
+        fig.draw_without_rendering()
+        return fig.get_tightbbox(fig.canvas.get_renderer()).padded(0.1)
+    finally:
+        fig.set_dpi(own)
 
 
 def tick_labels(groups: Sequence[tuple[str, Sequence[float]]]) -> list[str]:
