@@ -19,6 +19,7 @@ from gutree.games.equilibrium import BatchEquilibrium
 from gutree.tree.cp import situation_probabilities
 from gutree.tree.decision import Decision, LevelStep, make_step, read_only
 from gutree.tree.evaluate import LevelSolution, compute_payoffs
+from gutree.tree.map_kernel import map_trace, pack_strategies
 from gutree.tree.rules import first_max, first_max_list, map_backup, sample_flat
 from gutree.tree.structure import child_index
 
@@ -182,21 +183,22 @@ def _choose(
 
 def map_paths(gut: GUT, states: object, batch_size: int) -> npt.NDArray[np.int64]:
     """The chosen ``(row, col)`` per state and level, ``(B, L, 2)``, of
-    :func:`decide_map` (the same choices) without building the decisions."""
-    if batch_size == 1:
-        return np.asarray([decide_map(gut, states, 1)[0].path], dtype=np.int64)
-    levels = gut.levels
-    sols = gut.solve_all(states, batch_size)
-    q, _ = map_backup(levels, [s.probs for s in sols])
-    bidx = np.arange(batch_size)
-    unit = np.zeros(batch_size, dtype=np.intp)
-    out = np.zeros((batch_size, len(levels), 2), dtype=np.int64)
-    for i, level in enumerate(levels):
-        l_i, m_i = level.shape
-        a = first_max(q[i][bidx, unit].reshape(batch_size, l_i * m_i))[0]
-        g, k = np.divmod(a, m_i)
-        out[:, i, 0], out[:, i, 1] = g, k
-        unit = child_index(level, unit, g, k)
+    :func:`decide_map` (the same choices) without building the decisions: each level's
+    payoffs and equilibria as :meth:`GUT.solve_all` computes them (one utility call and
+    one ``solve_batch`` a level), then the CP module, the back-up and the trace-back in
+    one compiled pass (:func:`~gutree.tree.map_kernel.map_trace`, the same float
+    operations as :func:`map_backup` and :func:`first_max`)."""
+    xs, ys, shapes = [], [], []
+    for i, level in enumerate(gut.levels):
+        payoffs = compute_payoffs(level, states, batch_size, gut.unit_paths(i + 1))
+        b, u, l_i, m_i = payoffs.shape
+        eq = solve_valid_batch(payoffs.reshape(b * u, l_i, m_i))  # checked by compute_payoffs
+        xs.append(np.asarray(eq.row_strategies, dtype=np.float64))
+        ys.append(np.asarray(eq.col_strategies, dtype=np.float64))
+        shapes.append((u, l_i, m_i, level.children == "row"))
+    x, y, meta = pack_strategies(xs, ys, shapes)
+    out = np.zeros((batch_size, len(shapes), 2), dtype=np.int64)
+    map_trace(x, y, meta, batch_size, out)
     return out
 
 

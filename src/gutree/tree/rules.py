@@ -18,6 +18,7 @@ from gutree.tree.level import Level
 
 __all__ = ["TIE_RTOL", "first_max", "first_max_list", "map_backup", "sample_flat"]
 
+#: jit-folded: :mod:`gutree.tree.map_kernel`'s compiled trace-back folds this in.
 TIE_RTOL = 1e-12
 _ONE_MINUS_RTOL = 1.0 - TIE_RTOL
 
