@@ -313,42 +313,108 @@ def _own(s: ExploreState, side: slice) -> dict[str, Any]:
     }
 
 
+@compiled
+def _explorer_arrays(  # type: ignore[no-untyped-def]
+    pos, hp, energy, alive, formation, group, target, move, mode, unseen, n_e,
+    sensing2, gamma, delta, a_cost, a_gamma, a_delta, clear,
+):  # fmt: skip
+    """The arrays of :func:`explorer_view` in one call: copies of the explorers' own
+    fields and the derived ones, each computed with the float operations of its
+    definition (``gamma * energy``; an alien's value times ``mask``, its perceived flag
+    as 0.0 or 1.0, as ``(a_gamma * energy) * mask``)."""
+    n = pos.shape[0]
+    n_a = n - n_e
+    perceived = _within(pos[:n_e], alive[:n_e], pos[n_e:], alive[n_e:], sensing2)
+    seen = np.zeros(n_a, dtype=np.bool_)
+    for i in range(n_e):
+        for j in range(n_a):
+            if perceived[i, j]:
+                seen[j] = True
+    attack, defence = np.empty(n_e), np.empty(n_e)
+    retreating = np.empty(n_e, dtype=np.bool_)
+    for i in range(n_e):
+        attack[i] = gamma * energy[i]
+        defence[i] = delta * energy[i]
+        retreating[i] = move[i] == RETREAT and unseen[i] < clear
+    a_pos, a_hp, a_energy = np.empty((n_a, 2)), np.empty(n_a), np.empty(n_a)
+    a_alive = np.empty(n_a, dtype=np.bool_)
+    a_costs, a_attack, a_defence = np.empty(n_a), np.empty(n_a), np.empty(n_a)
+    a_target = np.empty(n_a, dtype=target.dtype)
+    a_mode = np.empty(n_a, dtype=mode.dtype)
+    for j in range(n_a):
+        k = n_e + j
+        mask = 1.0 if seen[j] else 0.0
+        a_pos[j, 0], a_pos[j, 1] = pos[k, 0] * mask, pos[k, 1] * mask
+        a_hp[j], a_energy[j] = hp[k] * mask, energy[k] * mask
+        a_alive[j] = seen[j] and alive[k]
+        a_costs[j] = a_cost * mask
+        a_attack[j] = a_gamma * energy[k] * mask
+        a_defence[j] = a_delta * energy[k] * mask
+        a_target[j] = target[k] if seen[j] else -1
+        a_mode[j] = mode[k] if seen[j] else 0
+    own = (pos[:n_e].copy(), hp[:n_e].copy(), energy[:n_e].copy(), alive[:n_e].copy())
+    orders = (formation[:n_e].copy(), group[:n_e].copy(), target[:n_e].copy(),
+              move[:n_e].copy())  # fmt: skip
+    aliens = (a_pos, a_hp, a_energy, a_alive, a_costs, a_attack, a_defence, a_target, a_mode)
+    return own, (attack, defence, retreating), orders, (perceived, seen), aliens
+
+
+def _frozen_all(arrays: tuple[np.ndarray, ...]) -> tuple[np.ndarray, ...]:
+    for a in arrays:
+        a.setflags(write=False)
+    return arrays
+
+
 def explorer_view(s: ExploreState, c: ExploreConfig) -> ExplorerView:
-    """The explorers' view of ``s`` (read-only copies)."""
+    """The explorers' view of ``s`` (read-only copies; the arrays made in one compiled
+    call, :func:`_explorer_arrays`)."""
     n_e = s.n_explorers
-    e, a = slice(0, n_e), slice(n_e, None)
-    perceived = within(s.pos[e], s.alive[e], s.pos[a], s.alive[a], c.explorer_sensing_range)
-    seen: BoolArray = np.asarray(perceived.any(axis=0), dtype=np.bool_)
-    mask: FloatArray = seen.astype(np.float64)
-    hp_lost = c.initial_hp - s.hp[e]
+    own, mine, orders, seen_by, aliens = _explorer_arrays(
+        s.pos, s.hp, s.energy, s.alive, s.formation, s.group, s.target, s.move, s.mode,
+        s.unseen, n_e, float(c.explorer_sensing_range) * float(c.explorer_sensing_range),
+        c.explorer_gamma, c.explorer_delta, c.alien_attack_cost, c.alien_gamma,
+        c.alien_delta, retreat_clear_ticks(c),
+    )  # fmt: skip
+    positions, hp, energy, alive = _frozen_all(own)
+    attack, defence, retreating = _frozen_all(mine)
+    formation, group, target, move = _frozen_all(orders)
+    perceived, seen = _frozen_all(seen_by)
+    a_pos, a_hp, a_energy, a_alive, a_costs, a_attack, a_defence, a_target, a_mode = _frozen_all(
+        aliens
+    )
+    e = slice(0, n_e)
     return ExplorerView(
-        **_own(s, e),
+        tick=s.tick,
+        positions=positions,
+        hp=hp,
+        energy=energy,
+        alive=alive,
         unit_attack_cost=_frozen(np.full(n_e, c.explorer_attack_cost)),
-        attack_ability=_frozen(c.explorer_gamma * s.energy[e]),
-        defence_ability=_frozen(c.explorer_delta * s.energy[e]),
-        formation=_ro(s.formation[e]),
-        group=_ro(s.group[e]),
-        target=_ro(s.target[e]),
-        move=_ro(s.move[e]),
-        perceived=_frozen(perceived),
-        alien_perceived=_frozen(seen),
-        alien_positions=_frozen(s.pos[a] * mask[:, None]),
-        alien_hp=_frozen(s.hp[a] * mask),
-        alien_energy=_frozen(s.energy[a] * mask),
-        alien_alive=_frozen(seen & s.alive[a]),
-        alien_unit_attack_cost=_frozen(c.alien_attack_cost * mask),
-        alien_attack_ability=_frozen(c.alien_gamma * s.energy[a] * mask),
-        alien_defence_ability=_frozen(c.alien_delta * s.energy[a] * mask),
+        attack_ability=attack,
+        defence_ability=defence,
+        formation=formation,
+        group=group,
+        target=target,
+        move=move,
+        perceived=perceived,
+        alien_perceived=seen,
+        alien_positions=a_pos,
+        alien_hp=a_hp,
+        alien_energy=a_energy,
+        alien_alive=a_alive,
+        alien_unit_attack_cost=a_costs,
+        alien_attack_ability=a_attack,
+        alien_defence_ability=a_defence,
         new_aliens=_ro(s.new_pending),
         died=_ro(s.died_pending),
         hp_uc=_ro(s.hp_uc),
-        hp_asc=float(hp_lost.mean()) if n_e else 0.0,
+        hp_asc=float((c.initial_hp - s.hp[e]).mean()) if n_e else 0.0,
         observation_graph=graph(s.pos[e], s.alive[e], c.explorer_sensing_range),
         communication_graph=graph(s.pos[e], s.alive[e], c.communication_range),
         treasure=_frozen(np.array([c.treasure_x, c.treasure_y])),
-        alien_target=_frozen(np.where(seen, s.target[a], -1)),
-        alien_mode=_frozen(np.where(seen, s.mode[a], 0)),
-        retreating=_frozen((s.move[e] == RETREAT) & (s.unseen < retreat_clear_ticks(c))),
+        alien_target=a_target,
+        alien_mode=a_mode,
+        retreating=retreating,
     )
 
 
