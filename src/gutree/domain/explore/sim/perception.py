@@ -418,25 +418,59 @@ def explorer_view(s: ExploreState, c: ExploreConfig) -> ExplorerView:
     )
 
 
+@compiled
+def _alien_arrays(pos, hp, energy, alive, target, mode, n_e, engage2, a_gamma, e_gamma):  # type: ignore[no-untyped-def]
+    """The arrays of :func:`alien_view` in one call (copies, and the derived ones with
+    their definitions' float operations: ``gamma * energy``)."""
+    n = pos.shape[0]
+    n_a = n - n_e
+    perceived = _within(pos[n_e:], alive[n_e:], pos[:n_e], alive[:n_e], engage2)
+    attack = np.empty(n_a)
+    needs = np.empty(n_a, dtype=np.bool_)
+    for j in range(n_a):
+        k = n_e + j
+        attack[j] = a_gamma * energy[k]
+        t = target[k]
+        needs[j] = alive[k] and not (0 <= t < n_e and perceived[j, t])
+    e_attack = np.empty(n_e)
+    for i in range(n_e):
+        e_attack[i] = e_gamma * energy[i]
+    own = (pos[n_e:].copy(), hp[n_e:].copy(), energy[n_e:].copy(), alive[n_e:].copy())
+    orders = (target[n_e:].copy(), mode[n_e:].copy())
+    explorers = (pos[:n_e].copy(), hp[:n_e].copy(), energy[:n_e].copy(), e_attack,
+                 alive[:n_e].copy())  # fmt: skip
+    return own, (attack, needs, perceived), orders, explorers
+
+
 def alien_view(s: ExploreState, c: ExploreConfig) -> AlienView:
-    """The aliens' view of ``s`` (read-only copies)."""
+    """The aliens' view of ``s`` (read-only copies; the arrays made in one compiled call,
+    :func:`_alien_arrays`)."""
     n_e = s.n_explorers
-    e, a = slice(0, n_e), slice(n_e, None)
-    perceived = within(s.pos[a], s.alive[a], s.pos[e], s.alive[e], alien_engage_range(c))
-    tgt = s.target[a]
-    valid = (tgt >= 0) & perceived[np.arange(tgt.size), np.maximum(tgt, 0)]
+    reach = alien_engage_range(c)
+    own, mine, orders, explorers = _alien_arrays(
+        s.pos, s.hp, s.energy, s.alive, s.target, s.mode, n_e, reach * reach,
+        c.alien_gamma, c.explorer_gamma,
+    )  # fmt: skip
+    positions, hp, energy, alive = _frozen_all(own)
+    attack, needs, perceived = _frozen_all(mine)
+    target, mode = _frozen_all(orders)
+    e_pos, e_hp, e_energy, e_attack, e_alive = _frozen_all(explorers)
     return AlienView(
-        **_own(s, a),
+        tick=s.tick,
+        positions=positions,
+        hp=hp,
+        energy=energy,
+        alive=alive,
         unit_attack_cost=_frozen(np.full(s.n_aliens, c.alien_attack_cost)),
-        attack_ability=_frozen(c.alien_gamma * s.energy[a]),
-        target=_ro(tgt),
-        mode=_ro(s.mode[a]),
-        perceived=_frozen(perceived),
-        explorer_positions=_ro(s.pos[e]),
-        explorer_hp=_ro(s.hp[e]),
-        explorer_energy=_ro(s.energy[e]),
-        explorer_attack_ability=_frozen(c.explorer_gamma * s.energy[e]),
-        explorer_alive=_ro(s.alive[e]),
-        neighbour_graph=graph(s.pos[a], s.alive[a], c.alien_sensing_range),
-        needs_target=_frozen(s.alive[a] & ~valid),
+        attack_ability=attack,
+        target=target,
+        mode=mode,
+        perceived=perceived,
+        explorer_positions=e_pos,
+        explorer_hp=e_hp,
+        explorer_energy=e_energy,
+        explorer_attack_ability=e_attack,
+        explorer_alive=e_alive,
+        neighbour_graph=graph(s.pos[n_e:], s.alive[n_e:], c.alien_sensing_range),
+        needs_target=needs,
     )

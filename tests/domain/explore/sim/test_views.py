@@ -1,6 +1,6 @@
-"""The explorers' view is what its fields are defined to be (contract.ExplorerView): each
-array equal, bit for bit and dtype for dtype, to its definition written with numpy from
-the state, read-only, and a copy (not the state's own memory)."""
+"""The views are what their fields are defined to be (contract.ExplorerView and
+AlienView): each array equal, bit for bit and dtype for dtype, to its definition written
+with numpy from the state, read-only, and a copy (not the state's own memory)."""
 
 from __future__ import annotations
 
@@ -9,8 +9,8 @@ import pytest
 
 from gutree.domain.explore import ExploreConfig, NearestExplorers, SelfInterestedAliens, Simulator
 from gutree.domain.explore.codes import RETREAT
-from gutree.domain.explore.sim.params import retreat_clear_ticks
-from gutree.domain.explore.sim.perception import explorer_view, graph
+from gutree.domain.explore.sim.params import alien_engage_range, retreat_clear_ticks
+from gutree.domain.explore.sim.perception import alien_view, explorer_view, graph
 
 
 def _defined(s, c):  # type: ignore[no-untyped-def]
@@ -43,12 +43,15 @@ def _defined(s, c):  # type: ignore[no-untyped-def]
     }  # fmt: skip
 
 
-@pytest.mark.parametrize(
+CASES = pytest.mark.parametrize(
     ("world", "sides", "seed", "ticks"),
     [("explore_v2", (25, 25), 3, 1500), ("explore_v2", (20, 30), 4, 900),
      ("explore_v1", (30, 20), 5, 700), ("explore_v2", (3, 1), 7, 50),
      ("explore_v2", (60, 60), 8, 600)],
 )  # fmt: skip
+
+
+@CASES
 def test_every_field_is_its_definition(world: str, sides: tuple[int, int], seed: int,
                                        ticks: int) -> None:  # fmt: skip
     c = ExploreConfig.for_teams(*sides, world=world)
@@ -73,3 +76,47 @@ def test_every_field_is_its_definition(world: str, sides: tuple[int, int], seed:
     assert view.tick == s.tick
     if sides == (25, 25):
         assert view.alien_perceived.any() and not view.alien_perceived.all()
+
+
+def _alien_defined(s, c):  # type: ignore[no-untyped-def]
+    """Every array field of the aliens' view from its definition (numpy)."""
+    n_e = s.n_explorers
+    e, a = slice(0, n_e), slice(n_e, None)
+    dx = s.pos[a, None, 0] - s.pos[None, e, 0]
+    dy = s.pos[a, None, 1] - s.pos[None, e, 1]
+    r = alien_engage_range(c)
+    perceived = (dx * dx + dy * dy <= r * r) & s.alive[a, None] & s.alive[None, e]
+    tgt = s.target[a]
+    valid = (tgt >= 0) & perceived[np.arange(tgt.size), np.maximum(tgt, 0)]
+    return {
+        "positions": s.pos[a], "hp": s.hp[a], "energy": s.energy[a], "alive": s.alive[a],
+        "unit_attack_cost": np.full(s.n_aliens, c.alien_attack_cost),
+        "attack_ability": c.alien_gamma * s.energy[a], "target": tgt, "mode": s.mode[a],
+        "perceived": perceived, "explorer_positions": s.pos[e], "explorer_hp": s.hp[e],
+        "explorer_energy": s.energy[e],
+        "explorer_attack_ability": c.explorer_gamma * s.energy[e],
+        "explorer_alive": s.alive[e], "needs_target": s.alive[a] & ~valid,
+    }  # fmt: skip
+
+
+@CASES
+def test_every_alien_field_is_its_definition(world: str, sides: tuple[int, int], seed: int,
+                                             ticks: int) -> None:  # fmt: skip
+    c = ExploreConfig.for_teams(*sides, world=world)
+    sim = Simulator(c, NearestExplorers(), SelfInterestedAliens(), seed)
+    sim.step(ticks)
+    s = sim.state
+    view = alien_view(s, c)
+    wanted = _alien_defined(s, c)
+    for name, want in wanted.items():
+        got = getattr(view, name)
+        assert got.dtype == want.dtype and got.shape == want.shape, name
+        assert got.tobytes() == want.tobytes(), name
+        assert not got.flags.writeable, name
+        for own in (s.pos, s.hp, s.energy, s.alive, s.target, s.mode):
+            assert not np.shares_memory(got, own), name
+    want = graph(s.pos[s.n_explorers :], s.alive[s.n_explorers :], c.alien_sensing_range)
+    assert view.neighbour_graph.indptr.tolist() == want.indptr.tolist()
+    assert view.neighbour_graph.indices.tolist() == want.indices.tolist()
+    if sides == (25, 25):  # some aliens hold a perceived target, some need one
+        assert wanted["needs_target"].any() and (s.target[s.n_explorers :] >= 0).any()
