@@ -68,3 +68,36 @@ def test_ray_identical_to_local(tmp_path: Path) -> None:
     env = {"env_vars": {"PYTHONPATH": os.pathsep.join(p for p in sys.path if p)}}
     ray_records = _run(tmp_path / "ray", RayBackend(num_cpus=2, chunk_size=4, runtime_env=env))
     assert ray_records == local
+
+
+def _pids(backend: LocalBackend, fn: object = None) -> set[int]:
+    from helpers.pid_trial import pid_record
+
+    chunks = backend.run(SPECS[:8], fn or pid_record)  # type: ignore[arg-type]
+    return {int(r["pid"]) for chunk in chunks for r in chunk}
+
+
+def test_kept_pool_serves_every_run_of_its_block() -> None:
+    """Within ``kept()`` two runs are served by the same worker processes (started once:
+    a sweep's trials and its replays); outside it each run starts its own; at the block's
+    end the workers are gone; a failing run stops them and the next starts new ones."""
+    from helpers.pid_trial import failing_record
+
+    backend = LocalBackend(workers=2, chunk_size=1)
+    apart = _pids(backend) & _pids(backend)
+    assert not apart and os.getpid() not in apart
+    with backend.kept():
+        first = _pids(backend)
+        assert backend._kept is not None
+        workers = set(backend._kept[0]._processes)  # the pool's worker pids
+        assert first <= workers and os.getpid() not in workers
+        assert _pids(backend) <= workers  # the same workers, none started
+        assert set(backend._kept[0]._processes) == workers
+        with pytest.raises(RuntimeError, match="trial 1 fails"):
+            _pids(backend, failing_record)
+        assert backend._kept is None  # the failed run stopped them
+        assert not (_pids(backend) & workers)  # new workers
+        assert backend._kept is not None
+        pool = backend._kept[0]
+    assert backend._kept is None
+    assert pool._shutdown_thread  # shut down at the block's end

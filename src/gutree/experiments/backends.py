@@ -145,6 +145,12 @@ class LocalBackend:
     chunk_size: int | None = None
     start_method: str = "spawn"
     name: str = "local"
+    #: While :meth:`kept`: the pool its runs share and whether its workers started with
+    #: ``__main__`` hidden (:func:`main_hidden`), else ``None``.
+    _kept: tuple[ProcessPoolExecutor, bool] | None = field(
+        default=None, init=False, repr=False, compare=False
+    )
+    _keeping: bool = field(default=False, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         if self.workers < 1:
@@ -153,6 +159,39 @@ class LocalBackend:
             raise ConfigError(
                 f"start_method: must be 'spawn' or 'forkserver', got {self.start_method!r}"
             )
+
+    @contextlib.contextmanager
+    def kept(self) -> Iterator[LocalBackend]:
+        """Within the block, the runs share one pool of workers: they start (imports,
+        compiled caches loaded) once for all of them (a sweep's trials, then its replays)
+        and stop when the block ends. A run that fails or is interrupted stops them; the
+        next run starts new ones."""
+        self._keeping = True
+        try:
+            yield self
+        finally:
+            self._keeping = False
+            kept, self._kept = self._kept, None
+            if kept is not None:
+                kept[0].shutdown(wait=True)
+
+    def _pool(self, hide: bool) -> ProcessPoolExecutor:
+        """The kept pool if its workers saw ``__main__`` as this run needs, else a new one
+        (kept for the next run while :meth:`kept`)."""
+        if self._kept is not None:
+            if self._kept[1] == hide:
+                return self._kept[0]
+            self._kept[0].shutdown(wait=True)
+            self._kept = None
+        pool = ProcessPoolExecutor(
+            max_workers=self.workers,
+            mp_context=multiprocessing.get_context(self.start_method),
+            initializer=exit_with_parent,
+            initargs=(os.getpid(),),
+        )
+        if self._keeping:
+            self._kept = (pool, hide)
+        return pool
 
     def run(self, specs: Sequence[TrialSpec], trial_fn: TrialFn) -> Iterator[list[Record]]:
         """Yield finished chunks as they complete."""
@@ -164,14 +203,11 @@ class LocalBackend:
             for chunk in chunks:
                 yield run_chunk(trial_fn, chunk)
             return
-        context = multiprocessing.get_context(self.start_method)
-        with ProcessPoolExecutor(
-            max_workers=self.workers,
-            mp_context=context,
-            initializer=exit_with_parent,
-            initargs=(os.getpid(),),
-        ) as pool:
-            with main_hidden(not workers_need_main(trial_fn)):  # the workers start on submit
+        hide = not workers_need_main(trial_fn)
+        pool = self._pool(hide)
+        kept = self._kept is not None and self._kept[0] is pool
+        try:
+            with main_hidden(hide):  # the workers start on submit
                 pending: set[Future[list[Record]]] = {
                     pool.submit(run_chunk, trial_fn, chunk) for chunk in chunks
                 }
@@ -185,12 +221,16 @@ class LocalBackend:
                     f"backend local: a worker process died ({exc}); finished trials are kept,"
                     " rerun the same command to resume"
                 ) from exc
-            except BaseException:  # Ctrl-C, or the consumer closed the generator early
-                stop_workers(pool)
-                raise
             finally:
                 for future in pending:
                     future.cancel()
+        except BaseException:  # Ctrl-C, a dead worker, or the consumer closed the generator
+            stop_workers(pool)
+            if kept:
+                self._kept = None
+            raise
+        if not kept:
+            pool.shutdown(wait=True)
 
 
 def _import_ray() -> Any:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import sys
@@ -91,7 +92,9 @@ def sweep(
         "worlds": world_fingerprint(worlds),
     }
     runner = backend or LocalBackend()
-    with RunLock(out_dir):  # one writer per run directory
+    # one writer per run directory; a local pool's workers serve the trials and the replays
+    kept = runner.kept() if isinstance(runner, LocalBackend) else contextlib.nullcontext()
+    with RunLock(out_dir), kept:
         records, stats = run_specs(specs, out_dir, runner, manifest, trial_fn, progress, force)
         files = [out_dir / name for name in (MANIFEST_NAME, LOG_NAME, PARQUET_NAME, CSV_NAME)]
         real = (trial_fn or default_trial_fn()) is run_trial_record  # replays: of real trials
