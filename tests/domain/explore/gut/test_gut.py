@@ -261,3 +261,40 @@ def test_one_batched_tree_call_and_none_for_patrol(monkeypatch: pytest.MonkeyPat
     calls.clear()
     decide_explore([lonely, lonely], CFG)
     assert calls == []
+
+
+@pytest.mark.parametrize(
+    "cfg",
+    [NeedsConfig(), NeedsConfig(utility_sign="plus"), NeedsConfig(c0=0.37, b0=1.3)],
+)
+def test_compiled_levels_2_and_3_are_the_array_expressions_bit_for_bit(cfg: NeedsConfig) -> None:
+    """The closed forms' compiled payoffs (gut.payoff_kernel) equal, byte for byte, the
+    numpy expressions they replace (written here as they were), on random states."""
+    rng = np.random.default_rng(np.random.SeedSequence(31))
+    sizes = [(1, 1), (10, 1), (6, 2), (9, 4), (3, 8), (25, 25)]
+    f = explore_features(stack([_random_summary(rng, n, m) for n, m in sizes]), cfg)
+    gut = build_explore_gut(cfg)
+    whom, how = gut.levels[1].utility, gut.levels[2].utility
+    p2, p3 = gut.unit_paths(2), gut.unit_paths(3)
+    c = cfg
+    fmod = np.asarray(c.f_modulation, dtype=np.float64)[p2[:, 0, 0], p2[:, 0, 1]]
+    unit_f = f.f0[:, None] * fmod[None, :]
+    slope = c.b1 * c.b11 * (f.n - f.m) + c.b3 * c.b13 * f.n / c.speed
+    nm = c.b2 * f.n * f.m
+    attack = (
+        c.b12_explorer * c.phi_alien * unit_f[:, :, None]
+        - (c.b12_alien * c.phi_explorer) * f.q[:, None, :]
+    )
+    e = c.b0 + slope[:, None, None, None] * f.d[:, None] + (nm[:, None, None] * attack)[..., None]
+    sign = -1.0 if c.utility_sign == "minus" else 1.0
+    assert whom(f, f.batch_size, p2).tobytes() == (sign * e).tobytes()
+    tr_m, tr_e = f.tr_m[:, p3[:, 1, 0]], f.tr_e[:, p3[:, 1, 1]]
+    ke = sign * c.c1 * c.rho_explorer * c.phi_alien
+    ga = sign * c.c1 * c.rho_alien * c.phi_explorer
+    h = ((ke * tr_e)[:, :, None] * f.k_eff[:, None, :])[..., None] - (
+        (ga * tr_m)[:, :, None] * f.g[:, None, :]
+    )[:, :, None, :]
+    if c.c0 != 0.0:
+        h += sign * c.c0
+    got = how(f, f.batch_size, p3)
+    assert got.shape == (len(sizes), 36, 3, 2) and got.tobytes() == h.tobytes()

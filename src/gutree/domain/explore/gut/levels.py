@@ -37,6 +37,7 @@ from gutree.domain.explore.gut.models import (
     decide_pure,
     pure_paths,
 )
+from gutree.domain.explore.gut.payoff_kernel import how_payoffs, whom_payoffs
 from gutree.domain.explore.gut.summary import (
     DECISIONS_FORMAT,
     BatchedSummary,
@@ -100,8 +101,8 @@ class _Whom:
         f = _features(states)
         c = self._config
         fmod = self._fmod[paths[:, 0, 0], paths[:, 0, 1]]  # (U,)
-        unit_f = f.f0[:, None] * fmod[None, :]  # (B, U)
         if not self._closed:
+            unit_f = f.f0[:, None] * fmod[None, :]  # (B, U)
             e = energy_cost(
                 f.d[:, None, :, :],
                 unit_f[:, :, None, None],
@@ -111,15 +112,19 @@ class _Whom:
                 c,
             )
             return self._sign * e
-        slope = c.b1 * c.b11 * (f.n - f.m) + c.b3 * c.b13 * f.n / c.speed  # (B,)
-        nm = c.b2 * f.n * f.m  # (B,)
-        attack = self._fe * unit_f[:, :, None] - self._qe * f.q[:, None, :]  # (B, U, 3)
-        e = (
-            c.b0
-            + slope[:, None, None, None] * f.d[:, None, :, :]
-            + (nm[:, None, None] * attack)[:, :, :, None]
-        )
-        return np.asarray(self._sign * e, dtype=np.float64)
+        # compiled (payoff_kernel.whom_payoffs), the same operations as the arrays'
+        #   unit_f = f.f0[:, None] * fmod[None, :]  # (B, U)
+        #   slope = c.b1 * c.b11 * (f.n - f.m) + c.b3 * c.b13 * f.n / c.speed  # (B,)
+        #   nm = c.b2 * f.n * f.m  # (B,)
+        #   attack = self._fe * unit_f[:, :, None] - self._qe * f.q[:, None, :]  # (B, U, 3)
+        #   e = c.b0 + slope[:, None, None, None] * f.d[:, None, :, :]
+        #       + (nm[:, None, None] * attack)[:, :, :, None]
+        #   return self._sign * e
+        out: FloatArray = whom_payoffs(
+            f.n, f.m, f.d, f.q, f.f0, fmod, c.b0, c.b1 * c.b11, c.b3 * c.b13, c.speed, c.b2,
+            self._fe, self._qe, self._sign,
+        )  # fmt: skip
+        return out
 
 
 class _How:
@@ -137,23 +142,27 @@ class _How:
 
     def __call__(self, states: object, batch_size: int, paths: npt.NDArray[np.int64]) -> FloatArray:
         f = _features(states)
+        if self._closed:
+            # compiled (payoff_kernel.how_payoffs), the same operations as the arrays'
+            #   explorers = (self._ke * tr_e)[:, :, None] * f.k_eff[:, None, :]  # (B, U, 3)
+            #   aliens = (self._ga * tr_m)[:, :, None] * f.g[:, None, :]  # (B, U, 2)
+            #   out = explorers[:, :, :, None] - aliens[:, :, None, :]
+            #   if c0 != 0.0: out += self._sign * c0
+            out: FloatArray = how_payoffs(
+                f.tr_m, f.tr_e, paths[:, 1, 0], paths[:, 1, 1], f.k_eff, f.g, self._ke,
+                self._ga, self._sign * self._config.c0,
+            )  # fmt: skip
+            return out
         tr_m = f.tr_m[:, paths[:, 1, 0]]  # (B, U): the explorers' level-2 target alien
         tr_e = f.tr_e[:, paths[:, 1, 1]]  # (B, U): the aliens' level-2 target explorers
-        if not self._closed:
-            h = hp_cost(
-                f.k_eff[:, None, :, None],
-                tr_e[:, :, None, None],
-                f.g[:, None, None, :],
-                tr_m[:, :, None, None],
-                self._config,
-            )
-            return self._sign * h
-        explorers = (self._ke * tr_e)[:, :, None] * f.k_eff[:, None, :]  # (B, U, 3)
-        aliens = (self._ga * tr_m)[:, :, None] * f.g[:, None, :]  # (B, U, 2)
-        out = explorers[:, :, :, None] - aliens[:, :, None, :]
-        if self._config.c0 != 0.0:
-            out += self._sign * self._config.c0
-        return np.asarray(out, dtype=np.float64)
+        h = hp_cost(
+            f.k_eff[:, None, :, None],
+            tr_e[:, :, None, None],
+            f.g[:, None, None, :],
+            tr_m[:, :, None, None],
+            self._config,
+        )
+        return np.asarray(self._sign * h, dtype=np.float64)
 
 
 #: The default coefficients, built (and validated) once: configs are frozen.
