@@ -28,7 +28,6 @@ from gutree.domain.explore.contract import ExplorerOrders, ExplorerView
 from gutree.domain.explore.groups import assign_groups
 from gutree.domain.explore.gut.levels import BatchChoices
 from gutree.needs.config import NeedsConfig
-from gutree.needs.hierarchy import BASIC_UNMET, SAFETY_UNMET, needs_levels
 from gutree.policies.communication import Lists
 
 IntArray = npt.NDArray[np.int64]
@@ -152,30 +151,54 @@ class OrderBuilder:
 
     def build(self, needs: NeedsConfig, decided: BoolArray | None = None) -> ExplorerOrders:
         """Gate engaged explorers by their needs, zero the dead, return valid orders
-        (``decided``: who decided now, ``ExplorerOrders.decided``; None: everyone)."""
+        (``decided``: who decided now, ``ExplorerOrders.decided``; None: everyone). The
+        rule, explorer by explorer, in :func:`_gate`."""
         v = self.view
-        alive = np.asarray(v.alive, dtype=bool)
-        move = np.full(v.n_explorers, ADVANCE, dtype=np.int64)
-        level = needs_levels(v.hp, v.energy, needs)
-        engaged = alive & (self.target >= 0)
-        safety = engaged & (level == SAFETY_UNMET)
-        basic = engaged & (level == BASIC_UNMET)
-        self.formation[safety | basic] = DEFEND
-        move[safety] = RETREAT
-        if v.retreating is not None:  # a retreat that is not over holds (module docstring)
-            held = alive & np.asarray(v.retreating, dtype=bool) & ~safety
-            self.formation[held] = v.formation[held]
-            self.target[held] = v.target[held]
-            self.group[held] = v.group[held]
-            move[held] = RETREAT
-        dead = ~alive
-        self.formation[dead] = PATROL
-        self.target[dead] = -1
-        self.group[dead] = 0
-        self.comm[dead] = 0
+        move = np.empty(v.n_explorers, dtype=np.int64)
+        held = v.retreating is not None
+        _gate(
+            np.asarray(v.alive, dtype=bool), np.asarray(v.hp, dtype=np.float64),
+            np.asarray(v.energy, dtype=np.float64),
+            needs.safety_threshold * needs.hp_max, needs.basic_threshold * needs.energy_max,
+            np.asarray(v.retreating if held else v.alive, dtype=bool), held,
+            np.asarray(v.formation, dtype=np.int64), np.asarray(v.target, dtype=np.int64),
+            np.asarray(v.group, dtype=np.int64), self.formation, self.target, self.group,
+            self.comm, move,
+        )  # fmt: skip
         orders = ExplorerOrders(self.formation, self.target, self.group, self.comm, move, decided)
         orders.validate(v.n_explorers, v.n_aliens)
         return orders
+
+
+@compiled
+def _gate(  # type: ignore[no-untyped-def]
+    alive, hp, energy, safe_hp, basic_energy, retreating, held, in_force_formation,
+    in_force_target, in_force_group, formation, target, group, comm, move,
+):  # fmt: skip
+    """The gating of :meth:`OrderBuilder.build` in place, explorer by explorer: an
+    engaged explorer (living, with a target) whose safety need is unmet (``hp <
+    safe_hp``: :func:`~gutree.needs.hierarchy.needs_levels`) takes Defend and RETREAT,
+    one whose basic need is unmet (``energy < basic_energy``) Defend; with ``held``, a
+    living explorer whose retreat is not over (``retreating``) and whose safety need is
+    met keeps the orders in force and RETREAT; the dead patrol, with no target, group 0
+    and no communication round; every other explorer ADVANCEs."""
+    for i in range(alive.shape[0]):
+        engaged = alive[i] and target[i] >= 0
+        safety = engaged and not hp[i] >= safe_hp
+        basic = engaged and not safety and not energy[i] >= basic_energy
+        if safety or basic:
+            formation[i] = DEFEND
+        move[i] = RETREAT if safety else ADVANCE
+        if held and alive[i] and retreating[i] and not safety:
+            formation[i] = in_force_formation[i]
+            target[i] = in_force_target[i]
+            group[i] = in_force_group[i]
+            move[i] = RETREAT
+        if not alive[i]:
+            formation[i] = PATROL
+            target[i] = -1
+            group[i] = 0
+            comm[i] = 0
 
 
 def majority(values: IntArray, minlength: int) -> int:
