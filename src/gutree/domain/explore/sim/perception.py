@@ -315,16 +315,16 @@ def _own(s: ExploreState, side: slice) -> dict[str, Any]:
 
 @compiled
 def _explorer_arrays(  # type: ignore[no-untyped-def]
-    pos, hp, energy, alive, formation, group, target, move, mode, unseen, n_e,
-    sensing2, gamma, delta, a_cost, a_gamma, a_delta, clear,
+    perceived, pos, hp, energy, alive, formation, group, target, move, mode, unseen, n_e,
+    gamma, delta, a_cost, a_gamma, a_delta, clear,
 ):  # fmt: skip
-    """The arrays of :func:`explorer_view` in one call: copies of the explorers' own
+    """The arrays of :func:`explorer_view` in one call, from the ``perceived`` matrix
+    (:func:`within`): copies of the explorers' own
     fields and the derived ones, each computed with the float operations of its
     definition (``gamma * energy``; an alien's value times ``mask``, its perceived flag
     as 0.0 or 1.0, as ``(a_gamma * energy) * mask``)."""
     n = pos.shape[0]
     n_a = n - n_e
-    perceived = _within(pos[:n_e], alive[:n_e], pos[n_e:], alive[n_e:], sensing2)
     seen = np.zeros(n_a, dtype=np.bool_)
     for i in range(n_e):
         for j in range(n_a):
@@ -356,7 +356,7 @@ def _explorer_arrays(  # type: ignore[no-untyped-def]
     orders = (formation[:n_e].copy(), group[:n_e].copy(), target[:n_e].copy(),
               move[:n_e].copy())  # fmt: skip
     aliens = (a_pos, a_hp, a_energy, a_alive, a_costs, a_attack, a_defence, a_target, a_mode)
-    return own, (attack, defence, retreating), orders, (perceived, seen), aliens
+    return own, (attack, defence, retreating), orders, seen, aliens
 
 
 def _frozen_all(arrays: tuple[np.ndarray, ...]) -> tuple[np.ndarray, ...]:
@@ -369,20 +369,21 @@ def explorer_view(s: ExploreState, c: ExploreConfig) -> ExplorerView:
     """The explorers' view of ``s`` (read-only copies; the arrays made in one compiled
     call, :func:`_explorer_arrays`)."""
     n_e = s.n_explorers
-    own, mine, orders, seen_by, aliens = _explorer_arrays(
-        s.pos, s.hp, s.energy, s.alive, s.formation, s.group, s.target, s.move, s.mode,
-        s.unseen, n_e, float(c.explorer_sensing_range) * float(c.explorer_sensing_range),
-        c.explorer_gamma, c.explorer_delta, c.alien_attack_cost, c.alien_gamma,
-        c.alien_delta, retreat_clear_ticks(c),
+    e = slice(0, n_e)
+    a = slice(n_e, None)
+    perceived = within(s.pos[e], s.alive[e], s.pos[a], s.alive[a], c.explorer_sensing_range)
+    own, mine, orders, seen, aliens = _explorer_arrays(
+        perceived, s.pos, s.hp, s.energy, s.alive, s.formation, s.group, s.target, s.move,
+        s.mode, s.unseen, n_e, c.explorer_gamma, c.explorer_delta, c.alien_attack_cost,
+        c.alien_gamma, c.alien_delta, retreat_clear_ticks(c),
     )  # fmt: skip
     positions, hp, energy, alive = _frozen_all(own)
     attack, defence, retreating = _frozen_all(mine)
     formation, group, target, move = _frozen_all(orders)
-    perceived, seen = _frozen_all(seen_by)
+    _frozen_all((perceived, seen))
     a_pos, a_hp, a_energy, a_alive, a_costs, a_attack, a_defence, a_target, a_mode = _frozen_all(
         aliens
     )
-    e = slice(0, n_e)
     return ExplorerView(
         tick=s.tick,
         positions=positions,
@@ -419,12 +420,12 @@ def explorer_view(s: ExploreState, c: ExploreConfig) -> ExplorerView:
 
 
 @compiled
-def _alien_arrays(pos, hp, energy, alive, target, mode, n_e, engage2, a_gamma, e_gamma):  # type: ignore[no-untyped-def]
-    """The arrays of :func:`alien_view` in one call (copies, and the derived ones with
-    their definitions' float operations: ``gamma * energy``)."""
+def _alien_arrays(perceived, pos, hp, energy, alive, target, mode, n_e, a_gamma, e_gamma):  # type: ignore[no-untyped-def]
+    """The arrays of :func:`alien_view` in one call, from the ``perceived`` matrix
+    (:func:`within`): copies, and the derived ones with their definitions' float
+    operations (``gamma * energy``)."""
     n = pos.shape[0]
     n_a = n - n_e
-    perceived = _within(pos[n_e:], alive[n_e:], pos[:n_e], alive[:n_e], engage2)
     attack = np.empty(n_a)
     needs = np.empty(n_a, dtype=np.bool_)
     for j in range(n_a):
@@ -439,20 +440,22 @@ def _alien_arrays(pos, hp, energy, alive, target, mode, n_e, engage2, a_gamma, e
     orders = (target[n_e:].copy(), mode[n_e:].copy())
     explorers = (pos[:n_e].copy(), hp[:n_e].copy(), energy[:n_e].copy(), e_attack,
                  alive[:n_e].copy())  # fmt: skip
-    return own, (attack, needs, perceived), orders, explorers
+    return own, (attack, needs), orders, explorers
 
 
 def alien_view(s: ExploreState, c: ExploreConfig) -> AlienView:
     """The aliens' view of ``s`` (read-only copies; the arrays made in one compiled call,
     :func:`_alien_arrays`)."""
     n_e = s.n_explorers
-    reach = alien_engage_range(c)
+    e, a = slice(0, n_e), slice(n_e, None)
+    perceived = within(s.pos[a], s.alive[a], s.pos[e], s.alive[e], alien_engage_range(c))
     own, mine, orders, explorers = _alien_arrays(
-        s.pos, s.hp, s.energy, s.alive, s.target, s.mode, n_e, reach * reach,
-        c.alien_gamma, c.explorer_gamma,
+        perceived, s.pos, s.hp, s.energy, s.alive, s.target, s.mode, n_e, c.alien_gamma,
+        c.explorer_gamma,
     )  # fmt: skip
     positions, hp, energy, alive = _frozen_all(own)
-    attack, needs, perceived = _frozen_all(mine)
+    attack, needs = _frozen_all(mine)
+    _frozen_all((perceived,))
     target, mode = _frozen_all(orders)
     e_pos, e_hp, e_energy, e_attack, e_alive = _frozen_all(explorers)
     return AlienView(

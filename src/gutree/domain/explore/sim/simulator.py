@@ -27,7 +27,7 @@ from gutree.domain.explore.sim.params import (
 from gutree.domain.explore.sim.perception import alien_view, explorer_view
 from gutree.domain.explore.sim.result import TrialResult
 from gutree.domain.explore.sim.rules.bodies import contact_scratch
-from gutree.domain.explore.sim.rules.units import engaged_by_formation, formation_units
+from gutree.domain.explore.sim.rules.units import formation_units, put_explorer_orders
 from gutree.domain.explore.sim.state import (
     C_A_ATTACKS,
     C_A_DECISIONS,
@@ -47,7 +47,6 @@ from gutree.domain.explore.sim.state import (
     C_E_EVENT,
     C_E_HP,
     C_E_MOVES,
-    C_LAST_DEC,
     C_TIMED_OUT,
     C_WON,
     ExploreState,
@@ -255,10 +254,10 @@ class Simulator:
         s, c = self.state, self.config
         n_e = s.n_explorers
         orders.validate(n_e, s.n_aliens)
-        s.formation[:n_e] = orders.formation
-        s.target[:n_e] = orders.target
-        s.group[:n_e] = orders.group
-        s.move[:n_e] = orders.move
+        counted = s.alive if orders.decided is None else s.alive[:n_e] & orders.decided
+        put_explorer_orders(s.group, s.target, s.move, s.formation, n_e, orders.formation,
+                            orders.target, orders.group, orders.move, counted, s.counters,
+                            s.new_pending, s.died_pending)  # fmt: skip
         formation_units(s.pos, s.alive, s.group, s.target, s.move, n_e,
                         c.explorer_sensing_range, s.unit)  # fmt: skip
         if orders.comm_rounds.any():  # (no rounds: nothing to charge; the env's default)
@@ -268,15 +267,6 @@ class Simulator:
             s.counters[C_E_ENERGY] += float((s.energy[:n_e] - new_e).sum())
             s.energy[:n_e] = new_e
             s.counters[C_COMM] += float(rounds.sum())
-        s.counters[C_DECISIONS] += 1.0
-        counted = s.alive if orders.decided is None else s.alive[:n_e] & orders.decided
-        attack, defend = engaged_by_formation(counted, orders.target, orders.formation, n_e)
-        s.counters[C_ATTACK_ORDERS] += attack
-        s.counters[C_DEFEND_ORDERS] += defend
-        s.counters[C_LAST_DEC] = float(s.tick)
-        s.counters[C_E_EVENT] = 0.0
-        s.new_pending[:] = False
-        s.died_pending[:] = False
         self.needs_explorer_decision = False
         if self._trace is not None:
             self._trace.decision(s, _knowledge(self.explorer_policy))

@@ -16,6 +16,14 @@ from gutree._jit import compiled
 from gutree.domain.explore.codes import ADVANCE, ATTACK, DEFEND, IntArray
 from gutree.domain.explore.sim.grid import build, gather, one_cell, scratch
 from gutree.domain.explore.sim.perception import in_range
+from gutree.domain.explore.sim.state import (
+    C_ATTACK_ORDERS,
+    C_DECISIONS,
+    C_DEFEND_ORDERS,
+    C_E_EVENT,
+    C_LAST_DEC,
+    C_TICK,
+)
 
 
 @compiled
@@ -89,3 +97,28 @@ def engaged_by_formation(alive, target, formation, n_e):  # type: ignore[no-unty
 
 
 __all__ = ["engaged_by_formation", "formation_units"]
+
+
+@compiled
+def put_explorer_orders(  # type: ignore[no-untyped-def]
+    group, target, move, formation, n_e, o_formation, o_target, o_group, o_move, counted,
+    counters, new_pending, died_pending,
+):  # fmt: skip
+    """Most of ``Simulator.apply_explorer_orders`` in one call: the orders (validated by
+    the caller) written into the explorers' rows, the decision counted (one decision; the
+    living explorers of ``counted`` given a target, by formation:
+    :func:`engaged_by_formation`), the tick of the last decision, and the explorers'
+    event and pending news cleared. (The formation units are the caller's next call.)"""
+    for i in range(n_e):
+        formation[i] = o_formation[i]
+        target[i] = o_target[i]
+        group[i] = o_group[i]
+        move[i] = o_move[i]
+    counters[C_DECISIONS] += 1.0
+    attack, defend = engaged_by_formation(counted, o_target, o_formation, n_e)
+    counters[C_ATTACK_ORDERS] += attack
+    counters[C_DEFEND_ORDERS] += defend
+    counters[C_LAST_DEC] = float(int(counters[C_TICK]))
+    counters[C_E_EVENT] = 0.0
+    new_pending[:] = False
+    died_pending[:] = False
