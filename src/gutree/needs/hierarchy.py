@@ -24,6 +24,7 @@ from gutree.needs.config import NeedsConfig
 
 NeedsLevel = Literal["safety-unmet", "basic-unmet", "met"]
 #: Integer codes of :func:`needs_levels`.
+#: jit-folded: policies.orders._gate compares a level with these codes.
 SAFETY_UNMET, BASIC_UNMET, MET = 0, 1, 2
 LEVEL_NAMES: tuple[NeedsLevel, ...] = ("safety-unmet", "basic-unmet", "met")
 #: The formation a gated explorer takes whatever the tree says.

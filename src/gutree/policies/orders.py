@@ -28,6 +28,7 @@ from gutree.domain.explore.contract import ExplorerOrders, ExplorerView
 from gutree.domain.explore.groups import assign_groups
 from gutree.domain.explore.gut.levels import BatchChoices
 from gutree.needs.config import NeedsConfig
+from gutree.needs.hierarchy import BASIC_UNMET, SAFETY_UNMET, needs_levels
 from gutree.policies.communication import Lists
 
 IntArray = npt.NDArray[np.int64]
@@ -157,9 +158,7 @@ class OrderBuilder:
         move = np.empty(v.n_explorers, dtype=np.int64)
         held = v.retreating is not None
         _gate(
-            np.asarray(v.alive, dtype=bool), np.asarray(v.hp, dtype=np.float64),
-            np.asarray(v.energy, dtype=np.float64),
-            needs.safety_threshold * needs.hp_max, needs.basic_threshold * needs.energy_max,
+            np.asarray(v.alive, dtype=bool), needs_levels(v.hp, v.energy, needs),
             np.asarray(v.retreating if held else v.alive, dtype=bool), held,
             np.asarray(v.formation, dtype=np.int64), np.asarray(v.target, dtype=np.int64),
             np.asarray(v.group, dtype=np.int64), self.formation, self.target, self.group,
@@ -172,20 +171,20 @@ class OrderBuilder:
 
 @compiled
 def _gate(  # type: ignore[no-untyped-def]
-    alive, hp, energy, safe_hp, basic_energy, retreating, held, in_force_formation,
-    in_force_target, in_force_group, formation, target, group, comm, move,
+    alive, level, retreating, held, in_force_formation, in_force_target, in_force_group,
+    formation, target, group, comm, move,
 ):  # fmt: skip
     """The gating of :meth:`OrderBuilder.build` in place, explorer by explorer: an
-    engaged explorer (living, with a target) whose safety need is unmet (``hp <
-    safe_hp``: :func:`~gutree.needs.hierarchy.needs_levels`) takes Defend and RETREAT,
-    one whose basic need is unmet (``energy < basic_energy``) Defend; with ``held``, a
+    engaged explorer (living, with a target) whose safety need is unmet (``level``, of
+    :func:`~gutree.needs.hierarchy.needs_levels`) takes Defend and RETREAT, one whose
+    basic need is unmet Defend; with ``held``, a
     living explorer whose retreat is not over (``retreating``) and whose safety need is
     met keeps the orders in force and RETREAT; the dead patrol, with no target, group 0
     and no communication round; every other explorer ADVANCEs."""
     for i in range(alive.shape[0]):
         engaged = alive[i] and target[i] >= 0
-        safety = engaged and not hp[i] >= safe_hp
-        basic = engaged and not safety and not energy[i] >= basic_energy
+        safety = engaged and level[i] == SAFETY_UNMET
+        basic = engaged and level[i] == BASIC_UNMET
         if safety or basic:
             formation[i] = DEFEND
         move[i] = RETREAT if safety else ADVANCE

@@ -65,7 +65,10 @@ def map_trace(
     xs: np.ndarray, ys: np.ndarray, meta: np.ndarray, batch_size: int, out: np.ndarray
 ) -> None:
     """Write into ``out (B, L, 2)`` each state's MAP ``(row, col)`` per level
-    (module docstring) from the packed strategies of :func:`pack_strategies`."""
+    (module docstring) from the packed strategies of :func:`pack_strategies`. The
+    trace-back computes the max-products again at the ``L`` units it visits (the same
+    products, so the same values): cheaper than storing every unit's during the back-up
+    (tried: 1.2-2.2x the time of a call on a recorded 25v25 GUT (NC) batch)."""
     w = meta.shape[0]
     best_at = np.zeros(w + 1, dtype=np.int64)  # each level's block of best(unit) values
     for i in range(w):

@@ -51,28 +51,43 @@ CASES = pytest.mark.parametrize(
 )  # fmt: skip
 
 
-@CASES
-def test_every_field_is_its_definition(world: str, sides: tuple[int, int], seed: int,
-                                       ticks: int) -> None:  # fmt: skip
+def _mid_trial(world: str, sides: tuple[int, int], seed: int, ticks: int):  # type: ignore[no-untyped-def]
+    """The config and the state of a nearest-vs-self trial after ``ticks`` ticks."""
     c = ExploreConfig.for_teams(*sides, world=world)
     sim = Simulator(c, NearestExplorers(), SelfInterestedAliens(), seed)
     sim.step(ticks)
-    s = sim.state
-    view = explorer_view(s, c)
-    for name, want in _defined(s, c).items():
+    return c, sim.state
+
+
+def _assert_fields(view, wanted, owns) -> None:  # type: ignore[no-untyped-def]
+    """Each wanted field of ``view`` equal to its definition byte for byte and dtype for
+    dtype, read-only, and sharing no memory with the state's arrays ``owns``."""
+    for name, want in wanted.items():
         got = getattr(view, name)
         assert got.dtype == want.dtype and got.shape == want.shape, name
         assert got.tobytes() == want.tobytes(), name
         assert not got.flags.writeable, name
-        for own in (s.pos, s.hp, s.energy, s.alive, s.target, s.move, s.hp_uc):
+        for own in owns:
             assert not np.shares_memory(got, own), name
+
+
+def _assert_graph(got, want) -> None:  # type: ignore[no-untyped-def]
+    assert got.indptr.tolist() == want.indptr.tolist()
+    assert got.indices.tolist() == want.indices.tolist()
+
+
+@CASES
+def test_every_field_is_its_definition(world: str, sides: tuple[int, int], seed: int,
+                                       ticks: int) -> None:  # fmt: skip
+    c, s = _mid_trial(world, sides, seed, ticks)
+    view = explorer_view(s, c)
+    _assert_fields(view, _defined(s, c), (s.pos, s.hp, s.energy, s.alive, s.target, s.move,
+                                          s.hp_uc))  # fmt: skip
     e = slice(0, s.n_explorers)
     assert view.hp_asc == float((c.initial_hp - s.hp[e]).mean())
     for got, radius in ((view.observation_graph, c.explorer_sensing_range),
                         (view.communication_graph, c.communication_range)):  # fmt: skip
-        want = graph(s.pos[e], s.alive[e], radius)
-        assert got.indptr.tolist() == want.indptr.tolist()
-        assert got.indices.tolist() == want.indices.tolist()
+        _assert_graph(got, graph(s.pos[e], s.alive[e], radius))
     assert view.tick == s.tick
     if sides == (25, 25):
         assert view.alien_perceived.any() and not view.alien_perceived.all()
@@ -102,21 +117,11 @@ def _alien_defined(s, c):  # type: ignore[no-untyped-def]
 @CASES
 def test_every_alien_field_is_its_definition(world: str, sides: tuple[int, int], seed: int,
                                              ticks: int) -> None:  # fmt: skip
-    c = ExploreConfig.for_teams(*sides, world=world)
-    sim = Simulator(c, NearestExplorers(), SelfInterestedAliens(), seed)
-    sim.step(ticks)
-    s = sim.state
+    c, s = _mid_trial(world, sides, seed, ticks)
     view = alien_view(s, c)
     wanted = _alien_defined(s, c)
-    for name, want in wanted.items():
-        got = getattr(view, name)
-        assert got.dtype == want.dtype and got.shape == want.shape, name
-        assert got.tobytes() == want.tobytes(), name
-        assert not got.flags.writeable, name
-        for own in (s.pos, s.hp, s.energy, s.alive, s.target, s.mode):
-            assert not np.shares_memory(got, own), name
-    want = graph(s.pos[s.n_explorers :], s.alive[s.n_explorers :], c.alien_sensing_range)
-    assert view.neighbour_graph.indptr.tolist() == want.indptr.tolist()
-    assert view.neighbour_graph.indices.tolist() == want.indices.tolist()
+    _assert_fields(view, wanted, (s.pos, s.hp, s.energy, s.alive, s.target, s.mode))
+    a = slice(s.n_explorers, None)
+    _assert_graph(view.neighbour_graph, graph(s.pos[a], s.alive[a], c.alien_sensing_range))
     if sides == (25, 25):  # some aliens hold a perceived target, some need one
         assert wanted["needs_target"].any() and (s.target[s.n_explorers :] >= 0).any()

@@ -360,8 +360,9 @@ def _explorer_arrays(  # type: ignore[no-untyped-def]
 
 
 def _frozen_all(arrays: tuple[np.ndarray, ...]) -> tuple[np.ndarray, ...]:
+    """:func:`_frozen` of each of ``arrays`` (a kernel's outputs, made for the view)."""
     for a in arrays:
-        a.setflags(write=False)
+        _frozen(a)
     return arrays
 
 
