@@ -17,6 +17,7 @@ from typing import Any
 import numba
 import numpy as np
 
+from gutree.domain.explore import baselines_kernel
 from gutree.domain.explore.codes import (
     ADVANCE,
     ATTACK,
@@ -238,8 +239,38 @@ def _with_phases(function: Any, **phases: Any) -> Any:
 sense = _with_phases(rules_sense.sense, contacts=contacts)
 #: One tick with the all-pairs body separation (:func:`separate_listed`).
 tick = _with_phases(loop.tick, separate_listed=separate_listed)
-#: The tick loop of ``src`` over those two.
-run_ticks = _with_phases(loop.run_ticks, sense=sense, tick=tick)
+
+
+@compiled
+def neighbour_lists(pos, alive, range2):  # type: ignore[no-untyped-def]
+    """The proximity graph of :func:`graph_dense` as CSR arrays ``(indptr, indices)``
+    (rows ascending): what ``perception.neighbour_lists`` must equal."""
+    g = _within(pos, alive, pos, alive, range2)
+    n = pos.shape[0]
+    indptr = np.zeros(n + 1, dtype=np.int64)
+    indices = np.empty(max(n * n, 1), dtype=np.int64)
+    for i in range(n):
+        indptr[i + 1] = indptr[i]
+        for k in range(n):
+            if k != i and g[i, k]:
+                indices[indptr[i + 1]] = k
+                indptr[i + 1] += 1
+    return indptr, indices[: indptr[n]].copy()
+
+
+#: The decisions the tick loop makes itself (``baselines_kernel``), with the all-pairs
+#: range queries and units.
+aliens_needing = _with_phases(baselines_kernel.aliens_needing, _within=_within)
+decide_aliens = _with_phases(baselines_kernel.decide_aliens, neighbour_lists=neighbour_lists)
+decide_explorers = _with_phases(
+    baselines_kernel.decide_explorers,
+    nearest_target=_with_phases(baselines_kernel.nearest_target, _within=_within),
+    formation_units=formation_units,
+)
+#: The tick loop of ``src`` over those.
+run_ticks = _with_phases(loop.run_ticks, sense=sense, tick=tick,
+                         aliens_needing=aliens_needing, decide_aliens=decide_aliens,
+                         decide_explorers=decide_explorers)  # fmt: skip
 #: ``loop.run_state`` over that loop (what the simulator calls).
 run_state = _with_phases(loop.run_state, run_ticks=run_ticks)
 

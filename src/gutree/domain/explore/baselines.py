@@ -7,16 +7,18 @@ the interaction table, so that a reader sees whether the GUT beats the obvious a
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
+import numpy.typing as npt
 
-from gutree._jit import compiled
-from gutree.domain.explore.codes import ADVANCE, ATTACK, DEPENDENT, INDEPENDENT, PATROL
+from gutree.domain.explore import baselines_kernel as K
+from gutree.domain.explore.baselines_kernel import choose_targets
+from gutree.domain.explore.codes import ADVANCE, ATTACK, PATROL
 from gutree.domain.explore.contract import AlienOrders, AlienView, ExplorerOrders, ExplorerView
 from gutree.domain.explore.groups import assign_groups
+from gutree.domain.explore.sim.params import alien_engage_range
 from gutree.domain.explore.targeting import RULES, rank_targets_single
 
 if TYPE_CHECKING:
@@ -143,52 +145,39 @@ class SelfInterestedAliens(_Stateless):
         needing = np.flatnonzero(view.needs_target)
         draws = rng.random(needing.size)
         graph = view.neighbour_graph
-        _choose(needing, draws, self.dependent_prob, view.perceived, view.positions,
-                view.explorer_positions, view.target, graph.indptr, graph.indices, target,
-                mode)  # fmt: skip
+        choose_targets(needing, draws, self.dependent_prob, view.perceived, view.positions,
+                       view.explorer_positions, view.target, graph.indptr, graph.indices,
+                       target, mode)  # fmt: skip
         return AlienOrders(target, mode)
 
 
-@compiled
-def _choose(  # type: ignore[no-untyped-def]
-    needing, draws, dependent_prob, perceived, positions, explorers, current, indptr,
-    indices, target, mode,
-):  # fmt: skip
-    """:meth:`SelfInterestedAliens.decide` for every alien of ``needing`` (in order; the
-    k-th uses ``draws[k]``), writing ``target`` and ``mode``: one compiled loop instead of
-    numpy calls an alien (at 1,000 a side those calls cost more than the ticks). Ties go
-    as in numpy's ``argmin`` / ``argmax``: the first, so the lower explorer index."""
-    n_e = explorers.shape[0]
-    counts = np.zeros(n_e, dtype=np.int64)
-    for k in range(needing.shape[0]):
-        j = needing[k]
-        nearest, best = -1, np.inf
-        for i in range(n_e):
-            if perceived[j, i]:
-                d = math.hypot(explorers[i, 0] - positions[j, 0], explorers[i, 1] - positions[j, 1])
-                if d < best or nearest < 0:
-                    nearest, best = i, d
-        if nearest < 0:
-            target[j] = -1
-            continue
-        choice = nearest
-        mode[j] = INDEPENDENT
-        if draws[k] < dependent_prob:
-            mode[j] = DEPENDENT
-            top, top_count = -1, 0  # the most common target the alien perceives
-            for q in range(indptr[j], indptr[j + 1]):
-                t = current[indices[q]]
-                if t >= 0 and perceived[j, t]:
-                    counts[t] += 1
-                    if counts[t] > top_count or (counts[t] == top_count and t < top):
-                        top, top_count = t, counts[t]
-            for q in range(indptr[j], indptr[j + 1]):  # reset for the next alien
-                t = current[indices[q]]
-                if t >= 0:
-                    counts[t] = 0
-            if top >= 0:
-                choice = top
-        target[j] = choice
+def loop_plan(
+    config: ExploreConfig,
+    explorer_policy: object,
+    alien_policy: object,
+    tracing: bool,
+) -> npt.NDArray[np.float64]:
+    """The tick loop's plan (:mod:`.baselines_kernel`): which sides it decides itself, and
+    the values it needs, each computed as the views and the orders compute it.
+
+    The explorers are decided in the loop when ``explorer_policy`` is exactly a
+    :class:`NearestExplorers` with one group and no trace is recorded (a trace records
+    each decision's orders in Python); the aliens when ``alien_policy`` is exactly a
+    :class:`SelfInterestedAliens`. A subclass, or any other policy, decides in Python."""
+    plan = np.zeros(len(K.PLAN_SLOTS))
+    e, a = explorer_policy, alien_policy
+    if type(e) is NearestExplorers and e.n_groups == 1 and not tracing:
+        sense = float(config.explorer_sensing_range)
+        plan[K.P_E_ON], plan[K.P_RULE] = 1.0, float(RULES.index(e.rule))
+        plan[K.P_FORMATION], plan[K.P_COMM] = float(e.formation), float(e.comm_rounds)
+        plan[K.P_SENSE], plan[K.P_SENSE2] = sense, sense * sense
+        plan[K.P_COMM_COST] = float(config.communication_cost)
+        plan[K.P_A_GAMMA] = float(config.alien_gamma)
+    if type(a) is SelfInterestedAliens:
+        engage, neighbour = alien_engage_range(config), float(config.alien_sensing_range)
+        plan[K.P_A_ON], plan[K.P_DEPENDENT] = 1.0, float(a.dependent_prob)
+        plan[K.P_ENGAGE2], plan[K.P_NEIGHBOUR2] = engage * engage, neighbour * neighbour
+    return plan
 
 
-__all__ = ["NearestExplorers", "RushExplorers", "SelfInterestedAliens"]
+__all__ = ["NearestExplorers", "RushExplorers", "SelfInterestedAliens", "loop_plan"]

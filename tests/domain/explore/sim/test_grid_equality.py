@@ -269,6 +269,8 @@ TRIALS = [
      800),
     pytest.param(ExploreConfig.for_teams(200, 200, world="explore_v1", n_mountains=2), "gut-nc",
                  "self", 300, marks=pytest.mark.slow),
+    # the baselines the tick loop decides itself (baselines_kernel), its range queries too
+    (ExploreConfig.for_teams(60, 60, n_mountains=2), "nearest", "self", 1500),
 ]  # fmt: skip
 
 

@@ -27,6 +27,17 @@ from typing import Any
 import numpy as np
 
 from gutree._jit import compiled
+from gutree.domain.explore.baselines_kernel import (
+    P_A_ON,
+    P_E_ON,
+    PLAN_SLOTS,
+    aliens_needing,
+    decide_aliens,
+    decide_explorers,
+    draw_ahead,
+    draws_ahead_possible,
+    give_back,
+)
 from gutree.domain.explore.codes import FloatArray
 from gutree.domain.explore.sim.params import EV_ALIEN, EV_DONE, EV_EXPLORER
 from gutree.domain.explore.sim.params import INDEX as I
@@ -43,6 +54,11 @@ from gutree.domain.explore.sim.rules.movement import (
 from gutree.domain.explore.sim.rules.outcome import outcome
 from gutree.domain.explore.sim.rules.sense import sense
 from gutree.domain.explore.sim.state import C_DONE, C_TICK, ExploreState
+
+#: Draws taken ahead for a run of ticks that decides for the aliens, per alien (a
+#: decision takes one draw for each alien that needs a target; a run that would need more
+#: returns, and Python decides that one).
+DRAWS_AHEAD = 16
 
 
 @compiled
@@ -83,15 +99,21 @@ def run_ticks(  # type: ignore[no-untyped-def]
     pos, heading, hp, energy, alive, unit, target, formation, slot, move, cooldown,
     edge_dir, edge_wait, moves, hits, attacks, need, unseen, known, new_pending, died_pending,
     hp_uc, counters, p, polys_e, polys_a, post, n_e, max_ticks, skip_sense, stop_mask,
-    first, others, home, meta,
+    first, others, home, meta, group, mode, plan, draws, drawn,
 ):  # fmt: skip
     """Run up to ``max_ticks`` ticks; return at an event in ``stop_mask`` (before acting
     on that tick, so the caller decides and resumes with ``skip_sense=True``) or at the
     end of the trial (EV_DONE). ``first, others, home, meta``: the bodies' contact lists
     (:func:`~.rules.bodies.contact_scratch`), kept by the caller from call to call (they
     check themselves against the positions and the living, so a decision between two
-    calls, which moves no one, keeps them). Returns ``(event_bits, ticks_run, others)``
-    (``others`` grown when the lists needed more room)."""
+    calls, which moves no one, keeps them). ``plan``: the sides the loop decides itself
+    (:mod:`~gutree.domain.explore.baselines_kernel`; their events are left out of
+    ``stop_mask``), with ``draws``, the trial Generator's doubles drawn ahead for the
+    aliens, ``drawn[0]`` of them used (updated; a decision they do not cover returns
+    as an event in ``stop_mask`` does). A tick with an event in ``stop_mask`` returns
+    before any side decides, so the caller decides for both sides in their order.
+    Returns ``(event_bits, ticks_run, others)`` (``others`` grown when the lists needed
+    more room)."""
     ran = 0
     skip = skip_sense
     n_a = pos.shape[0] - n_e  # scratch buffers, allocated once a call
@@ -99,6 +121,7 @@ def run_ticks(  # type: ignore[no-untyped-def]
     now, start = np.zeros(max(n_e, 1), dtype=np.bool_), np.empty_like(pos)
     turn, turned = np.empty_like(pos), np.zeros(pos.shape[0], dtype=np.bool_)
     offsets, table = offsets_scratch(n_e)
+    perceived, needing = np.zeros((0, 0), dtype=np.bool_), np.zeros(0, dtype=np.int64)
     stop = 0  # the events that end the call before a tick (none: the ticks ran out)
     while ran < max_ticks and counters[C_DONE] == 0:
         if not skip:
@@ -107,6 +130,18 @@ def run_ticks(  # type: ignore[no-untyped-def]
             if ev & stop_mask:
                 stop = ev
                 break
+            aliens = ev & EV_ALIEN and plan[P_A_ON] > 0
+            if aliens:  # (who needs a target: an explorer decision does not change it)
+                perceived, needing = aliens_needing(pos, alive, target, n_e, plan)
+                if drawn[0] + needing.shape[0] > draws.shape[0]:
+                    stop = ev  # the draws ahead do not cover them: Python decides
+                    break
+            if ev & EV_EXPLORER and plan[P_E_ON] > 0:
+                decide_explorers(pos, hp, energy, alive, unit, group, target, move, formation,
+                                 counters, new_pending, died_pending, n_e, plan)  # fmt: skip
+            if aliens:
+                decide_aliens(pos, alive, target, mode, counters, n_e, plan, perceived,
+                              needing, draws, drawn)  # fmt: skip
         skip = False
         others = tick(pos, turn, turned, hp, energy, alive, unit, target, formation, slot, move,
                       cooldown, edge_dir, edge_wait, moves, hits, attacks, died_pending, hp_uc,
@@ -131,21 +166,43 @@ def run_state(
     skip_sense: bool,
     stop_mask: int,
     contacts: list[Any] | None = None,
+    plan: FloatArray | None = None,
+    rng: np.random.Generator | None = None,
 ) -> tuple[int, int]:
     """:func:`run_ticks` on the arrays of ``s`` (in place); ``post`` holds the aliens'
     posts (``(n_a, 2)``, their start positions); ``contacts``: the bodies' contact lists
     kept from call to call, ``[first, others, home, meta]`` of
-    :func:`~.rules.bodies.contact_scratch` (updated in place; fresh ones when None)."""
+    :func:`~.rules.bodies.contact_scratch` (updated in place; fresh ones when None).
+
+    ``plan``: the sides the loop decides itself (``baselines.loop_plan``; None: neither,
+    and ``stop_mask`` must then hold every event a policy answers); with the aliens
+    among them, ``rng`` is the trial's Generator: the loop's draws are taken from it
+    ahead and it is left where the draws used leave it (:func:`~..baselines_kernel.
+    draw_ahead`, :func:`~..baselines_kernel.give_back`)."""
     if contacts is None:
         contacts = list(contact_scratch(s.pos.shape[0]))
+    if plan is None:
+        plan = np.zeros(len(PLAN_SLOTS))
+    drawn = np.zeros(1, dtype=np.int64)
+    saved: dict[str, Any] | None = None
+    if plan[P_A_ON] > 0:
+        if rng is None or not draws_ahead_possible(rng):
+            raise ValueError("run_state: rng must be the trial's PCG64 Generator when the "
+                             "plan has the aliens decided in the loop")  # fmt: skip
+        saved, draws = draw_ahead(rng, DRAWS_AHEAD * s.n_aliens + 16)
+    else:
+        draws = np.zeros(0)
     first, others, home, meta = contacts
     ev, ran, contacts[1] = run_ticks(
         s.pos, s.heading, s.hp, s.energy, s.alive, s.unit, s.target, s.formation, s.slot,
         s.move, s.cooldown, s.edge_dir, s.edge_wait, s.moves, s.hits_received, s.attacks,
         s.need, s.unseen, s.known, s.new_pending, s.died_pending, s.hp_uc, s.counters, p,
         polys_e, polys_a, post,
-        s.n_explorers, max_ticks, skip_sense, stop_mask, first, others, home, meta,
+        s.n_explorers, max_ticks, skip_sense, stop_mask, first, others, home, meta, s.group,
+        s.mode, plan, draws, drawn,
     )  # fmt: skip
+    if saved is not None and rng is not None:
+        give_back(rng, saved, int(drawn[0]))
     return int(ev), int(ran)
 
 

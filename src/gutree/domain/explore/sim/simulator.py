@@ -1,7 +1,9 @@
 """`Simulator` and `run_trial`: one Explore trial, deterministic from its seed.
 
 The compiled loop (:mod:`.loop`) runs ticks until a side must decide (Algorithm 1's
-triggers) or the trial ends; only then does Python build a view and call the policy.
+triggers) or the trial ends; only then does Python build a view and call the policy. The
+baselines ``nearest`` (one group) and ``self`` are decided inside the loop itself, the
+same decisions bit for bit (:mod:`..baselines_kernel`; ``baselines.loop_plan`` says when).
 A simulator holds nothing but numpy arrays, a Generator and the policies, so it pickles
 mid-run and resumes with the same trajectory.
 """
@@ -13,7 +15,8 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from gutree.domain.explore import contract
+from gutree.domain.explore import baselines, contract
+from gutree.domain.explore.baselines_kernel import P_A_ON, P_E_ON, draws_ahead_possible
 from gutree.domain.explore.config import ExploreConfig
 from gutree.domain.explore.sim.loop import run_state
 from gutree.domain.explore.sim.mountains import mountain_polygons
@@ -113,6 +116,8 @@ class Simulator:
         #: the bodies' contact lists, kept from one run of ticks to the next (loop.run_state)
         self._contacts = list(contact_scratch(config.n_agents))
         self._skip_sense = False
+        self._plan = np.zeros(0)  # (set below: the sides the tick loop decides itself)
+        self._stop = EV_EXPLORER | EV_ALIEN
         self.needs_explorer_decision = False
         self.needs_alien_decision = False
         every = config.trace_every if trace_every is None else trace_every
@@ -125,6 +130,13 @@ class Simulator:
             alien_policy.reset(config, self.rng)
         if self._trace is not None:
             self._trace.frame(self.state)
+        self._plan = baselines.loop_plan(config, explorer_policy, alien_policy,
+                                         self._trace is not None)  # fmt: skip
+        if not draws_ahead_possible(self.rng):  # (a Generator given that cannot rewind)
+            self._plan[P_A_ON] = 0.0
+        self._stop = (0 if self._plan[P_E_ON] > 0 else EV_EXPLORER) | (
+            0 if self._plan[P_A_ON] > 0 else EV_ALIEN
+        )
 
     # ----------------------------------------------------------------- properties
     @property
@@ -162,8 +174,8 @@ class Simulator:
                 every = self._trace.every
                 chunk = min(chunk, every - self.tick % every)
             ev, ran = run_state(self.state, self._params, self._polys_e, self._polys_a,
-                                self._post, chunk, self._skip_sense,
-                                EV_EXPLORER | EV_ALIEN, self._contacts)  # fmt: skip
+                                self._post, chunk, self._skip_sense, self._stop,
+                                self._contacts, self._plan, self.rng)  # fmt: skip
             done_ticks += ran
             self._skip_sense = False
             if self._trace is not None and (self.tick % self._trace.every == 0 or self.done):
