@@ -94,7 +94,7 @@ def test_draws_that_run_short_hand_the_decision_to_python(
 ) -> None:
     config = ExploreConfig.for_teams(25, 25)
     slow = _play(config, PythonNearest(), PythonSelf(), 4)
-    monkeypatch.setattr(loop, "DRAWS_AHEAD", 0)  # 16 draws a run: most runs fall short
+    monkeypatch.setattr(simulator, "FIRST_DRAWS_AHEAD", 0)  # 25 draws first: runs fall short
     calls = _counting(monkeypatch)
     fast = _play(config, NearestExplorers(), SelfInterestedAliens(), 4)
     _same(fast, slow)

@@ -55,11 +55,6 @@ from gutree.domain.explore.sim.rules.outcome import outcome
 from gutree.domain.explore.sim.rules.sense import sense
 from gutree.domain.explore.sim.state import C_DONE, C_TICK, ExploreState
 
-#: Draws taken ahead for a run of ticks that decides for the aliens, per alien (a
-#: decision takes one draw for each alien that needs a target; a run that would need more
-#: returns, and Python decides that one).
-DRAWS_AHEAD = 16
-
 
 @compiled
 def tick(  # type: ignore[no-untyped-def]
@@ -168,6 +163,7 @@ def run_state(
     contacts: list[Any] | None = None,
     plan: FloatArray | None = None,
     rng: np.random.Generator | None = None,
+    ahead: int = 0,
 ) -> tuple[int, int]:
     """:func:`run_ticks` on the arrays of ``s`` (in place); ``post`` holds the aliens'
     posts (``(n_a, 2)``, their start positions); ``contacts``: the bodies' contact lists
@@ -176,9 +172,10 @@ def run_state(
 
     ``plan``: the sides the loop decides itself (``baselines.loop_plan``; None: neither,
     and ``stop_mask`` must then hold every event a policy answers); with the aliens
-    among them, ``rng`` is the trial's Generator: the loop's draws are taken from it
-    ahead and it is left where the draws used leave it (:func:`~..baselines_kernel.
-    draw_ahead`, :func:`~..baselines_kernel.give_back`)."""
+    among them, ``rng`` is the trial's Generator: ``ahead`` draws are taken from it
+    ahead (at least one per alien), and it is left where the draws used leave it
+    (:func:`~..baselines_kernel.draw_ahead`, :func:`~..baselines_kernel.give_back`). An
+    aliens' decision they do not cover returns as an event of ``stop_mask`` does."""
     if contacts is None:
         contacts = list(contact_scratch(s.pos.shape[0]))
     if plan is None:
@@ -189,7 +186,7 @@ def run_state(
         if rng is None or not draws_ahead_possible(rng):
             raise ValueError("run_state: rng must be the trial's PCG64 Generator when the "
                              "plan has the aliens decided in the loop")  # fmt: skip
-        saved, draws = draw_ahead(rng, DRAWS_AHEAD * s.n_aliens + 16)
+        saved, draws = draw_ahead(rng, max(ahead, s.n_aliens))
     else:
         draws = np.zeros(0)
     first, others, home, meta = contacts

@@ -58,6 +58,11 @@ from gutree.domain.explore.sim.trace import Trace, TraceRecorder
 from gutree.domain.explore.sim.world import initial_state
 
 RngLike = int | np.random.SeedSequence | np.random.Generator
+#: Draws taken ahead for the tick loop's first run, per alien, when it decides for the
+#: aliens (one a needing alien a decision: a 25v25 nearest-vs-self trial takes a few
+#: hundred); at most 4,096 plus one per alien, doubled after a run that fell short (the
+#: trial is the same whatever the number: a decision not covered is made in Python).
+FIRST_DRAWS_AHEAD = 32
 
 
 def make_rng(rng_or_seed: RngLike) -> np.random.Generator:
@@ -134,6 +139,8 @@ class Simulator:
                                          self._trace is not None)  # fmt: skip
         if not draws_ahead_possible(self.rng):  # (a Generator given that cannot rewind)
             self._plan[P_A_ON] = 0.0
+        #: the aliens' draws taken ahead for a run of ticks (doubled when a run fell short)
+        self._ahead = min(FIRST_DRAWS_AHEAD * config.n_aliens, 4096) + config.n_aliens
         self._stop = (0 if self._plan[P_E_ON] > 0 else EV_EXPLORER) | (
             0 if self._plan[P_A_ON] > 0 else EV_ALIEN
         )
@@ -175,7 +182,9 @@ class Simulator:
                 chunk = min(chunk, every - self.tick % every)
             ev, ran = run_state(self.state, self._params, self._polys_e, self._polys_a,
                                 self._post, chunk, self._skip_sense, self._stop,
-                                self._contacts, self._plan, self.rng)  # fmt: skip
+                                self._contacts, self._plan, self.rng, self._ahead)  # fmt: skip
+            if ev & EV_ALIEN and not ev & self._stop:  # the draws ahead fell short
+                self._ahead *= 2
             done_ticks += ran
             self._skip_sense = False
             if self._trace is not None and (self.tick % self._trace.every == 0 or self.done):
