@@ -232,17 +232,18 @@ def test_target_keys_are_the_rankers_keys() -> None:
 
 
 def test_the_draws_given_back_leave_the_generator_as_the_draws_used() -> None:
-    for used in (0, 1, 5, 40):
-        a = np.random.default_rng(7)
-        b = np.random.default_rng(7)
-        a.integers(0, 10, size=3)  # (leaves a buffered 32-bit half)
-        b.integers(0, 10, size=3)
-        saved, ahead = K.draw_ahead(a, 40)
-        assert np.array_equal(ahead[:used], b.random(used))
-        K.give_back(a, saved, used)
-        assert a.bit_generator.state == b.bit_generator.state
-        assert np.array_equal(a.integers(0, 10, size=9), b.integers(0, 10, size=9))
-        assert a.random() == b.random()
+    for bits, half in ((np.random.PCG64, True), (np.random.PCG64DXSM, False)):
+        for used in (0, 1, 5, 40):
+            a, b = np.random.Generator(bits(7)), np.random.Generator(bits(7))
+            if half:  # (leaves a buffered 32-bit half)
+                a.integers(0, 10, size=3)
+                b.integers(0, 10, size=3)
+            kept, ahead = K.draw_ahead(a, 40)
+            assert np.array_equal(ahead[:used], b.random(used))
+            K.give_back(a, kept, used, 40)
+            assert a.bit_generator.state == b.bit_generator.state
+            assert np.array_equal(a.integers(0, 10, size=9), b.integers(0, 10, size=9))
+            assert a.random() == b.random()
 
 
 def test_run_state_refuses_aliens_in_the_loop_without_the_generator() -> None:

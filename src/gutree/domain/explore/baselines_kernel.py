@@ -316,26 +316,29 @@ def draws_ahead_possible(rng: np.random.Generator) -> bool:
     return type(rng.bit_generator) in _ADVANCEABLE
 
 
-def draw_ahead(rng: np.random.Generator, n: int) -> tuple[dict[str, Any], FloatArray]:
-    """``n`` doubles of ``rng.random`` for the tick loop, and the generator's state before
-    them (:func:`give_back` rewinds to it)."""
-    saved = dict(rng.bit_generator.state)
-    return saved, rng.random(n)
+def draw_ahead(rng: np.random.Generator, n: int) -> tuple[tuple[int, int], FloatArray]:
+    """``n`` doubles of ``rng.random`` for the tick loop, and the generator's buffered 32-bit
+    half before them (``(has_uint32, uinteger)``: :func:`give_back` keeps it)."""
+    state = rng.bit_generator.state
+    return (int(state["has_uint32"]), int(state["uinteger"])), rng.random(n)
 
 
-def give_back(rng: np.random.Generator, saved: dict[str, Any], used: int) -> None:
-    """Put ``rng`` where ``used`` draws of ``rng.random`` from ``saved`` leave it: the state
-    restored and advanced ``used`` outputs (a double takes one), the buffered 32-bit half
-    kept (doubles never touch it; ``advance`` clears it)."""
+def give_back(rng: np.random.Generator, half: tuple[int, int], used: int, taken: int) -> None:
+    """Put ``rng``, from which :func:`draw_ahead` took ``taken`` doubles, where ``used``
+    draws of ``rng.random`` leave it: moved back by the ``taken - used`` outputs unused (a
+    double takes one; ``advance`` by a negative count goes back, the generator being a
+    linear congruential one), with the buffered 32-bit half ``half`` of before (doubles
+    never touch it; ``advance`` clears it)."""
     bits = rng.bit_generator
     if not isinstance(bits, _ADVANCEABLE):
         raise ValueError(f"give_back: rng must draw from PCG64 or PCG64DXSM, got "
                          f"{type(bits).__name__}")  # fmt: skip
-    bits.state = cast(Any, saved)
-    if used > 0:
-        bits.advance(used)
+    if used == taken:
+        return
+    bits.advance(used - taken)
+    if half[0]:
         state = dict(bits.state)
-        state["has_uint32"], state["uinteger"] = saved["has_uint32"], saved["uinteger"]
+        state["has_uint32"], state["uinteger"] = half
         bits.state = cast(Any, state)
 
 

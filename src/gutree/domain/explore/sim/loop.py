@@ -173,20 +173,22 @@ def run_state(
     ``plan``: the sides the loop decides itself (``baselines.loop_plan``; None: neither,
     and ``stop_mask`` must then hold every event a policy answers); with the aliens
     among them, ``rng`` is the trial's Generator: ``ahead`` draws are taken from it
-    ahead (at least one per alien), and it is left where the draws used leave it
-    (:func:`~..baselines_kernel.draw_ahead`, :func:`~..baselines_kernel.give_back`). An
-    aliens' decision they do not cover returns as an event of ``stop_mask`` does."""
+    ahead (at least one an alien, at most one an alien and tick), and it is left where
+    the draws used leave it (:func:`~..baselines_kernel.draw_ahead`,
+    :func:`~..baselines_kernel.give_back`). An aliens' decision they do not cover returns
+    as an event of ``stop_mask`` does."""
     if contacts is None:
         contacts = list(contact_scratch(s.pos.shape[0]))
     if plan is None:
         plan = np.zeros(len(PLAN_SLOTS))
     drawn = np.zeros(1, dtype=np.int64)
-    saved: dict[str, Any] | None = None
+    half: tuple[int, int] | None = None
     if plan[P_A_ON] > 0:
         if rng is None or not draws_ahead_possible(rng):
             raise ValueError("run_state: rng must be the trial's PCG64 Generator when the "
                              "plan has the aliens decided in the loop")  # fmt: skip
-        saved, draws = draw_ahead(rng, max(ahead, s.n_aliens))
+        n_a = s.n_aliens  # (a tick takes at most one draw an alien)
+        half, draws = draw_ahead(rng, min(max(ahead, n_a), max(max_ticks, 1) * n_a))
     else:
         draws = np.zeros(0)
     first, others, home, meta = contacts
@@ -198,8 +200,8 @@ def run_state(
         s.n_explorers, max_ticks, skip_sense, stop_mask, first, others, home, meta, s.group,
         s.mode, plan, draws, drawn,
     )  # fmt: skip
-    if saved is not None and rng is not None:
-        give_back(rng, saved, int(drawn[0]))
+    if half is not None and rng is not None:
+        give_back(rng, half, int(drawn[0]), draws.shape[0])
     return int(ev), int(ran)
 
 
