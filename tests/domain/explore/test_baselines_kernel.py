@@ -4,6 +4,7 @@ policies: the same trials bit for bit, the same draws from the trial's Generator
 from __future__ import annotations
 
 import copy
+import pickle
 from typing import Any
 
 import numpy as np
@@ -13,7 +14,8 @@ from gutree.domain.explore import ExploreConfig, NearestExplorers, SelfIntereste
 from gutree.domain.explore import baselines_kernel as K
 from gutree.domain.explore.baselines import loop_plan
 from gutree.domain.explore.sim import loop, simulator
-from gutree.domain.explore.sim.state import C_E_ENERGY
+from gutree.domain.explore.sim.params import EV_ALIEN, EV_EXPLORER
+from gutree.domain.explore.sim.state import C_A_DECISIONS, C_E_ENERGY
 from gutree.domain.explore.targeting import RULES, pairwise_distances, rule_keys
 
 
@@ -246,10 +248,28 @@ def test_the_draws_given_back_leave_the_generator_as_the_draws_used() -> None:
             assert a.random() == b.random()
 
 
-def test_run_state_refuses_aliens_in_the_loop_without_the_generator() -> None:
-    config = ExploreConfig.for_teams(5, 5)
+def test_run_state_without_draws_returns_at_the_aliens_decision() -> None:
+    config = ExploreConfig.for_teams(8, 8)
     sim = Simulator(config, None, None, 0)
     plan = loop_plan(config, None, SelfInterestedAliens(), False)
-    with pytest.raises(ValueError, match="rng"):
-        loop.run_state(sim.state, sim._params, sim._polys_e, sim._polys_a, sim._post, 10,
-                       False, 0, None, plan, None)  # fmt: skip
+    for _ in range(200):
+        ev, _ = loop.run_state(sim.state, sim._params, sim._polys_e, sim._polys_a, sim._post,
+                               5000, False, EV_EXPLORER, None, plan)  # fmt: skip
+        if ev & EV_ALIEN or sim.done:
+            break
+        sim.apply_explorer_orders(NearestExplorers().decide(sim.explorer_view(), sim.rng))
+    assert ev & EV_ALIEN and sim.state.counters[C_A_DECISIONS] == 0  # (Python decides it)
+
+
+def test_the_rng_read_mid_trial_is_where_the_draws_used_leave_it() -> None:
+    config = ExploreConfig.for_teams(25, 25)
+    fast = Simulator(config, NearestExplorers(), SelfInterestedAliens(), 6)
+    slow = Simulator(config, PythonNearest(), PythonSelf(), 6)
+    for ticks in (300, 700, 1500):
+        fast.step(ticks, stop_at_decision=False)
+        slow.step(ticks, stop_at_decision=False)
+        assert fast.result() == slow.result()
+        assert fast.rng.random() == slow.rng.random()  # (a draw in between: both take it)
+    twin = pickle.loads(pickle.dumps(fast))  # (mid-trial, draws lent again)
+    fast.run(), twin.run(), slow.run()
+    assert fast.result() == twin.result() == slow.result()

@@ -25,6 +25,7 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from gutree._jit import compiled
 from gutree.domain.explore.baselines_kernel import (
@@ -34,9 +35,6 @@ from gutree.domain.explore.baselines_kernel import (
     aliens_needing,
     decide_aliens,
     decide_explorers,
-    draw_ahead,
-    draws_ahead_possible,
-    give_back,
 )
 from gutree.domain.explore.codes import FloatArray
 from gutree.domain.explore.sim.params import EV_ALIEN, EV_DONE, EV_EXPLORER
@@ -162,8 +160,8 @@ def run_state(
     stop_mask: int,
     contacts: list[Any] | None = None,
     plan: FloatArray | None = None,
-    rng: np.random.Generator | None = None,
-    ahead: int = 0,
+    draws: FloatArray | None = None,
+    drawn: npt.NDArray[np.int64] | None = None,
 ) -> tuple[int, int]:
     """:func:`run_ticks` on the arrays of ``s`` (in place); ``post`` holds the aliens'
     posts (``(n_a, 2)``, their start positions); ``contacts``: the bodies' contact lists
@@ -171,26 +169,19 @@ def run_state(
     :func:`~.rules.bodies.contact_scratch` (updated in place; fresh ones when None).
 
     ``plan``: the sides the loop decides itself (``baselines.loop_plan``; None: neither,
-    and ``stop_mask`` must then hold every event a policy answers); with the aliens
-    among them, ``rng`` is the trial's Generator: ``ahead`` draws are taken from it
-    ahead (at least one an alien, at most one an alien and tick), and it is left where
-    the draws used leave it (:func:`~..baselines_kernel.draw_ahead`,
-    :func:`~..baselines_kernel.give_back`). An aliens' decision they do not cover returns
-    as an event of ``stop_mask`` does."""
+    and ``stop_mask`` must then hold every event a policy answers); ``draws``: the trial
+    Generator's doubles drawn ahead for the aliens' decisions, ``drawn[0]`` of them used
+    (updated in place; the simulator lends and settles them,
+    :func:`~..baselines_kernel.draw_ahead`); an aliens' decision they do not cover (none,
+    when None) returns as an event of ``stop_mask`` does."""
     if contacts is None:
         contacts = list(contact_scratch(s.pos.shape[0]))
     if plan is None:
         plan = np.zeros(len(PLAN_SLOTS))
-    drawn = np.zeros(1, dtype=np.int64)
-    half: tuple[int, int] | None = None
-    if plan[P_A_ON] > 0:
-        if rng is None or not draws_ahead_possible(rng):
-            raise ValueError("run_state: rng must be the trial's PCG64 Generator when the "
-                             "plan has the aliens decided in the loop")  # fmt: skip
-        n_a = s.n_aliens  # (a tick takes at most one draw an alien)
-        half, draws = draw_ahead(rng, min(max(ahead, n_a), max(max_ticks, 1) * n_a))
-    else:
+    if draws is None:
         draws = np.zeros(0)
+    if drawn is None:
+        drawn = np.zeros(1, dtype=np.int64)
     first, others, home, meta = contacts
     ev, ran, contacts[1] = run_ticks(
         s.pos, s.heading, s.hp, s.energy, s.alive, s.unit, s.target, s.formation, s.slot,
@@ -200,8 +191,6 @@ def run_state(
         s.n_explorers, max_ticks, skip_sense, stop_mask, first, others, home, meta, s.group,
         s.mode, plan, draws, drawn,
     )  # fmt: skip
-    if half is not None and rng is not None:
-        give_back(rng, half, int(drawn[0]), draws.shape[0])
     return int(ev), int(ran)
 
 

@@ -16,7 +16,13 @@ import numpy as np
 import numpy.typing as npt
 
 from gutree.domain.explore import baselines, contract
-from gutree.domain.explore.baselines_kernel import P_A_ON, P_E_ON, draws_ahead_possible
+from gutree.domain.explore.baselines_kernel import (
+    P_A_ON,
+    P_E_ON,
+    draw_ahead,
+    draws_ahead_possible,
+    give_back,
+)
 from gutree.domain.explore.config import ExploreConfig
 from gutree.domain.explore.sim.loop import run_state
 from gutree.domain.explore.sim.mountains import mountain_polygons
@@ -58,10 +64,10 @@ from gutree.domain.explore.sim.trace import Trace, TraceRecorder
 from gutree.domain.explore.sim.world import initial_state
 
 RngLike = int | np.random.SeedSequence | np.random.Generator
-#: Draws taken ahead for the tick loop's first run, per alien, when it decides for the
-#: aliens (one a needing alien a decision: a 25v25 nearest-vs-self trial takes a few
-#: hundred); at most 4,096 plus one per alien, doubled after a run that fell short (the
-#: trial is the same whatever the number: a decision not covered is made in Python).
+#: Draws lent to the tick loop at first, per alien, when it decides for the aliens (one
+#: a needing alien a decision: a 25v25 nearest-vs-self trial takes a few hundred); at
+#: most 4,096 plus one per alien, doubled after they fell short (the trial is the same
+#: whatever the number: a decision they do not cover is made in Python).
 FIRST_DRAWS_AHEAD = 32
 
 
@@ -107,7 +113,12 @@ class Simulator:
         trace_every: int | None = None,
     ) -> None:
         self.config = config
-        self.rng = make_rng(rng_or_seed)
+        self._rng = make_rng(rng_or_seed)
+        # the aliens' draws lent to the tick loop (taken ahead from the Generator, given
+        # back unused when Python needs it: the rng property); none lent yet
+        self._half: tuple[int, int] | None = None
+        self._draws = np.zeros(0)
+        self._drawn = np.zeros(1, dtype=np.int64)
         self.state: ExploreState = initial_state(config, self.rng)
         self.explorer_policy = explorer_policy
         self.alien_policy = alien_policy
@@ -139,13 +150,34 @@ class Simulator:
                                          self._trace is not None)  # fmt: skip
         if not draws_ahead_possible(self.rng):  # (a Generator given that cannot rewind)
             self._plan[P_A_ON] = 0.0
-        #: the aliens' draws taken ahead for a run of ticks (doubled when a run fell short)
+        #: the aliens' draws lent to the loop at once (doubled when they fell short)
         self._ahead = min(FIRST_DRAWS_AHEAD * config.n_aliens, 4096) + config.n_aliens
         self._stop = (0 if self._plan[P_E_ON] > 0 else EV_EXPLORER) | (
             0 if self._plan[P_A_ON] > 0 else EV_ALIEN
         )
 
     # ----------------------------------------------------------------- properties
+    @property
+    def rng(self) -> np.random.Generator:
+        """The trial's Generator, where the draws made so far leave it (the draws lent to
+        the tick loop and not used are given back first: :meth:`_settle`)."""
+        self._settle()
+        return self._rng
+
+    def _lend(self) -> None:
+        """Draws for the aliens' decisions in the tick loop, taken ahead (if it makes them
+        and none are lent)."""
+        if self._half is None and self._plan[P_A_ON] > 0:
+            self._half, self._draws = draw_ahead(self._rng, self._ahead)
+            self._drawn[0] = 0
+
+    def _settle(self) -> None:
+        """Give the lent draws the loop has not used back to the Generator."""
+        if self._half is not None:
+            give_back(self._rng, self._half, int(self._drawn[0]), self._draws.shape[0])
+            self._half, self._draws = None, np.zeros(0)
+            self._drawn[0] = 0
+
     @property
     def done(self) -> bool:
         """The trial has ended (won, all explorers dead, or step limit)."""
@@ -180,10 +212,12 @@ class Simulator:
             if self._trace is not None:
                 every = self._trace.every
                 chunk = min(chunk, every - self.tick % every)
+            self._lend()
             ev, ran = run_state(self.state, self._params, self._polys_e, self._polys_a,
                                 self._post, chunk, self._skip_sense, self._stop,
-                                self._contacts, self._plan, self.rng, self._ahead)  # fmt: skip
-            if ev & EV_ALIEN and not ev & self._stop:  # the draws ahead fell short
+                                self._contacts, self._plan, self._draws, self._drawn)  # fmt: skip
+            if ev & EV_ALIEN and not ev & self._stop:  # the lent draws fell short
+                self._settle()
                 self._ahead *= 2
             done_ticks += ran
             self._skip_sense = False
