@@ -118,6 +118,28 @@ def test_a_generator_that_cannot_rewind_decides_the_aliens_in_python(
     _same(fast, _play(config, PythonNearest(), PythonSelf(), mt()))
 
 
+def test_a_policy_replaced_between_steps_decides_from_then_on() -> None:
+    config = ExploreConfig.for_teams(20, 20)
+    decided: list[int] = []
+
+    class Counting(NearestExplorers):
+        def decide(self, view: Any, rng: np.random.Generator) -> Any:
+            decided.append(view.tick)
+            return super().decide(view, rng)
+
+    sim = Simulator(config, NearestExplorers(), SelfInterestedAliens(), 2)
+    twin = Simulator(config, PythonNearest(), PythonSelf(), 2)
+    for s in (sim, twin):
+        s.step(400, stop_at_decision=False)
+    sim.explorer_policy, twin.explorer_policy = Counting(), Counting()
+    sim.alien_policy = PythonSelf()
+    sim.run()
+    n = len(decided)
+    twin.run()
+    assert n > 0 and decided[:n] == decided[n:]  # the new policy decided every time after
+    _same(sim, twin)
+
+
 def test_a_trace_keeps_the_explorers_decisions_in_python() -> None:
     config = ExploreConfig.for_teams(15, 15)
     plan = loop_plan(config, NearestExplorers(), SelfInterestedAliens(), True)

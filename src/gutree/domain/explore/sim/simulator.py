@@ -146,15 +146,10 @@ class Simulator:
             alien_policy.reset(config, self.rng)
         if self._trace is not None:
             self._trace.frame(self.state)
-        self._plan = baselines.loop_plan(config, explorer_policy, alien_policy,
-                                         self._trace is not None)  # fmt: skip
-        if not draws_ahead_possible(self.rng):  # (a Generator given that cannot rewind)
-            self._plan[P_A_ON] = 0.0
         #: the aliens' draws lent to the loop at once (doubled when they fell short)
         self._ahead = min(FIRST_DRAWS_AHEAD * config.n_aliens, 4096) + config.n_aliens
-        self._stop = (0 if self._plan[P_E_ON] > 0 else EV_EXPLORER) | (
-            0 if self._plan[P_A_ON] > 0 else EV_ALIEN
-        )
+        self._planned: tuple[Any, Any] = (None, None)
+        self._replan()
 
     # ----------------------------------------------------------------- properties
     @property
@@ -163,6 +158,20 @@ class Simulator:
         the tick loop and not used are given back first: :meth:`_settle`)."""
         self._settle()
         return self._rng
+
+    def _replan(self) -> None:
+        """Which sides the tick loop decides itself (``baselines.loop_plan``), for the
+        policies in place now (a caller may replace them between steps), and the events
+        it must return for."""
+        self._settle()
+        e, a = self.explorer_policy, self.alien_policy
+        self._plan = baselines.loop_plan(self.config, e, a, self._trace is not None)
+        if not draws_ahead_possible(self._rng):  # (a Generator given that cannot rewind)
+            self._plan[P_A_ON] = 0.0
+        self._stop = (0 if self._plan[P_E_ON] > 0 else EV_EXPLORER) | (
+            0 if self._plan[P_A_ON] > 0 else EV_ALIEN
+        )
+        self._planned = (e, a)
 
     def _lend(self) -> None:
         """Draws for the aliens' decisions in the tick loop, taken ahead (if it makes them
@@ -212,6 +221,10 @@ class Simulator:
             if self._trace is not None:
                 every = self._trace.every
                 chunk = min(chunk, every - self.tick % every)
+            if self.explorer_policy is not self._planned[0] or (
+                self.alien_policy is not self._planned[1]
+            ):
+                self._replan()  # (a policy was replaced)
             self._lend()
             ev, ran = run_state(self.state, self._params, self._polys_e, self._polys_a,
                                 self._post, chunk, self._skip_sense, self._stop,
