@@ -16,6 +16,7 @@ from gutree.domain.explore.baselines import loop_plan
 from gutree.domain.explore.sim import loop, simulator
 from gutree.domain.explore.sim.params import EV_ALIEN, EV_EXPLORER
 from gutree.domain.explore.sim.state import C_A_DECISIONS, C_E_ENERGY
+from gutree.domain.explore.sim.sums import numpy_sum
 from gutree.domain.explore.targeting import RULES, pairwise_distances, rule_keys
 
 
@@ -167,9 +168,9 @@ def test_numpy_sum_is_numpys_sum(n: int) -> None:
     rng = np.random.default_rng(n)
     for scale in (1e-3, 1.0, 1e4):
         x = rng.random(n) * scale
-        assert 0.0 + K.numpy_sum(x, 0, n) == x.sum()
+        assert 0.0 + numpy_sum(x, 0, n) == x.sum()
         if n > 4:
-            assert K.numpy_sum(x, 2, n - 4) == x[2 : n - 2].sum()
+            assert numpy_sum(x, 2, n - 4) == x[2 : n - 2].sum()
 
 
 def test_numpy_sum_fails_a_plain_running_sum() -> None:

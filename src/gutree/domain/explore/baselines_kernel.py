@@ -8,7 +8,7 @@ runs most, :class:`~.baselines.NearestExplorers` (one group, any targeting rule)
 :class:`~.baselines.SelfInterestedAliens`, the loop makes the decision itself
 (:func:`decide_explorers`, :func:`decide_aliens`): the same orders from the same state,
 with the float operations of the views, the policies and the orders' application in
-their order (numpy's sums included: :func:`numpy_sum`), and the same draws from the
+their order (numpy's sums included: :func:`~.sim.sums.numpy_sum`), and the same draws from the
 trial's Generator, so a trial is the same bit for bit either way
 (``tests/domain/explore/test_baselines_kernel.py`` runs trials both ways). What a
 decision costs in Python is mostly the interpreter coming back cold to the view, the
@@ -33,14 +33,13 @@ import numpy.typing as npt
 from gutree._jit import compiled
 from gutree.domain.explore.codes import ADVANCE, DEPENDENT, INDEPENDENT
 from gutree.domain.explore.sim.perception import _within, neighbour_lists
-from gutree.domain.explore.sim.rules.units import formation_units, put_explorer_orders
-from gutree.domain.explore.sim.state import (
-    C_A_DECISIONS,
-    C_A_EVENT,
-    C_COMM,
-    C_E_ENERGY,
-    C_E_EVENT,
+from gutree.domain.explore.sim.rules.units import (
+    charge_communication,
+    formation_units,
+    put_alien_orders,
+    put_explorer_orders,
 )
+from gutree.domain.explore.sim.state import C_A_EVENT, C_E_EVENT
 from gutree.domain.explore.targeting import LOWEST, LOWEST_HP, NEAREST
 
 FloatArray = npt.NDArray[np.float64]
@@ -55,68 +54,6 @@ PLAN_SLOTS: tuple[str, ...] = (
 )  # fmt: skip
 (P_E_ON, P_RULE, P_FORMATION, P_COMM, P_SENSE, P_SENSE2, P_COMM_COST, P_A_GAMMA, P_A_ON,
  P_DEPENDENT, P_ENGAGE2, P_NEIGHBOUR2) = range(len(PLAN_SLOTS))  # fmt: skip
-
-
-@compiled
-def _block_sum(a, lo, n):  # type: ignore[no-untyped-def]
-    """numpy's sum of a run of at most 128 values: in order below 8, else eight partial
-    sums (every eighth value each), combined pairwise, then the rest in order."""
-    if n < 8:
-        res = -0.0
-        for i in range(lo, lo + n):
-            res += a[i]
-        return res
-    r0, r1, r2, r3 = a[lo], a[lo + 1], a[lo + 2], a[lo + 3]
-    r4, r5, r6, r7 = a[lo + 4], a[lo + 5], a[lo + 6], a[lo + 7]
-    i = 8
-    while i < n - n % 8:
-        j = lo + i
-        r0, r1, r2, r3 = r0 + a[j], r1 + a[j + 1], r2 + a[j + 2], r3 + a[j + 3]
-        r4, r5, r6, r7 = r4 + a[j + 4], r5 + a[j + 5], r6 + a[j + 6], r7 + a[j + 7]
-        i += 8
-    res = ((r0 + r1) + (r2 + r3)) + ((r4 + r5) + (r6 + r7))
-    while i < n:
-        res += a[lo + i]
-        i += 1
-    return res
-
-
-@compiled
-def numpy_sum(a, lo, n):  # type: ignore[no-untyped-def]
-    """``a[lo:lo + n].sum()`` as numpy sums a contiguous float64 run: its pairwise
-    summation (:func:`_block_sum` up to 128 values; above, the sum of the two halves, the
-    first a multiple of 8 long), so the total is the same float
-    (``tests/domain/explore/test_baselines_kernel.py`` checks it against numpy). The
-    halving is walked with a stack, not by recursion: numba's cache of a recursive
-    function called from another crashed when loaded (numba 0.68)."""
-    if n <= 128:
-        return _block_sum(a, lo, n)
-    starts, sizes = np.empty(64, dtype=np.int64), np.empty(64, dtype=np.int64)
-    stage, sums = np.zeros(64, dtype=np.int64), np.empty(64)
-    top, held = 0, 0
-    starts[0], sizes[0] = lo, n
-    while top >= 0:
-        start, size = starts[top], sizes[top]
-        if size <= 128:
-            sums[held] = _block_sum(a, start, size)
-            held += 1
-            top -= 1
-            continue
-        half = size // 2
-        half -= half % 8
-        if stage[top] == 0:  # the first half next
-            stage[top] = 1
-            top += 1
-            starts[top], sizes[top], stage[top] = start, half, 0
-        elif stage[top] == 1:  # then the second
-            stage[top] = 2
-            top += 1
-            starts[top], sizes[top], stage[top] = start + half, size - half, 0
-        else:  # both done: their sum, in that order
-            sums[held - 2] = sums[held - 2] + sums[held - 1]
-            held -= 1
-            top -= 1
-    return sums[0]
 
 
 @compiled
@@ -186,8 +123,8 @@ def decide_explorers(  # type: ignore[no-untyped-def]
     (``Simulator._serve`` and ``apply_explorer_orders``): the living explorers engage
     :func:`nearest_target` in the plan's formation, advancing (Patrol, no target when it
     is -1), group 0; the decision counted, the formation units fixed, each living
-    explorer with energy charged the plan's communication rounds (numpy's
-    ``maximum(0, e - rounds * cost)``; the energy spent summed as numpy sums it)."""
+    explorer charged the plan's communication rounds (:func:`~.sim.rules.units.
+    charge_communication`, as ``apply_explorer_orders`` charges them)."""
     counters[C_E_EVENT] = 0.0
     t = nearest_target(int(plan[P_RULE]), pos, hp, energy, alive, n_e, plan[P_SENSE2],
                        plan[P_A_GAMMA])  # fmt: skip
@@ -196,28 +133,16 @@ def decide_explorers(  # type: ignore[no-untyped-def]
     o_target = np.full(n_e, -1, dtype=np.int64)
     o_group = np.zeros(n_e, dtype=np.int64)
     o_move = np.full(n_e, ADVANCE, dtype=np.int64)
-    talks = False
+    o_comm = np.zeros(n_e, dtype=np.int64)
     for i in range(n_e):
-        talks = talks or (alive[i] and comm != 0)
+        o_comm[i] = comm if alive[i] else 0
         if t >= 0:
             o_formation[i] = int(plan[P_FORMATION])
             o_target[i] = t if alive[i] else -1
     put_explorer_orders(group, target, move, formation, n_e, o_formation, o_target, o_group,
                         o_move, alive, counters, new_pending, died_pending)  # fmt: skip
     formation_units(pos, alive, group, target, move, n_e, plan[P_SENSE], unit)
-    if talks:
-        cost = plan[P_COMM_COST]
-        spent = np.empty(n_e)
-        rounds = 0
-        for i in range(n_e):
-            r = comm if alive[i] and energy[i] > 0 else 0
-            x = energy[i] - r * cost
-            after = 0.0 if x < 0.0 else x  # (numpy's maximum(0.0, x): x when equal)
-            spent[i] = energy[i] - after
-            energy[i] = after
-            rounds += r
-        counters[C_E_ENERGY] += 0.0 + numpy_sum(spent, 0, n_e)
-        counters[C_COMM] += float(rounds)
+    charge_communication(alive, energy, o_comm, plan[P_COMM_COST], counters, n_e)
 
 
 @compiled
@@ -300,10 +225,7 @@ def decide_aliens(  # type: ignore[no-untyped-def]
     new_target, new_mode = current.copy(), mode[n_e:].copy()
     choose_targets(needing, draws[first : first + m], plan[P_DEPENDENT], perceived, a_pos,
                    pos[:n_e], current, indptr, indices, new_target, new_mode)  # fmt: skip
-    target[n_e:] = new_target
-    mode[n_e:] = new_mode
-    counters[C_A_DECISIONS] += 1.0
-    counters[C_A_EVENT] = 0.0
+    put_alien_orders(target, mode, n_e, new_target, new_mode, counters)
 
 
 #: Bit generators whose ``advance`` is as many doubles drawn (one 64-bit output each).
@@ -343,5 +265,5 @@ def give_back(rng: np.random.Generator, half: tuple[int, int], used: int, taken:
 
 
 __all__ = ["PLAN_SLOTS", "aliens_needing", "choose_targets", "decide_aliens", "decide_explorers",
-           "draw_ahead", "draws_ahead_possible", "give_back", "numpy_sum",
+           "draw_ahead", "draws_ahead_possible", "give_back",
            "target_keys"]  # fmt: skip

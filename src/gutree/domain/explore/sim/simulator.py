@@ -36,7 +36,12 @@ from gutree.domain.explore.sim.params import (
 from gutree.domain.explore.sim.perception import alien_view, explorer_view
 from gutree.domain.explore.sim.result import TrialResult
 from gutree.domain.explore.sim.rules.bodies import contact_scratch
-from gutree.domain.explore.sim.rules.units import formation_units, put_explorer_orders
+from gutree.domain.explore.sim.rules.units import (
+    charge_communication,
+    formation_units,
+    put_alien_orders,
+    put_explorer_orders,
+)
 from gutree.domain.explore.sim.state import (
     C_A_ATTACKS,
     C_A_DECISIONS,
@@ -328,13 +333,8 @@ class Simulator:
                             s.new_pending, s.died_pending)  # fmt: skip
         formation_units(s.pos, s.alive, s.group, s.target, s.move, n_e,
                         c.explorer_sensing_range, s.unit)  # fmt: skip
-        if orders.comm_rounds.any():  # (no rounds: nothing to charge; the env's default)
-            talk = s.alive[:n_e] & (s.energy[:n_e] > 0)
-            rounds = np.where(talk, orders.comm_rounds, 0)
-            new_e = np.maximum(0.0, s.energy[:n_e] - rounds * c.communication_cost)
-            s.counters[C_E_ENERGY] += float((s.energy[:n_e] - new_e).sum())
-            s.energy[:n_e] = new_e
-            s.counters[C_COMM] += float(rounds.sum())
+        charge_communication(s.alive, s.energy, orders.comm_rounds, c.communication_cost,
+                             s.counters, n_e)  # fmt: skip
         self.needs_explorer_decision = False
         if self._trace is not None:
             self._trace.decision(s, _knowledge(self.explorer_policy))
@@ -344,10 +344,7 @@ class Simulator:
         s = self.state
         n_e = s.n_explorers
         orders.validate(s.n_aliens, n_e)
-        s.target[n_e:] = orders.target
-        s.mode[n_e:] = orders.mode
-        s.counters[C_A_DECISIONS] += 1.0
-        s.counters[C_A_EVENT] = 0.0
+        put_alien_orders(s.target, s.mode, n_e, orders.target, orders.mode, s.counters)
         self.needs_alien_decision = False
 
     # -------------------------------------------------------------------- results

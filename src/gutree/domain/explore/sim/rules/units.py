@@ -17,13 +17,18 @@ from gutree.domain.explore.codes import ADVANCE, ATTACK, DEFEND, IntArray
 from gutree.domain.explore.sim.grid import build, gather, one_cell, scratch
 from gutree.domain.explore.sim.perception import in_range
 from gutree.domain.explore.sim.state import (
+    C_A_DECISIONS,
+    C_A_EVENT,
     C_ATTACK_ORDERS,
+    C_COMM,
     C_DECISIONS,
     C_DEFEND_ORDERS,
+    C_E_ENERGY,
     C_E_EVENT,
     C_LAST_DEC,
     C_TICK,
 )
+from gutree.domain.explore.sim.sums import numpy_sum
 
 
 @compiled
@@ -96,7 +101,8 @@ def engaged_by_formation(alive, target, formation, n_e):  # type: ignore[no-unty
     return attack, defend
 
 
-__all__ = ["engaged_by_formation", "formation_units"]
+__all__ = ["charge_communication", "engaged_by_formation", "formation_units", "put_alien_orders",
+           "put_explorer_orders"]  # fmt: skip
 
 
 @compiled
@@ -122,3 +128,39 @@ def put_explorer_orders(  # type: ignore[no-untyped-def]
     counters[C_E_EVENT] = 0.0
     new_pending[:] = False
     died_pending[:] = False
+
+
+@compiled
+def charge_communication(alive, energy, comm_rounds, cost, counters, n_e):  # type: ignore[no-untyped-def]
+    """The communication rounds of an explorer decision charged (the rest of
+    ``Simulator.apply_explorer_orders``; nothing when no explorer has a round): each living
+    explorer with energy left pays its rounds times ``cost``, its energy floored at 0 as
+    numpy's ``maximum(0.0, e - rounds * cost)`` floors it (``e - rounds * cost`` itself when
+    equal), the energy spent counted, summed as numpy sums it (:func:`..sums.numpy_sum`),
+    and the rounds."""
+    talks = False
+    for i in range(n_e):
+        talks = talks or comm_rounds[i] != 0
+    if not talks:
+        return
+    spent = np.empty(n_e)
+    rounds = 0
+    for i in range(n_e):
+        r = comm_rounds[i] if alive[i] and energy[i] > 0 else 0
+        x = energy[i] - r * cost
+        after = 0.0 if x < 0.0 else x
+        spent[i] = energy[i] - after
+        energy[i] = after
+        rounds += r
+    counters[C_E_ENERGY] += 0.0 + numpy_sum(spent, 0, n_e)
+    counters[C_COMM] += float(rounds)
+
+
+@compiled
+def put_alien_orders(target, mode, n_e, o_target, o_mode, counters):  # type: ignore[no-untyped-def]
+    """``Simulator.apply_alien_orders`` after its checks: the orders written into the
+    aliens' rows, the decision counted, the aliens' event cleared."""
+    target[n_e:] = o_target
+    mode[n_e:] = o_mode
+    counters[C_A_DECISIONS] += 1.0
+    counters[C_A_EVENT] = 0.0
