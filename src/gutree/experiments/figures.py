@@ -17,6 +17,7 @@ from gutree.experiments import agreement as agr
 from gutree.experiments import metrics as m
 from gutree.experiments import paper
 from gutree.experiments.calibration.objective import attack_share
+from gutree.experiments.figure_save import save_figure
 from gutree.experiments.summary import experiment_of, group_by_cell
 from gutree.experiments.trial import Record
 from gutree.policies import registry
@@ -71,34 +72,6 @@ def _order(labels: Sequence[str], name: str) -> tuple[int, str]:
     return (keys.index(name) if name in keys else len(keys), name)
 
 
-def _save(fig: object, out_dir: Path, name: str) -> list[Path]:
-    """PNG and SVG, cut to what is drawn (the tight box of ``bbox_inches="tight"``, padded
-    0.1 in: no label is clipped, however long). The box is measured once, at the PNG's
-    dpi, and given to both files: ``"tight"`` would lay the figure out again for each."""
-    out_dir.mkdir(parents=True, exist_ok=True)
-    paths = [out_dir / f"{name}.png", out_dir / f"{name}.svg"]
-    box = _tight_box(fig, PNG_DPI)
-    fig.savefig(paths[0], dpi=PNG_DPI, metadata={"Software": None}, bbox_inches=box)  # type: ignore[attr-defined]
-    fig.savefig(paths[1], metadata={"Date": None}, bbox_inches=box)  # type: ignore[attr-defined]
-    return paths
-
-
-#: Resolution of the PNG figures.
-PNG_DPI = 110
-
-
-def _tight_box(fig: Any, dpi: float) -> Any:
-    """The figure's drawn extent in inches at ``dpi``, padded 0.1 in (what savefig's
-    ``bbox_inches="tight", pad_inches=0.1`` computes), from one layout pass."""
-    own = fig.get_dpi()
-    fig.set_dpi(dpi)
-    try:
-        fig.draw_without_rendering()
-        return fig.get_tightbbox(fig.canvas.get_renderer()).padded(0.1)
-    finally:
-        fig.set_dpi(own)
-
-
 def tick_labels(groups: Sequence[tuple[str, Sequence[float]]]) -> list[str]:
     """A box's label with its n (the values it is drawn from) on a second line."""
     return [f"{label}\nn={len(vals)}" for label, vals in groups]
@@ -144,9 +117,9 @@ def box_panels(
     if footnote:
         fig.text(0.5, 0.01, footnote, ha="center", va="bottom", fontsize=7)
     # Fixed margins instead of tight_layout (one draw pass less); the saved figure is cut
-    # to its drawn extent, so long labels are not clipped (_save).
+    # to its drawn extent, so long labels are not clipped (figure_save).
     fig.subplots_adjust(left=0.6 / width + 0.02, right=0.98, bottom=0.31, top=0.86, wspace=0.4)
-    paths = _save(fig, out_dir, name)
+    paths = save_figure(fig, out_dir, name)
     plt.close(fig)  # type: ignore[attr-defined]
     return paths
 
@@ -391,6 +364,6 @@ def agreement_figure(rows: Sequence[agr.Agreement], out_dir: Path) -> list[Path]
     fig.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.05), ncol=4,
                fontsize=8, frameon=False)  # fmt: skip
     fig.suptitle("The paper's values against ours, cell by cell", fontsize=11, y=0.95)
-    paths = _save(fig, out_dir, AGREEMENT)
+    paths = save_figure(fig, out_dir, AGREEMENT)
     plt.close(fig)  # type: ignore[attr-defined]
     return paths
