@@ -293,6 +293,14 @@ class CellReplay:
         return out
 
 
+def _longest_first(found: tuple[TrialSpec, Record]) -> tuple[int, int, str]:
+    """The order the replays are played in: the most decisions first (each is explained on
+    its page), then the most ticks; the workers take them in turn, so a long trial is not
+    left to the end while the other workers have nothing to do."""
+    spec, stored = found
+    return -int(stored.get("decisions", 0)), -int(stored.get("steps", 0)), spec.cell
+
+
 def cell_replays(
     records: Sequence[Record],
     out_dir: Path,
@@ -311,7 +319,8 @@ def cell_replays(
     found = [stored_trial(out_dir, cell, first[cell]) for cell in sorted(first)]
     replay = CellReplay(str(out_dir), {spec.key: stored for spec, stored in found})
     runner = backend or LocalBackend(workers=1)
-    done = sorted((r for chunk in runner.run([s for s, _ in found], replay) for r in chunk),
+    specs = [spec for spec, _ in sorted(found, key=_longest_first)]
+    done = sorted((r for chunk in runner.run(specs, replay) for r in chunk),
                   key=lambda r: str(r["cell"]))  # fmt: skip
     pages = [(str(r["cell"]), Path(r["page"])) for r in done if r["page"]]
     return pages, [str(r["note"]) for r in done if r["note"]]

@@ -26,7 +26,8 @@ from gutree.domain.explore.gut.summary import summaries_from_knowledge
 from gutree.needs.config import NeedsConfig
 
 #: Agent rows of knowledge summaries a page holds at most (module docstring): about
-#: 19 MB of JSON before compression, 1.5 MB after (25v25 GUT (NC): 43,000 rows).
+#: 19 MB of JSON before compression, 1.5 MB after at gzip level 6 (25v25 GUT (NC):
+#: 43,000 rows).
 EXPLAIN_BUDGET = 100_000
 
 
@@ -67,11 +68,12 @@ def chosen(knowledge: Sequence[DecisionKnowledge | None], budget: int = EXPLAIN_
 
 def explain(knowledge: DecisionKnowledge, explainer: Explainer) -> dict[str, Any]:
     """One decision: ``{"summaries": [KnowledgeSummary.to_dict()], "decide": document}``,
-    the document being ``gutree decide --json``'s for those summaries."""
+    the document being ``gutree decide --json``'s for those summaries (which holds them
+    too: the page's list is the document's, made once)."""
     summaries = summaries_from_knowledge(knowledge)
     e = explainer
     document = decide_document(summaries, e.needs, e.rule, None, e.decision_model)
-    return {"summaries": [s.to_dict() for s in summaries], "decide": document}
+    return {"summaries": document["summaries"], "decide": document}
 
 
 def explain_all(

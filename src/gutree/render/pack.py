@@ -98,9 +98,12 @@ def unpack(data: bytes) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
     return header, arrays
 
 
-#: gzip's level: 6, zlib's default (a 20v30 GUT (FC) trial's 4.0 MB container: 0.06 s and
-#: 317 kB, against 0.26 s and 309 kB at level 9; measured 2026-12-21).
-LEVEL = 6
+#: gzip's level: 3. The 18 replay pages of a ``reproduce --trials 10`` run (110 MB of
+#: containers, 14.6 MB for a 25v25 GUT (NC) trial): 0.59 s and 10.2 MB at level 3, against
+#: 1.61 s and 8.5 MB at 6 (zlib's default), 0.45 s and 11.3 MB at 1; one process, 2026-12-23.
+#: (Before, at 6: a 20v30 GUT (FC) trial's 4.0 MB container, 0.06 s and 317 kB against
+#: 0.26 s and 309 kB at 9; 2026-12-21.) The page's ``DecompressionStream`` reads any level.
+LEVEL = 3
 
 
 def encode(data: bytes) -> str:
