@@ -29,3 +29,24 @@ def test_trace_shapes_and_round_trip(tmp_path: Path) -> None:
     back = Trace.load(tmp_path / "t.npz")
     assert back.n_frames == trace.n_frames and back.every == 50
     assert np.array_equal(back.positions, trace.positions)
+
+
+def test_frames_are_rows_copied_into_arrays_that_grow() -> None:
+    """A frame's values are copied (a later change of the state does not reach them) and
+    cast as ``astype`` casts; past the first arrays' rows they grow; no frame: empty."""
+    from gutree.domain.explore.sim.trace import _Rows
+
+    rows = _Rows((np.int64, np.float32, np.int8))
+    assert rows.column(1, (3,)).shape == (0, 3) and rows.column(1, (3,)).dtype == np.float32
+    rng = np.random.default_rng(0)
+    made = []
+    for tick in range(150):  # beyond the first arrays' 64 rows, twice
+        state = rng.normal(size=3) * 1e3, rng.integers(-100, 100, size=2)
+        rows.append(tick, *state)
+        made.append((tick, state[0].astype(np.float32), state[1].astype(np.int8)))
+        state[0][:] = 0.0  # the state moves on
+    assert rows.n == 150 and int(rows.last(0)) == 149
+    for i, dtype in enumerate((np.int64, np.float32, np.int8)):
+        column = rows.column(i, np.shape(made[0][i]))
+        assert column.dtype == dtype and column.flags.c_contiguous
+        assert np.array_equal(column, np.stack([np.asarray(m[i], dtype=dtype) for m in made]))

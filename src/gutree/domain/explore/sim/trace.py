@@ -196,28 +196,63 @@ class Trace:
         return cls(**kw)
 
 
+class _Rows:
+    """Rows appended one at a time to arrays that double when full: a frame is copied into
+    place (cast as ``astype`` casts), no small arrays made every tick and stacked at the
+    end; :meth:`column` is the filled rows of one array."""
+
+    def __init__(self, dtypes: tuple[type, ...]) -> None:
+        self.n = 0
+        self._dtypes = dtypes
+        self._arrays: list[np.ndarray] = []
+
+    def append(self, *row: Any) -> None:
+        """Add a row (one value or array a column, the same shapes every row)."""
+        if not self._arrays:
+            self._arrays = [np.empty((64, *np.shape(v)), dtype=d)
+                            for v, d in zip(row, self._dtypes, strict=True)]  # fmt: skip
+        elif self.n == self._arrays[0].shape[0]:
+            self._arrays = [np.concatenate([a, np.empty_like(a)]) for a in self._arrays]
+        for a, v in zip(self._arrays, row, strict=True):
+            a[self.n] = v
+        self.n += 1
+
+    def last(self, i: int) -> Any:
+        """Column ``i`` of the last row."""
+        return self._arrays[i][self.n - 1]
+
+    def column(self, i: int, shape: tuple[int, ...]) -> np.ndarray:
+        """The filled rows of column ``i`` (its own copy); ``(0, *shape)`` if none."""
+        if self.n == 0:
+            return np.zeros((0, *shape), dtype=self._dtypes[i])
+        return self._arrays[i][: self.n].copy()
+
+
+#: The dtypes of a frame's columns (tick, positions, HP, energy, alive, formation, target,
+#: group) and of its details' (move, unit, need, attacks).
+_FRAME_DTYPES = (np.int64, np.float32, np.float32, np.float32, np.bool_, np.int8, np.int16,
+                 np.int8)  # fmt: skip
+_EXTRA_DTYPES = (np.int8, np.int16, np.int8, np.int32)
+
+
 @dataclass
 class TraceRecorder:
     """Accumulates frames and decisions while a :class:`Simulator` runs."""
 
     every: int
-    frames: list[tuple[Any, ...]] = field(default_factory=list)
+    frames: _Rows = field(default_factory=lambda: _Rows(_FRAME_DTYPES))
     decisions: list[tuple[int, np.ndarray, np.ndarray, np.ndarray]] = field(default_factory=list)
-    extras: list[tuple[np.ndarray, ...]] = field(default_factory=list)
+    extras: _Rows = field(default_factory=lambda: _Rows(_EXTRA_DTYPES))
     knowledge: list[DecisionKnowledge | None] = field(default_factory=list)
 
     def frame(self, s: ExploreState) -> None:
         """Record the state (skipped if the last frame has the same tick)."""
-        if self.frames and int(self.frames[-1][0]) == s.tick:
+        if self.frames.n and int(self.frames.last(0)) == s.tick:
             return
-        self.frames.append((
-            np.int64(s.tick), s.pos.astype(np.float32), s.hp.astype(np.float32),
-            s.energy.astype(np.float32), s.alive.copy(), s.formation.astype(np.int8),
-            s.target.astype(np.int16), s.group.astype(np.int8),
-        ))  # fmt: skip
+        self.frames.append(s.tick, s.pos, s.hp, s.energy, s.alive, s.formation, s.target,
+                           s.group)  # fmt: skip
         n_e = s.n_explorers
-        self.extras.append((s.move[:n_e].astype(np.int8), s.unit[:n_e].astype(np.int16),
-                            s.need.astype(np.int8), s.attacks.astype(np.int32)))  # fmt: skip
+        self.extras.append(s.move[:n_e], s.unit[:n_e], s.need, s.attacks)
 
     def decision(self, s: ExploreState, knowledge: DecisionKnowledge | None = None) -> None:
         """Record the explorers' orders now in force, and what their deciders knew."""
@@ -229,13 +264,8 @@ class TraceRecorder:
 
     def _details(self, s: ExploreState) -> TraceDetails:
         n_e, n = s.n_explorers, s.pos.shape[0]
-        cols = list(zip(*self.extras, strict=True)) if self.extras else None
         shapes = ((n_e,), (n_e,), (n_e,), (n,))
-        dtypes = (np.int8, np.int16, np.int8, np.int32)
-        move, unit, need, attacks = (
-            np.stack(cols[i]) if cols else np.zeros((0, *shapes[i]), dtype=dtypes[i])
-            for i in range(4)
-        )
+        move, unit, need, attacks = (self.extras.column(i, shapes[i]) for i in range(4))
         disengaged = s.counters[C_DISENGAGED] > 0
         return TraceDetails(move, unit, need, attacks, tuple(self.knowledge),
                             int(s.counters[C_DISENGAGE_TICK]) if disengaged else -1)  # fmt: skip
@@ -243,27 +273,24 @@ class TraceRecorder:
     def build(self, s: ExploreState, config: ExploreConfig) -> Trace:
         """Freeze into a :class:`Trace`."""
         n_e, n = s.n_explorers, s.pos.shape[0]
-        cols: list[tuple[Any, ...]] = (
-            list(zip(*self.frames, strict=True)) if self.frames else [()] * 8
-        )
         dec = list(zip(*self.decisions, strict=True)) if self.decisions else None
 
-        def stack(i: int, shape: tuple[int, ...], dtype: type) -> np.ndarray:
-            return np.stack(cols[i]) if self.frames else np.zeros((0, *shape), dtype=dtype)
+        def stack(i: int, shape: tuple[int, ...]) -> np.ndarray:
+            return self.frames.column(i, shape)
 
         def dstack(i: int) -> np.ndarray:
             return np.stack(dec[i]) if dec else np.zeros((0, n_e), dtype=np.int16)
 
         return Trace(
             every=self.every,
-            ticks=np.asarray(cols[0], dtype=np.int64),
-            positions=stack(1, (n, 2), np.float32),
-            hp=stack(2, (n,), np.float32),
-            energy=stack(3, (n,), np.float32),
-            alive=stack(4, (n,), np.bool_),
-            formation=stack(5, (n,), np.int8),
-            target=stack(6, (n,), np.int16),
-            group=stack(7, (n,), np.int8),
+            ticks=stack(0, ()),
+            positions=stack(1, (n, 2)),
+            hp=stack(2, (n,)),
+            energy=stack(3, (n,)),
+            alive=stack(4, (n,)),
+            formation=stack(5, (n,)),
+            target=stack(6, (n,)),
+            group=stack(7, (n,)),
             decision_ticks=np.asarray(dec[0] if dec else [], dtype=np.int64),
             decision_formation=dstack(1),
             decision_target=dstack(2),
