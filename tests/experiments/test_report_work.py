@@ -65,3 +65,36 @@ def test_the_replays_are_played_longest_first_and_listed_by_cell(real_run: Path)
     assert len({r["decisions"] for r in played}) > 1  # an order to keep
     assert [cell for cell, _ in pages] == sorted(spec.cell for spec in backend.specs)
     assert not notes and all(page.is_file() for _, page in pages)
+
+
+def _files(root: Path) -> dict[str, bytes]:
+    return {
+        str(p.relative_to(root)): p.read_bytes() for p in sorted(root.rglob("*")) if p.is_file()
+    }
+
+
+def test_the_report_is_the_same_bytes_with_one_and_two_workers(
+    real_run: Path, tmp_path: Path
+) -> None:
+    """Tables, figures, replay pages and both reports: the same files, byte for byte,
+    whether the replays are played here or on two workers (in whatever order they end),
+    and the same list of paths in the same order."""
+    import shutil
+
+    from gutree.experiments.analysis import analyse
+
+    records = load_records(real_run)
+    written = {}
+    for workers in (1, 2, 2):
+        out = tmp_path / f"w{workers}-{len(written)}"
+        shutil.copytree(real_run, out)
+        backend = LocalBackend(workers=workers)
+        with backend.kept():
+            paths = analyse(records, out, 5, "reproduce", replays=True, backend=backend)
+        assert any(p.suffix == ".html" and p.parent.name == "replays" for p in paths)
+        written[out] = ([p.relative_to(out) for p in paths], _files(out))
+    (first_paths, first_files), *others = written.values()
+    for paths, files in others:
+        assert paths == first_paths
+        assert files.keys() == first_files.keys()
+        assert [k for k in files if files[k] != first_files[k]] == []

@@ -168,11 +168,12 @@ def _analyse(
         )
         files += written
         report.agreement_figures = [p for p in written if p.parent.name == "figures"]
+        # drawn before the wait for the replays (which may still be playing), listed after
+        report.authors_figures = attack_share_figure(records, authors_share_values(), fig_dir)
         if pending is not None:
             report.replays, report.replay_notes = pending.result()
             files += [page for _, page in report.replays]
         report.authors, report.authors_notes, written = write_authors(records, out_dir)
-        report.authors_figures = attack_share_figure(records, authors_share_values(), fig_dir)
         files += written + report.authors_figures
         report.landscape, report.landscape_figures = landscape_section(out_dir)
     files += write_report(report, out_dir)
