@@ -76,9 +76,10 @@ def _files(root: Path) -> dict[str, bytes]:
 def test_the_report_is_the_same_bytes_with_one_and_two_workers(
     real_run: Path, tmp_path: Path
 ) -> None:
-    """Tables, figures, replay pages and both reports: the same files, byte for byte,
-    whether the replays are played here or on two workers (in whatever order they end),
-    and the same list of paths in the same order."""
+    """Tables, figures, replay pages, the landscape and both reports: the same files,
+    byte for byte, whether the replays are played and the landscape computed here or on
+    two workers (in whatever order they end), and the same list of paths in the same
+    order."""
     import shutil
 
     from gutree.experiments.analysis import analyse
@@ -88,6 +89,7 @@ def test_the_report_is_the_same_bytes_with_one_and_two_workers(
     for workers in (1, 2, 2):
         out = tmp_path / f"w{workers}-{len(written)}"
         shutil.copytree(real_run, out)
+        shutil.rmtree(out / "landscape")  # computed again: by a worker, when there are two
         backend = LocalBackend(workers=workers)
         with backend.kept():
             paths = analyse(records, out, 5, "reproduce", replays=True, backend=backend)

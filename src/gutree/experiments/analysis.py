@@ -4,13 +4,14 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from concurrent.futures import Future, ThreadPoolExecutor
+from functools import partial
 from pathlib import Path
 from typing import Any
 
 from gutree.domain.explore.registry import REGISTRY
 from gutree.experiments import agreement as agr
 from gutree.experiments.authors import authors_share_values, authors_table, compare
-from gutree.experiments.backends import Backend
+from gutree.experiments.backends import Backend, SharedTasks, share
 from gutree.experiments.claims import Claim, all_claims
 from gutree.experiments.figures import (
     agreement_figure,
@@ -118,16 +119,24 @@ def analyse(
     ``replays``: also a replay page of one trial of each interaction cell (``replays/``,
     linked from the report; a reproduce run of the real simulator asks for them), played
     on ``backend`` (default one local process)."""
-    with ThreadPoolExecutor(max_workers=1) as side:
-        # The replays play their trials again in worker processes: started first, they run
-        # while this process draws the tables and figures (one wait less, measured on the
-        # paper's protocol: ~30 s of analysis, the replays about 10 of them).
-        pending = (
-            side.submit(cell_replays, records, out_dir, backend=backend)
-            if replays and kind == "reproduce"
-            else None
-        )
-        return _analyse(records, out_dir, seed, kind, stats, pending)
+    # The decision landscape depends on no record (its figures about 2 s of this process
+    # at the end of a reproduce run, measured): handed to the workers first, one of them
+    # computes it while this process draws the rest; it is computed here when no worker
+    # has taken it (one worker, no kept pool, Ray).
+    landscape = share(backend, [partial(landscape_section, out_dir)] if kind == "reproduce" else [])
+    try:
+        with ThreadPoolExecutor(max_workers=1) as side:
+            # The replays play their trials again in worker processes: started first, they
+            # run while this process draws the tables and figures (one wait less, measured
+            # on the paper's protocol: ~30 s of analysis, the replays about 10 of them).
+            pending = (
+                side.submit(cell_replays, records, out_dir, backend=backend)
+                if replays and kind == "reproduce"
+                else None
+            )
+            return _analyse(records, out_dir, seed, kind, stats, pending, landscape)
+    finally:
+        landscape.cancel()  # not wanted after an error (a no-op once its results are in)
 
 
 def _analyse(
@@ -137,8 +146,10 @@ def _analyse(
     kind: str,
     stats: RunStats | None,
     pending: Future[tuple[list[tuple[str, Path]], list[str]]] | None,
+    landscape: SharedTasks[tuple[list[str], list[Path]]],
 ) -> list[Path]:
-    """:func:`analyse` while the replays (``pending``, if any) are being played."""
+    """:func:`analyse` while the replays (``pending``, if any) are being played and the
+    landscape (a reproduce run's) computed."""
     summaries = list(summarize(records, seed).values())
     tables = paper_tables(summaries) if kind == "reproduce" else [cells_table(summaries)]
     files: list[Path] = []
@@ -175,6 +186,6 @@ def _analyse(
             files += [page for _, page in report.replays]
         report.authors, report.authors_notes, written = write_authors(records, out_dir)
         files += written + report.authors_figures
-        report.landscape, report.landscape_figures = landscape_section(out_dir)
+        ((report.landscape, report.landscape_figures),) = landscape.results()
     files += write_report(report, out_dir)
     return files

@@ -17,6 +17,7 @@ rule applies: the worker imports it, and the guard is needed).
 from __future__ import annotations
 
 import contextlib
+import functools
 import multiprocessing
 import os
 import signal
@@ -24,11 +25,11 @@ import sys
 import threading
 import time
 import types
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
-from typing import Any, Protocol
+from typing import Any, Generic, Protocol, TypeVar
 
 from gutree.errors import BackendUnavailableError, ConfigError, GutreeError
 from gutree.experiments.spec import TrialSpec
@@ -69,12 +70,14 @@ def stop_workers(pool: ProcessPoolExecutor) -> None:
         process.terminate()
 
 
-def workers_need_main(trial_fn: TrialFn) -> bool:
-    """True if worker processes must import ``__main__``: the trial function, or a policy
-    registered at run time, was defined there."""
+def workers_need_main(trial_fn: Callable[..., Any]) -> bool:
+    """True if worker processes must import ``__main__``: the trial function (or task; the
+    function a ``functools.partial`` calls), or a policy registered at run time, was
+    defined there."""
     from gutree.policies.registry import registered_in_main
 
-    return getattr(trial_fn, "__module__", None) == "__main__" or registered_in_main()
+    fn = trial_fn.func if isinstance(trial_fn, functools.partial) else trial_fn
+    return getattr(fn, "__module__", None) == "__main__" or registered_in_main()
 
 
 @contextlib.contextmanager
@@ -96,6 +99,51 @@ def main_hidden(hide: bool) -> Iterator[None]:
 def run_chunk(trial_fn: TrialFn, specs: Sequence[TrialSpec]) -> list[Record]:
     """Run the trials of one chunk in order (the task every backend executes)."""
     return [trial_fn(spec) for spec in specs]
+
+
+T = TypeVar("T")
+
+
+def run_task(task: Callable[[], T]) -> T:
+    """Run one shared task (what a worker executes for :meth:`LocalBackend.share`)."""
+    return task()
+
+
+@dataclass
+class SharedTasks(Generic[T]):
+    """Tasks handed to a pool's workers and shared with this process
+    (:meth:`LocalBackend.share`): :meth:`results` runs here, in order, each task no
+    worker has started yet, and waits for the others; ``futures[i]`` None: task ``i``
+    runs here."""
+
+    tasks: Sequence[Callable[[], T]]
+    futures: Sequence[Future[T] | None]
+
+    def results(self) -> list[T]:
+        """Every task's result, in the order of :attr:`tasks`. A worker that dies is a
+        one-line error; on any error the tasks not started are cancelled."""
+        done: dict[int, T] = {}
+        try:
+            for i, (task, future) in enumerate(zip(self.tasks, self.futures, strict=True)):
+                if future is None or future.cancel():  # no worker has it: run it here
+                    done[i] = task()
+            for i, future in enumerate(self.futures):
+                if i not in done:
+                    assert future is not None
+                    done[i] = future.result()
+        except BrokenProcessPool as exc:
+            raise GutreeError(
+                f"backend local: a worker process died ({exc}); rerun the same command"
+            ) from exc
+        finally:
+            self.cancel()
+        return [done[i] for i in range(len(self.tasks))]
+
+    def cancel(self) -> None:
+        """Cancel the tasks no worker has started (the caller no longer wants them)."""
+        for future in self.futures:
+            if future is not None:
+                future.cancel()
 
 
 def chunked(specs: Sequence[TrialSpec], size: int) -> list[list[TrialSpec]]:
@@ -151,6 +199,11 @@ class LocalBackend:
         default=None, init=False, repr=False, compare=False
     )
     _keeping: bool = field(default=False, init=False, repr=False, compare=False)
+    #: Held while a pool is chosen and tasks are submitted to it (the workers start then,
+    #: with ``__main__`` swapped): a run and :meth:`share` may be called from two threads.
+    _lock: threading.Lock = field(
+        default_factory=threading.Lock, init=False, repr=False, compare=False
+    )
 
     def __post_init__(self) -> None:
         if self.workers < 1:
@@ -204,10 +257,11 @@ class LocalBackend:
                 yield run_chunk(trial_fn, chunk)
             return
         hide = not workers_need_main(trial_fn)
-        pool = self._pool(hide)
-        kept = self._kept is not None and self._kept[0] is pool
+        with self._lock:
+            pool = self._pool(hide)
+            kept = self._kept is not None and self._kept[0] is pool
         try:
-            with main_hidden(hide):  # the workers start on submit
+            with self._lock, main_hidden(hide):  # the workers start on submit
                 pending: set[Future[list[Record]]] = {
                     pool.submit(run_chunk, trial_fn, chunk) for chunk in chunks
                 }
@@ -231,6 +285,30 @@ class LocalBackend:
             raise
         if not kept:
             pool.shutdown(wait=True)
+
+    def share(self, tasks: Sequence[Callable[[], T]]) -> SharedTasks[T]:
+        """Hand ``tasks`` (no argument, picklable) to the kept pool's workers, queued after
+        the work already given to them, and return them shared with this process
+        (:meth:`SharedTasks.results`): whoever is free first runs a task, so the
+        workers take some when their runs end before this process is done, and none
+        otherwise. Outside :meth:`kept` (no pool to share) or with one worker, every
+        task runs in this process. The results do not depend on where a task ran."""
+        if self.workers == 1 or not self._keeping or not tasks:
+            return SharedTasks(tasks, [None] * len(tasks))
+        hide = not any(workers_need_main(task) for task in tasks)
+        with self._lock:
+            pool = self._pool(hide)
+            with main_hidden(hide):
+                futures = [pool.submit(run_task, task) for task in tasks]
+        return SharedTasks(tasks, futures)
+
+
+def share(backend: Backend | None, tasks: Sequence[Callable[[], T]]) -> SharedTasks[T]:
+    """:meth:`LocalBackend.share` on a local backend; otherwise (none, Ray) every task
+    runs in this process."""
+    if isinstance(backend, LocalBackend):
+        return backend.share(tasks)
+    return SharedTasks(tasks, [None] * len(tasks))
 
 
 def _import_ray() -> Any:
