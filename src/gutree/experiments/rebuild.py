@@ -63,8 +63,6 @@ def rebuild_report(out_dir: Path | str) -> tuple[list[Path], int, int]:
         raise ConfigError(f"DIR: {out_dir}/run.json has no integer root_seed")
     files = list(write_tables(out_dir, records))
     real = default_trial_fn() is run_trial_record  # replays are of the real simulator's trials
-    backend = LocalBackend()
-    with backend.kept():  # one pool of workers for the replays and the landscape
-        files += analyse(records, out_dir, seed, str(kind), replays=real, backend=backend)
+    files += analyse(records, out_dir, seed, str(kind), replays=real, backend=LocalBackend())
     expected = len(run.get("cells") or []) * int(run.get("trials") or 0)
     return files, len(records), expected
