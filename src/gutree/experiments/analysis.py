@@ -127,8 +127,9 @@ def analyse(
     try:
         with ThreadPoolExecutor(max_workers=1) as side:
             # The replays play their trials again in worker processes: started first, they
-            # run while this process draws the tables and figures (one wait less, measured
-            # on the paper's protocol: ~30 s of analysis, the replays about 10 of them).
+            # run while this process draws the tables and figures (one wait less; measured
+            # on the paper's protocol, reproduce --trials 10 --workers 2: the analysis
+            # about 11 s, the replays 7.6 s of them).
             pending = (
                 side.submit(cell_replays, records, out_dir, backend=backend)
                 if replays and kind == "reproduce"
