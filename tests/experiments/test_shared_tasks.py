@@ -16,6 +16,8 @@ from gutree.experiments.backends import (
     share,
     workers_need_main,
 )
+from gutree.experiments.runner import TimedTrial
+from gutree.experiments.trial import run_trial_record
 
 POWERS = [partial(pow, 2, k) for k in range(6)]
 
@@ -76,3 +78,16 @@ def test_a_task_of_main_needs_main_in_the_workers() -> None:
     task.__module__ = "__main__"
     assert workers_need_main(partial(task)) and workers_need_main(task)
     assert not workers_need_main(partial(pow, 2, 3))
+
+
+def test_a_timed_main_trial_function_needs_main() -> None:
+    """The runner wraps the trial function in TimedTrial: the backend looks through it
+    (``__wrapped__``), so a trial function of a script's ``__main__`` is imported by the
+    workers (it was not: the workers could not unpickle it)."""
+
+    def trial(spec):  # type: ignore[no-untyped-def]
+        return {}
+
+    trial.__module__ = "__main__"
+    assert workers_need_main(TimedTrial(trial)) and workers_need_main(partial(TimedTrial(trial)))
+    assert not workers_need_main(TimedTrial(run_trial_record))

@@ -72,11 +72,14 @@ def stop_workers(pool: ProcessPoolExecutor) -> None:
 
 def workers_need_main(trial_fn: Callable[..., Any]) -> bool:
     """True if worker processes must import ``__main__``: the trial function (or task; the
-    function a ``functools.partial`` calls), or a policy registered at run time, was
-    defined there."""
+    function a ``functools.partial`` calls, or a wrapper's ``__wrapped__``), or a policy
+    registered at run time, was defined there."""
     from gutree.policies.registry import registered_in_main
 
-    fn = trial_fn.func if isinstance(trial_fn, functools.partial) else trial_fn
+    fn: Any = trial_fn
+    while isinstance(fn, functools.partial) or hasattr(fn, "__wrapped__"):
+        # (a wrapper, e.g. the runner's TimedTrial, says what it calls by ``__wrapped__``)
+        fn = fn.func if isinstance(fn, functools.partial) else fn.__wrapped__
     return getattr(fn, "__module__", None) == "__main__" or registered_in_main()
 
 

@@ -62,6 +62,13 @@ class TimedTrial:
 
     fn: TrialFn
 
+    @property
+    def __wrapped__(self) -> TrialFn:
+        """The timed function (``inspect.unwrap``'s convention): the backends look at its
+        module (a trial function defined in a script's ``__main__`` needs the workers to
+        import it, :func:`~gutree.experiments.backends.workers_need_main`)."""
+        return self.fn
+
     def __call__(self, spec: TrialSpec) -> Record:
         start = time.perf_counter()
         record = dict(self.fn(spec))
