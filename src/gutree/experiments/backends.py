@@ -122,6 +122,11 @@ class SharedTasks(Generic[T]):
     tasks: Sequence[Callable[[], T]]
     futures: Sequence[Future[T] | None]
 
+    @classmethod
+    def here(cls, tasks: Sequence[Callable[[], T]]) -> SharedTasks[T]:
+        """Every task to run in this process (no pool to share them with)."""
+        return cls(tasks, [None] * len(tasks))
+
     def results(self) -> list[T]:
         """Every task's result, in the order of :attr:`tasks`. A worker that dies is a
         one-line error; on any error the tasks not started are cancelled."""
@@ -297,7 +302,7 @@ class LocalBackend:
         otherwise. Outside :meth:`kept` (no pool to share) or with one worker, every
         task runs in this process. The results do not depend on where a task ran."""
         if self.workers == 1 or not self._keeping or not tasks:
-            return SharedTasks(tasks, [None] * len(tasks))
+            return SharedTasks.here(tasks)
         hide = not any(workers_need_main(task) for task in tasks)
         with self._lock:
             pool = self._pool(hide)
@@ -311,7 +316,7 @@ def share(backend: Backend | None, tasks: Sequence[Callable[[], T]]) -> SharedTa
     runs in this process."""
     if isinstance(backend, LocalBackend):
         return backend.share(tasks)
-    return SharedTasks(tasks, [None] * len(tasks))
+    return SharedTasks.here(tasks)
 
 
 def _import_ray() -> Any:

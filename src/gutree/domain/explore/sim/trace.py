@@ -274,23 +274,21 @@ class TraceRecorder:
         """Freeze into a :class:`Trace`."""
         n_e, n = s.n_explorers, s.pos.shape[0]
         dec = list(zip(*self.decisions, strict=True)) if self.decisions else None
-
-        def stack(i: int, shape: tuple[int, ...]) -> np.ndarray:
-            return self.frames.column(i, shape)
+        column = self.frames.column
 
         def dstack(i: int) -> np.ndarray:
             return np.stack(dec[i]) if dec else np.zeros((0, n_e), dtype=np.int16)
 
         return Trace(
             every=self.every,
-            ticks=stack(0, ()),
-            positions=stack(1, (n, 2)),
-            hp=stack(2, (n,)),
-            energy=stack(3, (n,)),
-            alive=stack(4, (n,)),
-            formation=stack(5, (n,)),
-            target=stack(6, (n,)),
-            group=stack(7, (n,)),
+            ticks=column(0, ()),
+            positions=column(1, (n, 2)),
+            hp=column(2, (n,)),
+            energy=column(3, (n,)),
+            alive=column(4, (n,)),
+            formation=column(5, (n,)),
+            target=column(6, (n,)),
+            group=column(7, (n,)),
             decision_ticks=np.asarray(dec[0] if dec else [], dtype=np.int64),
             decision_formation=dstack(1),
             decision_target=dstack(2),
